@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.16)
+project(forcedist VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FORCEDIST_BUILD_TESTS "Build the GoogleTest suites and benchmarks" ON)
+
+include(GNUInstallDirs)
+include(cmake/Dependencies.cmake)
+
+# One warning set for every target of the project.
+add_library(forcedist_warnings INTERFACE)
+target_compile_options(forcedist_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+add_subdirectory(framework)
+add_subdirectory(contacts)
+add_subdirectory(objectives)
+add_subdirectory(plugins)
+add_subdirectory(framework/cli)
+add_subdirectory(examples)
+
+if(FORCEDIST_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Installed CMake package: find_package(forcedist) in an out-of-tree project.
+include(CMakePackageConfigHelpers)
+install(EXPORT forcedistTargets NAMESPACE forcedist::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/forcedist)
+configure_package_config_file(cmake/forcedistConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/forcedistConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/forcedist)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/forcedistConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/forcedistConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/forcedistConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/forcedist)

@@ -1,0 +1,20 @@
+#include "forcedist/contacts/builtins.hpp"
+
+namespace forcedist::contacts {
+
+ContactPlugin pointPlugin() {
+  ContactPlugin plugin;
+  plugin.name = "point";
+  plugin.doc = "one 3D force at the contact origin, in its exact friction cone";
+  plugin.build = [](const ContactCommon& common, const Params&) {
+    return ContactModel("point", common, {Vector3d::Zero()});
+  };
+  return plugin;
+}
+
+void registerBuiltins(Registries& registries) {
+  registries.contacts.add(polygonPlugin());
+  registries.contacts.add(pointPlugin());
+}
+
+}  // namespace forcedist::contacts

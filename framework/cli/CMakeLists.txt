@@ -1,0 +1,12 @@
+# The `forcedist` executable: the one place that links every built-in plugin.
+add_library(forcedist_builtins STATIC builtins.cpp)
+target_include_directories(forcedist_builtins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(forcedist_builtins PUBLIC forcedist_contacts forcedist_objectives forcedist_ipopt
+  PRIVATE forcedist_warnings)
+
+add_executable(forcedist main.cpp cop_plot.cpp)
+target_link_libraries(forcedist PRIVATE forcedist_builtins CLI11::CLI11 forcedist_warnings)
+set_target_properties(forcedist PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS forcedist RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

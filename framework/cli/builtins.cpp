@@ -1,0 +1,15 @@
+#include "builtins.hpp"
+
+#include "forcedist/contacts/builtins.hpp"
+#include "forcedist/objectives/builtins.hpp"
+#include "forcedist/plugins/ipopt_solver.hpp"
+
+namespace forcedist::cli {
+
+void registerAllBuiltins(Registries& registries) {
+  contacts::registerBuiltins(registries);
+  objectives::registerBuiltins(registries);
+  registries.solvers.add(plugins::ipoptSolverPlugin());
+}
+
+}  // namespace forcedist::cli

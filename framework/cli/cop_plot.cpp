@@ -1,0 +1,146 @@
+#include "cop_plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+namespace forcedist::cli {
+namespace {
+
+const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else out += c;
+  }
+  return out;
+}
+
+// Maps data coordinates to a panel's pixels.
+struct Frame {
+  double x0, y0, w, h;               // pixels: top-left and size
+  double xmin, xmax, ymin, ymax;     // data
+  double px(double x) const { return x0 + (x - xmin) / (xmax - xmin) * w; }
+  double py(double y) const { return y0 + h - (y - ymin) / (ymax - ymin) * h; }
+};
+
+void axes(std::ostringstream& svg, const Frame& f, const std::string& xlabel,
+          const std::string& ylabel, const char* number_format) {
+  svg << "<rect x='" << fmt(f.x0) << "' y='" << fmt(f.y0) << "' width='" << fmt(f.w)
+      << "' height='" << fmt(f.h) << "' fill='none' stroke='#888'/>\n";
+  char buf[64];
+  for (int k = 0; k <= 4; ++k) {
+    const double xv = f.xmin + (f.xmax - f.xmin) * k / 4, yv = f.ymin + (f.ymax - f.ymin) * k / 4;
+    std::snprintf(buf, sizeof buf, number_format, xv);
+    svg << "<text x='" << fmt(f.px(xv)) << "' y='" << fmt(f.y0 + f.h + 14)
+        << "' font-size='10' text-anchor='middle'>" << buf << "</text>\n";
+    std::snprintf(buf, sizeof buf, number_format, yv);
+    svg << "<text x='" << fmt(f.x0 - 4) << "' y='" << fmt(f.py(yv) + 3)
+        << "' font-size='10' text-anchor='end'>" << buf << "</text>\n";
+  }
+  svg << "<text x='" << fmt(f.x0 + f.w / 2) << "' y='" << fmt(f.y0 + f.h + 28)
+      << "' font-size='11' text-anchor='middle'>" << escape(xlabel) << "</text>\n";
+  svg << "<text x='" << fmt(f.x0 - 40) << "' y='" << fmt(f.y0 + f.h / 2)
+      << "' font-size='11' text-anchor='middle' transform='rotate(-90 " << fmt(f.x0 - 40) << ' '
+      << fmt(f.y0 + f.h / 2) << ")'>" << escape(ylabel) << "</text>\n";
+}
+
+}  // namespace
+
+std::string copPlotSvg(const Program& program, const SeriesTrace& trace, const std::string& title) {
+  std::vector<int> polygons;
+  for (size_t c = 0; c < program.contacts().size(); ++c)
+    if (program.contacts()[c].polygon()) polygons.push_back(static_cast<int>(c));
+
+  const double panel = 260, margin = 60;
+  const int columns = std::max<int>(1, static_cast<int>(polygons.size()));
+  const double width = margin + columns * (panel + margin);
+  const double force_top = polygons.empty() ? 40 : 40 + panel + 60;
+  const double height = force_top + 200 + 60;
+  std::ostringstream svg;
+  svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << fmt(width) << "' height='"
+      << fmt(height) << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n";
+  svg << "<text x='" << fmt(width / 2) << "' y='22' font-size='14' text-anchor='middle'>"
+      << escape(title) << "</text>\n";
+
+  for (size_t k = 0; k < polygons.size(); ++k) {
+    const int c = polygons[k];
+    const ContactModel& contact = program.contacts()[c];
+    const auto& vertices = contact.polygon()->vertices();
+    double xmin = 1e9, xmax = -1e9, ymin = 1e9, ymax = -1e9;
+    for (const Vector2d& v : vertices) {
+      xmin = std::min(xmin, v.x()), xmax = std::max(xmax, v.x());
+      ymin = std::min(ymin, v.y()), ymax = std::max(ymax, v.y());
+    }
+    // Equal axis scales, so the foot keeps its shape.
+    const double span = 1.15 * std::max(xmax - xmin, ymax - ymin);
+    const double cx = (xmin + xmax) / 2, cy = (ymin + ymax) / 2;
+    // Plot with local x up and local y to the left, as a foot seen from above.
+    Frame f{margin + k * (panel + margin), 40, panel, panel, cy + span / 2, cy - span / 2,
+            cx - span / 2, cx + span / 2};
+    axes(svg, f, "local y (m)", "local x (m)", "%.2f");
+    svg << "<text x='" << fmt(f.x0 + panel / 2) << "' y='" << fmt(f.y0 - 6)
+        << "' font-size='12' text-anchor='middle'>" << escape(contact.name()) << "</text>\n";
+    svg << "<polygon fill='#eee' stroke='black' stroke-width='1.5' points='";
+    for (const Vector2d& v : vertices) svg << fmt(f.px(v.y())) << ',' << fmt(f.py(v.x())) << ' ';
+    svg << "'/>\n";
+    if (contact.effortPoint()) {
+      const Vector3d& a = *contact.effortPoint();
+      svg << "<path d='M" << fmt(f.px(a.y()) - 5) << ' ' << fmt(f.py(a.x())) << "h10M"
+          << fmt(f.px(a.y())) << ' ' << fmt(f.py(a.x()) - 5) << "v10' stroke='black'/>\n";
+    }
+    svg << "<path fill='none' stroke='" << kColors[k % 8] << "' stroke-width='1' stroke-opacity='0.7' d='";
+    bool pen_down = false;
+    for (const Vector2d& p : trace.cop[c]) {
+      if (!p.allFinite()) {
+        pen_down = false;
+        continue;
+      }
+      svg << (pen_down ? 'L' : 'M') << fmt(f.px(p.y())) << ' ' << fmt(f.py(p.x()));
+      pen_down = true;
+    }
+    svg << "'/>\n";
+  }
+
+  // Normal force of every contact over time.
+  double fmax = 1;
+  for (const auto& series : trace.normal_force)
+    for (double v : series)
+      if (std::isfinite(v)) fmax = std::max(fmax, v);
+  const double t0 = trace.t.empty() ? 0 : trace.t.front();
+  const double t1 = trace.t.empty() || trace.t.back() <= t0 ? t0 + 1 : trace.t.back();
+  Frame f{margin, force_top, width - 2 * margin - 120, 200, t0, t1, 0, 1.05 * fmax};
+  axes(svg, f, "t (s)", "normal force (N)", "%.4g");
+  for (size_t c = 0; c < program.contacts().size(); ++c) {
+    svg << "<path fill='none' stroke='" << kColors[c % 8] << "' stroke-width='1' d='";
+    bool pen_down = false;
+    for (size_t i = 0; i < trace.t.size(); ++i) {
+      const double v = trace.normal_force[c][i];
+      if (!std::isfinite(v) || !std::isfinite(trace.t[i])) {
+        pen_down = false;
+        continue;
+      }
+      svg << (pen_down ? 'L' : 'M') << fmt(f.px(trace.t[i])) << ' ' << fmt(f.py(v));
+      pen_down = true;
+    }
+    svg << "'/>\n<text x='" << fmt(f.x0 + f.w + 10) << "' y='" << fmt(f.y0 + 14 + 16 * c)
+        << "' font-size='11' fill='" << kColors[c % 8] << "'>" << escape(program.contacts()[c].name())
+        << "</text>\n";
+  }
+  svg << "</svg>\n";
+  return svg.str();
+}
+
+}  // namespace forcedist::cli

@@ -1,0 +1,252 @@
+// The `forcedist` command: solve | check | plugins.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "builtins.hpp"
+#include "cop_plot.hpp"
+#include "forcedist/error.hpp"
+#include "forcedist/plugin_loader.hpp"
+#include "forcedist/solution_writer.hpp"
+#include "forcedist/stack.hpp"
+#include "forcedist/timing_stats.hpp"
+#include "forcedist/wrench_series.hpp"
+
+namespace forcedist::cli {
+namespace {
+
+constexpr int kExitOk = 0, kExitInternal = 1, kExitBadInput = 2;
+
+struct SolveOptions {
+  std::string config, wrenches, out, format, plot;
+  bool quiet = false;
+};
+
+class ProgressBar {
+ public:
+  explicit ProgressBar(size_t total) : total_(total), enabled_(isatty(STDERR_FILENO) && total > 0) {}
+  void update(size_t done) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (done != total_ && now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    const int width = 40, filled = static_cast<int>(width * done / total_);
+    std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] "
+              << done << '/' << total_ << std::flush;
+    if (done == total_) std::cerr << "\r" << std::string(width + 24, ' ') << "\r" << std::flush;
+  }
+
+ private:
+  size_t total_;
+  bool enabled_;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+int runSolve(const SolveOptions& opt) {
+  Registries registries;
+  registerAllBuiltins(registries);
+  Stack stack = loadStack(opt.config, registries);
+  const std::string series_path = opt.wrenches.empty() ? stack.wrenches_path : opt.wrenches;
+  if (series_path.empty())
+    throw ConfigError(opt.config + ": no wrench series: give --wrenches CSV or `wrenches:` in the config");
+  const std::vector<WrenchRow> rows = readWrenchSeries(series_path, stack.reference_point);
+
+  OutputFormat format = OutputFormat::jsonl;
+  if (!opt.format.empty())
+    format = parseOutputFormat(opt.format);
+  else if (opt.out.size() > 4 && opt.out.compare(opt.out.size() - 4, 4, ".csv") == 0)
+    format = OutputFormat::csv;
+  std::ofstream file;
+  if (!opt.out.empty()) {
+    file.open(opt.out);
+    if (!file) throw ConfigError(opt.out + ": cannot open for writing");
+  }
+  std::ostream& out = opt.out.empty() ? std::cout : file;
+  Program& program = *stack.program;
+  auto writer = makeSolutionWriter(format, out, program);
+
+  Solution solution = makeSolution(program);
+  std::map<Status, int> counts;
+  int bad_rows = 0;
+  std::vector<double> times, iterations;
+  double worst_residual = 0;
+  SeriesTrace trace;
+  trace.cop.resize(program.contacts().size());
+  trace.normal_force.resize(program.contacts().size());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  ProgressBar progress(rows.size());
+
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const WrenchRow& row = rows[i];
+    trace.t.push_back(row.t);
+    if (!row.error.empty()) {
+      std::cerr << series_path << ':' << row.error << '\n';
+      writer->writeBadRow(row.t, row.line, row.error);
+      ++bad_rows;
+      ++counts[Status::invalid_input];
+      for (size_t c = 0; c < program.contacts().size(); ++c) {
+        trace.cop[c].push_back(Vector2d::Constant(nan));
+        trace.normal_force[c].push_back(nan);
+      }
+      progress.update(i + 1);
+      continue;
+    }
+    program.setWrench(row.wrench);
+    const Status status = solveInstance(program, *stack.solver, solution);
+    ++counts[status];
+    writer->write(row.t, row.line, solution);
+    if (status != Status::optimal && !opt.quiet)
+      std::cerr << series_path << ":line " << row.line << ": t=" << row.t << ": " << toString(status)
+                << (solution.reason && *solution.reason ? std::string(": ") + solution.reason : "")
+                << '\n';
+    if (status == Status::invalid_input) ++bad_rows;
+    const bool solved = isFeasible(status);
+    if (solved) {
+      times.push_back(solution.solve_us);
+      iterations.push_back(solution.iterations);
+      worst_residual = std::max(worst_residual, solution.wrench_residual);
+    }
+    for (size_t c = 0; c < program.contacts().size(); ++c) {
+      trace.cop[c].push_back(solved ? solution.contacts[c].cop : Vector2d::Constant(nan));
+      trace.normal_force[c].push_back(solved ? solution.contacts[c].normal_force : nan);
+    }
+    progress.update(i + 1);
+  }
+
+  if (!opt.plot.empty()) {
+    std::ofstream svg(opt.plot);
+    if (!svg) throw ConfigError(opt.plot + ": cannot open for writing");
+    svg << copPlotSvg(program, trace, opt.config + " — " + series_path);
+  }
+
+  // Summary on stderr, so that stdout stays the solution stream.
+  std::cerr << rows.size() << " rows:";
+  for (const auto& [status, count] : counts) std::cerr << ' ' << count << ' ' << toString(status) << ',';
+  std::cerr << " (" << stack.solver_type << ")\n";
+  const TimingStats t = timingStats(times);
+  const TimingStats it = timingStats(iterations);
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "solve time: median %.1f us, p99 %.1f us, max %.1f us; iterations: median %.0f, max "
+                "%.0f; worst wrench residual %.1e\n",
+                t.median, t.p99, t.max, it.median, it.max, worst_residual);
+  std::cerr << line;
+  if (!opt.out.empty()) std::cerr << "solutions: " << opt.out << '\n';
+  if (!opt.plot.empty()) std::cerr << "plot: " << opt.plot << '\n';
+
+  for (const auto& [status, count] : counts)
+    if (status == Status::numerical_error || status == Status::max_iterations ||
+        status == Status::not_applicable)
+      return kExitInternal;
+  if (bad_rows > 0 || counts.count(Status::infeasible)) return kExitBadInput;
+  return kExitOk;
+}
+
+int runCheck(const std::string& config) {
+  Registries registries;
+  registerAllBuiltins(registries);
+  const Stack stack = loadStack(config, registries);
+  std::cout << config << ": ok\n" << stack.description;
+  std::cout << "reference_point: [" << stack.reference_point.transpose() << "]\n";
+  if (!stack.wrenches_path.empty()) {
+    const auto rows = readWrenchSeries(stack.wrenches_path, stack.reference_point);
+    int bad = 0;
+    for (const WrenchRow& row : rows)
+      if (!row.error.empty()) {
+        ++bad;
+        std::cout << stack.wrenches_path << ':' << row.error << '\n';
+      }
+    std::cout << "wrenches: " << stack.wrenches_path << " (" << rows.size() << " rows, " << bad
+              << " unreadable)\n";
+    if (bad) return kExitBadInput;
+  }
+  return kExitOk;
+}
+
+void printParams(const std::vector<ParamSpec>& specs) {
+  for (const ParamSpec& spec : specs) {
+    char line[512];
+    std::snprintf(line, sizeof line, "    %-18s %-16s %-12s %s\n", spec.name.c_str(),
+                  toString(spec.type), spec.defaultText().c_str(), spec.doc.c_str());
+    std::cout << line;
+  }
+}
+
+template <class Registry>
+void printKind(const Registry& registry) {
+  for (const std::string& name : registry.names()) {
+    const auto& info = registry.get(name);
+    std::cout << "  " << name << " — " << info.doc;
+    if (info.origin != "built-in") std::cout << " [" << info.origin << "]";
+    std::cout << '\n';
+    printParams(info.params);
+  }
+}
+
+int runPlugins(const std::vector<std::string>& libraries) {
+  Registries registries;
+  registerAllBuiltins(registries);
+  for (const std::string& library : libraries) loadPlugin(library, registries);
+  std::cout << "contact models (every contact also takes):\n";
+  printParams(commonContactParams());
+  printKind(registries.contacts);
+  std::cout << "\nobjective terms (every term also takes):\n";
+  printParams(commonTermParams());
+  printKind(registries.objectives);
+  std::cout << "\nsolvers:\n";
+  printKind(registries.solvers);
+  return kExitOk;
+}
+
+}  // namespace
+}  // namespace forcedist::cli
+
+int main(int argc, char** argv) {
+  using namespace forcedist::cli;
+  CLI::App app{"forcedist: distribute a desired net contact wrench over robot contacts"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "forcedist 0.1.0");
+
+  SolveOptions solve;
+  auto* solve_cmd = app.add_subcommand("solve", "solve a wrench series with a stack config");
+  solve_cmd->add_option("config", solve.config, "stack config (YAML)")->required()->check(CLI::ExistingFile);
+  solve_cmd->add_option("--wrenches", solve.wrenches, "wrench series CSV (default: the config's `wrenches:`)")
+      ->check(CLI::ExistingFile);
+  solve_cmd->add_option("--out", solve.out, "solutions file (default: stdout)");
+  solve_cmd->add_option("--format", solve.format, "jsonl or csv (default: from --out's extension, else jsonl)")
+      ->check(CLI::IsMember({"jsonl", "csv"}));
+  solve_cmd->add_option("--plot", solve.plot, "write an SVG of each polygon's CoP trace and the normal forces");
+  solve_cmd->add_flag("--quiet", solve.quiet, "do not report each non-optimal row on stderr");
+
+  std::string check_config;
+  auto* check_cmd = app.add_subcommand("check", "validate a stack config and print the composed stack");
+  check_cmd->add_option("config", check_config, "stack config (YAML)")->required()->check(CLI::ExistingFile);
+
+  std::vector<std::string> libraries;
+  auto* plugins_cmd = app.add_subcommand("plugins", "list registered plugins and their parameters");
+  plugins_cmd->add_option("--load", libraries, "also load these plugin libraries")->check(CLI::ExistingFile);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+  try {
+    if (*solve_cmd) return runSolve(solve);
+    if (*check_cmd) return runCheck(check_config);
+    if (*plugins_cmd) return runPlugins(libraries);
+  } catch (const forcedist::ConfigError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << '\n';
+    return kExitInternal;
+  }
+  return kExitInternal;
+}

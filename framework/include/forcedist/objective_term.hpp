@@ -1,0 +1,69 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "forcedist/contact_model.hpp"
+#include "forcedist/types.hpp"
+
+namespace forcedist {
+
+enum class ConstraintSense { equal, less_equal };
+
+/// A term's view of the program while it is being assembled. The term asks for
+/// the variable blocks it uses; each call returns the block's offset in the
+/// term's own local vector x_local (blocks are concatenated in call order).
+class TermBinder {
+ public:
+  virtual ~TermBinder() = default;
+  virtual const std::vector<ContactModel>& contacts() const = 0;
+  /// Index of the contact named `name`, or -1.
+  int findContact(const std::string& name) const;
+  /// Adds contact `index`'s forces (3 per force point, local frame, N) to x_local.
+  int useContactForces(int contact_index);
+  /// Adds one auxiliary variable of this term (e.g. a minimum vertex force).
+  int addAuxiliary(const std::string& name);
+  /// Adds Σ coefficients[k] * x_local[indices[k]] (= or ≤) rhs.
+  void addLinearConstraint(const std::vector<int>& indices, const std::vector<double>& coefficients,
+                           ConstraintSense sense, double rhs);
+  int localSize() const { return local_size_; }
+
+ protected:
+  virtual void onContactForces(int contact_index, int local_offset) = 0;
+  virtual void onAuxiliary(const std::string& name, int local_offset) = 0;
+  virtual void onLinearConstraint(const std::vector<int>& indices,
+                                  const std::vector<double>& coefficients, ConstraintSense sense,
+                                  double rhs) = 0;
+
+ private:
+  int local_size_ = 0;
+};
+
+/// One term of the objective: smooth and convex in its local variables.
+/// The framework multiplies it by the stack's weight; the term never sees the weight.
+class ObjectiveTerm {
+ public:
+  virtual ~ObjectiveTerm() = default;
+
+  /// Declares blocks, auxiliaries and constraints through a fresh binder; may
+  /// throw ParamError (setup only).
+  void bind(TermBinder& binder);
+  int localSize() const { return local_size_; }
+
+  /// Value, gradient and Hessian (dense, localSize()²) at x_local. Sizes are
+  /// checked here once so terms stay short. Real-time path: no allocation, no
+  /// throw; returns false on a numerical failure (NaN, domain error).
+  bool eval(const VectorXd& x_local, double& value, VectorXd* gradient, MatrixXd* hessian) const;
+
+  /// True when the Hessian does not depend on x (lets solvers cache it).
+  virtual bool isQuadratic() const { return false; }
+
+ protected:
+  virtual void doBind(TermBinder& binder) = 0;
+  virtual bool doEval(const VectorXd& x_local, double& value, VectorXd* gradient,
+                      MatrixXd* hessian) const = 0;
+
+ private:
+  int local_size_ = -1;
+};
+
+}  // namespace forcedist

@@ -1,0 +1,133 @@
+#pragma once
+// The assembled Contact Vertices program, built once per stack:
+//
+//   minimize    Σ_k weight_k · term_k(x)
+//   subject to  A x = w                  (6 wrench rows, paper eq. 13–16)
+//               E x = e, G x ≤ h         (normal-force bounds, term constraints)
+//               f_j ∈ K_j                (one exact friction cone per force)
+//
+// x = [forces of contact 0 | contact 1 | … | auxiliaries of the terms]; each
+// force is 3 numbers in its own contact's frame (N). Per instance only numbers
+// change (wrench, poses); sizes and sparsity never do.
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "forcedist/contact_model.hpp"
+#include "forcedist/objective_term.hpp"
+#include "forcedist/wrench.hpp"
+
+namespace forcedist {
+
+/// A term of the stack: {name, term, weight}, with where its local variables live.
+struct TermItem {
+  std::string name;
+  std::string type;
+  double weight = 1.0;
+  std::shared_ptr<ObjectiveTerm> term;  ///< bound to this program at assembly
+};
+
+/// One force variable: 3 consecutive entries of x and its cone ||(fx, fy)|| ≤ μ fz.
+struct ForceBlock {
+  int contact = 0;      ///< index into contacts()
+  int offset = 0;       ///< index of fx in x
+  Vector3d point;       ///< application point, contact frame, m
+  double friction = 0;  ///< μ
+};
+
+/// A sparse linear row Σ coefficients[k] x[indices[k]] (= or ≤) rhs.
+struct LinearRow {
+  std::vector<int> indices;
+  std::vector<double> coefficients;
+  double rhs = 0;
+  std::string origin;  ///< who declared it, for messages
+  bool from_term = false;  ///< declared by an objective term (not a contact bound)
+};
+
+/// A term's bind() failed; carries which term and, when known, which of its fields.
+class TermBindError : public std::invalid_argument {
+ public:
+  TermBindError(int term, std::string field, const std::string& message)
+      : std::invalid_argument(message), term_(term), field_(std::move(field)) {}
+  int term() const { return term_; }
+  const std::string& field() const { return field_; }
+
+ private:
+  int term_;
+  std::string field_;
+};
+
+class Program {
+ public:
+  /// Binds every term (throws TermBindError) and builds A for the contacts' poses.
+  Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms);
+
+  // --- structure (fixed after construction) ---
+  int numVariables() const { return num_variables_; }
+  int numForceVariables() const { return num_force_variables_; }
+  int numForces() const { return static_cast<int>(forces_.size()); }
+  const std::vector<ContactModel>& contacts() const { return contacts_; }
+  int contactOffset(int contact) const { return contact_offsets_[contact]; }
+  const std::vector<ForceBlock>& forces() const { return forces_; }
+  const std::vector<TermItem>& terms() const { return terms_; }
+  /// Global indices of term k's local variables, in local order.
+  const std::vector<int>& termIndices(int k) const { return term_indices_[k]; }
+  const std::vector<LinearRow>& equalities() const { return equalities_; }
+  const std::vector<LinearRow>& inequalities() const { return inequalities_; }
+  const std::vector<std::string>& variableNames() const { return variable_names_; }
+  bool isQuadratic() const;
+
+  // --- numbers of the current instance ---
+  /// Sets the desired wrench (NaN/Inf allowed here; solve reports invalid_input).
+  void setWrench(const Wrench& wrench);
+  /// Moves contact `contact` (world pose) and updates its columns of A.
+  void setPose(int contact, const Pose& pose);
+  const Pose& pose(int contact) const { return poses_[contact]; }
+  const Wrench& wrench() const { return wrench_; }
+  /// True when the wrench and every pose are finite and every rotation is valid.
+  bool instanceIsValid() const;
+
+  /// The 6 × n wrench map: rows 0–2 net force (world, N), rows 3–5 net moment
+  /// (world, N·m) about momentPoint(). Auxiliary columns are zero.
+  const Matrix6Xd& wrenchMap() const { return wrench_map_; }
+  /// Right-hand side of A x = w: the desired force and its moment about momentPoint().
+  const Vector6d& wrenchTarget() const { return wrench_target_; }
+  /// The point moments are balanced about internally: the centroid of the
+  /// contact origins, so that A stays well conditioned whatever the user's
+  /// reference point is.
+  const Vector3d& momentPoint() const { return moment_point_; }
+
+  // --- objective, real-time path (no allocation with the given workspace) ---
+  struct Workspace {
+    std::vector<VectorXd> local_x, local_gradient;
+    std::vector<MatrixXd> local_hessian;
+  };
+  Workspace makeWorkspace() const;
+  /// Weighted objective; gradient (n) and Hessian (n × n, full symmetric) when
+  /// non-null. Returns false when a term reports a numerical failure.
+  bool evalObjective(const VectorXd& x, Workspace& workspace, double& value, VectorXd* gradient,
+                     MatrixXd* hessian) const;
+
+ private:
+  void updateWrenchMap(int contact);
+  void updateTarget();
+
+  std::vector<ContactModel> contacts_;
+  std::vector<TermItem> terms_;
+  std::vector<std::vector<int>> term_indices_;
+  std::vector<int> contact_offsets_;
+  std::vector<ForceBlock> forces_;
+  std::vector<LinearRow> equalities_, inequalities_;
+  std::vector<std::string> variable_names_;
+  int num_variables_ = 0;
+  int num_force_variables_ = 0;
+
+  std::vector<Pose> poses_;
+  Wrench wrench_;
+  Vector3d moment_point_ = Vector3d::Zero();
+  Matrix6Xd wrench_map_;
+  Vector6d wrench_target_ = Vector6d::Zero();
+};
+
+}  // namespace forcedist

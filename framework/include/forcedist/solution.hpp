@@ -1,0 +1,61 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "forcedist/program.hpp"
+
+namespace forcedist {
+
+enum class Status {
+  optimal,          ///< KKT conditions certified to the solver's tolerance
+  suboptimal,       ///< feasible but not proven optimal
+  infeasible,       ///< no admissible forces; `certificate` proves it
+  max_iterations,   ///< iteration or time budget exhausted; best iterate returned
+  invalid_input,    ///< NaN/Inf in the wrench or a pose, or an invalid rotation
+  numerical_error,  ///< the solver failed numerically
+  not_applicable,   ///< this solver cannot take this program (see `reason`)
+};
+const char* toString(Status status);
+/// True for statuses whose forces satisfy the constraints.
+inline bool isFeasible(Status s) { return s == Status::optimal || s == Status::suboptimal; }
+
+/// Per-contact output, in the contact's own frame.
+struct ContactResult {
+  Vector3d force = Vector3d::Zero();   ///< net force, N
+  Vector3d moment = Vector3d::Zero();  ///< net moment about the contact origin, N·m
+  Vector2d cop = Vector2d::Zero();     ///< centre of pressure, local x, y, m (NaN when unloaded)
+  double normal_force = 0;             ///< Σ fz, N
+  std::vector<Vector3d> point_forces;  ///< one per force point, in vertex order, N
+};
+
+/// Everything a solve produces. Preallocated by makeSolution(); solving only
+/// writes numbers into it.
+struct Solution {
+  Status status = Status::numerical_error;
+  const char* reason = "";  ///< static text: why not optimal (never allocated)
+  double objective = 0;
+  int iterations = 0;
+  double solve_us = 0;          ///< wall time of the solver call, µs
+  double wrench_residual = 0;   ///< ||A x − w||∞ / max(1, ||w||∞)
+
+  VectorXd x;                   ///< primal variables (Program layout)
+  Vector6d wrench_dual = Vector6d::Zero();  ///< multipliers of A x = w
+  VectorXd equality_dual;       ///< multipliers of E x = e
+  VectorXd inequality_dual;     ///< multipliers of G x ≤ h (≥ 0)
+  VectorXd cone_dual;           ///< 3 per force, in the dual cone (contact frame)
+
+  /// For `infeasible`: y with yᵀw < inf over admissible forces of yᵀA f (force rows
+  /// first, then moments about Program::momentPoint()).
+  Vector6d certificate = Vector6d::Zero();
+  bool has_certificate = false;
+
+  std::vector<ContactResult> contacts;
+};
+
+Solution makeSolution(const Program& program);
+
+/// Fills contacts[] and wrench_residual from x (framework post-processing,
+/// identical for every solver). No allocation.
+void computeContactResults(const Program& program, Solution& solution);
+
+}  // namespace forcedist

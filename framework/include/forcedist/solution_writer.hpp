@@ -1,0 +1,25 @@
+#pragma once
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+#include "forcedist/solution.hpp"
+
+namespace forcedist {
+
+/// Writes one record per wrench row; flushes each so nothing written is lost
+/// if a later row or the process fails.
+class SolutionWriter {
+ public:
+  virtual ~SolutionWriter() = default;
+  virtual void write(double t, int line, const Solution& solution) = 0;
+  /// A row that never reached the solver (unreadable line).
+  virtual void writeBadRow(double t, int line, const std::string& error) = 0;
+};
+
+enum class OutputFormat { jsonl, csv };
+OutputFormat parseOutputFormat(const std::string& name);  ///< throws std::invalid_argument
+std::unique_ptr<SolutionWriter> makeSolutionWriter(OutputFormat format, std::ostream& out,
+                                                   const Program& program);
+
+}  // namespace forcedist

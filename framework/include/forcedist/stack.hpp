@@ -1,0 +1,36 @@
+#pragma once
+// A stack config (YAML) turned into an assembled program and a ready solver.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "forcedist/program.hpp"
+#include "forcedist/registry.hpp"
+#include "forcedist/solver.hpp"
+
+namespace forcedist {
+
+struct Stack {
+  std::string source;                       ///< config file (or a name for in-memory text)
+  Vector3d reference_point = Vector3d::Zero();  ///< world, m: default moment point of wrenches
+  std::string wrenches_path;                ///< resolved against the config's folder; may be empty
+  std::string solver_type;
+  std::unique_ptr<Program> program;
+  std::unique_ptr<Solver> solver;           ///< already set up for `program`
+  std::string description;                  ///< the composed stack, every value resolved
+};
+
+/// Loads, validates and assembles a stack. Plugins listed under `plugins:` are
+/// loaded into `registries` first. Every error is a ConfigError starting with
+/// "file:line:column: field.path:".
+Stack loadStack(const std::string& path, Registries& registries);
+/// The same from YAML text; relative paths resolve against `base_dir`.
+Stack loadStackFromString(const std::string& yaml_text, const std::string& source_name,
+                          const std::string& base_dir, Registries& registries);
+
+/// Parameters shared by every contact, handled by the framework.
+const std::vector<ParamSpec>& commonContactParams();
+/// Parameters shared by every objective term, handled by the framework.
+const std::vector<ParamSpec>& commonTermParams();
+
+}  // namespace forcedist

@@ -1,0 +1,43 @@
+#include "forcedist/derivative_check.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
+
+namespace forcedist {
+
+DerivativeReport checkDerivatives(const ObjectiveTerm& term, const VectorXd& x, double step) {
+  DerivativeReport report;
+  const Eigen::Index n = x.size();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  VectorXd g = VectorXd::Constant(n, nan);
+  MatrixXd H = MatrixXd::Constant(n, n, nan);
+  double value = nan;
+  if (!term.eval(x, value, &g, &H)) return report;
+  report.outputs_written = std::isfinite(value) && g.allFinite() && H.allFinite();
+  if (!report.outputs_written) return report;
+
+  const double h = step * std::max(1.0, x.cwiseAbs().maxCoeff());
+  VectorXd g_fd(n), gp(n), gm(n);
+  MatrixXd H_fd(n, n), scratch(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    VectorXd xp = x, xm = x;
+    xp[i] += h;
+    xm[i] -= h;
+    double fp = 0, fm = 0;
+    if (!term.eval(xp, fp, &gp, &scratch) || !term.eval(xm, fm, &gm, &scratch)) return report;
+    g_fd[i] = (fp - fm) / (2 * h);
+    H_fd.col(i) = (gp - gm) / (2 * h);
+  }
+  report.evaluated = true;
+  const double g_scale = std::max(1.0, g.cwiseAbs().maxCoeff());
+  const double h_scale = std::max(1.0, H.cwiseAbs().maxCoeff());
+  report.gradient_error = (g - g_fd).cwiseAbs().maxCoeff() / g_scale;
+  report.hessian_error = (H - H_fd).cwiseAbs().maxCoeff() / h_scale;
+  report.asymmetry = (H - H.transpose()).cwiseAbs().maxCoeff() / h_scale;
+  const MatrixXd sym = 0.5 * (H + H.transpose());
+  report.min_eigenvalue = Eigen::SelfAdjointEigenSolver<MatrixXd>(sym).eigenvalues().minCoeff() / h_scale;
+  return report;
+}
+
+}  // namespace forcedist

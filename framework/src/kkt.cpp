@@ -1,0 +1,194 @@
+#include "forcedist/kkt.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace forcedist {
+namespace {
+
+double rowValue(const LinearRow& row, const VectorXd& x) {
+  double v = 0;
+  for (size_t k = 0; k < row.indices.size(); ++k) v += row.coefficients[k] * x[row.indices[k]];
+  return v;
+}
+
+void addRowTransposed(const LinearRow& row, double multiplier, VectorXd& out) {
+  for (size_t k = 0; k < row.indices.size(); ++k)
+    out[row.indices[k]] += multiplier * row.coefficients[k];
+}
+
+}  // namespace
+
+double KktResiduals::max() const {
+  return std::max({primal, cone, stationarity, dual_feasibility, complementarity});
+}
+
+KktResiduals kktResiduals(const Program& program, const Solution& s, Program::Workspace& ws,
+                          VectorXd& r) {
+  KktResiduals out;
+  const VectorXd& x = s.x;
+  const Vector6d& w = program.wrenchTarget();
+  const double primal_scale = std::max(1.0, w.cwiseAbs().maxCoeff());
+
+  double phi = 0;
+  r.resize(program.numVariables());
+  if (!program.evalObjective(x, ws, phi, &r, nullptr)) {
+    out.stationarity = std::numeric_limits<double>::infinity();
+    return out;
+  }
+  const double gradient_norm = r.cwiseAbs().maxCoeff();
+
+  double primal = (program.wrenchMap() * x - w).cwiseAbs().maxCoeff();
+  double complementarity = 0;
+  double dual = 0;
+  double dual_norm = std::max(s.cone_dual.size() ? s.cone_dual.cwiseAbs().maxCoeff() : 0.0,
+                              s.wrench_dual.cwiseAbs().maxCoeff());
+
+  r.noalias() += program.wrenchMap().transpose() * s.wrench_dual;
+  const auto& eqs = program.equalities();
+  for (size_t k = 0; k < eqs.size(); ++k) {
+    primal = std::max(primal, std::abs(rowValue(eqs[k], x) - eqs[k].rhs));
+    addRowTransposed(eqs[k], s.equality_dual[k], r);
+    dual_norm = std::max(dual_norm, std::abs(s.equality_dual[k]));
+  }
+  const auto& ineqs = program.inequalities();
+  for (size_t k = 0; k < ineqs.size(); ++k) {
+    const double slack = ineqs[k].rhs - rowValue(ineqs[k], x);
+    const double z = s.inequality_dual[k];
+    primal = std::max(primal, -slack);
+    dual = std::max(dual, -z);
+    complementarity = std::max(complementarity, std::abs(z * slack));
+    addRowTransposed(ineqs[k], z, r);
+    dual_norm = std::max(dual_norm, std::abs(z));
+  }
+  double cone = 0;
+  for (int j = 0; j < program.numForces(); ++j) {
+    const ForceBlock& force = program.forces()[j];
+    const Vector3d f = x.segment<3>(force.offset);
+    const Vector3d sd = s.cone_dual.segment<3>(3 * j);
+    cone = std::max(cone, f.head<2>().norm() - force.friction * f.z());
+    dual = std::max(dual, force.friction * sd.head<2>().norm() - sd.z());
+    complementarity = std::max(complementarity, std::abs(sd.dot(f)));
+    r.segment<3>(force.offset) -= sd;
+  }
+
+  out.primal = primal / primal_scale;
+  out.cone = std::max(0.0, cone) / primal_scale;
+  out.stationarity = r.cwiseAbs().maxCoeff() /
+                     std::max({1.0, gradient_norm, program.wrenchMap().cwiseAbs().maxCoeff() *
+                                                       s.wrench_dual.cwiseAbs().maxCoeff()});
+  out.dual_feasibility = std::max(0.0, dual) / std::max(1.0, dual_norm);
+  out.complementarity = complementarity / std::max(1.0, std::abs(phi));
+  return out;
+}
+
+double infeasibilityMargin(const Program& program, const Vector6d& y) {
+  const VectorXd c = program.wrenchMap().transpose() * y;
+  double total = 0;
+  for (size_t ci = 0; ci < program.contacts().size(); ++ci) {
+    const ContactModel& contact = program.contacts()[ci];
+    const int offset = program.contactOffset(static_cast<int>(ci));
+    // Per unit of normal force, the cheapest direction in force j's cone costs
+    // c_z − μ ||c_xy||; a contact's forces share one bound on Σ fz.
+    double cheapest = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < contact.numForces(); ++j) {
+      const Vector3d cj = c.segment<3>(offset + 3 * j);
+      cheapest = std::min(cheapest, cj.z() - contact.friction() * cj.head<2>().norm());
+    }
+    if (cheapest >= 0)
+      total += cheapest * contact.minNormalForce();
+    else if (std::isfinite(contact.maxNormalForce()))
+      total += cheapest * contact.maxNormalForce();
+    else
+      return -std::numeric_limits<double>::infinity();
+  }
+  return total - y.dot(program.wrenchTarget());
+}
+
+}  // namespace forcedist
+
+namespace forcedist {
+
+void recoverMultipliers(const Program& program, Solution& s, double force_scale, double tol) {
+  const VectorXd& x = s.x;
+  const int n = program.numVariables();
+  const double eps = tol * std::max(1.0, force_scale);
+  Program::Workspace ws = program.makeWorkspace();
+  VectorXd gradient(n);
+  double phi = 0;
+  if (!program.evalObjective(x, ws, phi, &gradient, nullptr)) return;
+
+  enum class Kind { interior, surface, apex };
+  std::vector<Kind> kind(program.numForces());
+  std::vector<bool> apex_row(n, false);
+  for (int j = 0; j < program.numForces(); ++j) {
+    const ForceBlock& force = program.forces()[j];
+    const Vector3d f = x.segment<3>(force.offset);
+    if (f.norm() <= eps) {
+      kind[j] = Kind::apex;
+      for (int a = 0; a < 3; ++a) apex_row[force.offset + a] = true;
+    } else if (force.friction * f.z() - f.head<2>().norm() <= eps) {
+      kind[j] = Kind::surface;
+    } else {
+      kind[j] = Kind::interior;
+    }
+  }
+  // Unknowns: y (6), ν (equalities), z (active inequalities), λ (surface forces).
+  const auto& eqs = program.equalities();
+  const auto& ineqs = program.inequalities();
+  std::vector<int> active;
+  for (size_t k = 0; k < ineqs.size(); ++k) {
+    double v = 0;
+    for (size_t i = 0; i < ineqs[k].indices.size(); ++i)
+      v += ineqs[k].coefficients[i] * x[ineqs[k].indices[i]];
+    if (ineqs[k].rhs - v <= eps) active.push_back(static_cast<int>(k));
+  }
+  std::vector<int> surface;
+  for (int j = 0; j < program.numForces(); ++j)
+    if (kind[j] == Kind::surface) surface.push_back(j);
+  const int ne = static_cast<int>(eqs.size()), na = static_cast<int>(active.size());
+  const int unknowns = 6 + ne + na + static_cast<int>(surface.size());
+
+  // Stationarity ∇φ + Aᵀy + Eᵀν + Gᵀz − Σ P_jᵀ s_j = 0 on every row that is not an apex force.
+  MatrixXd M = MatrixXd::Zero(n, unknowns);
+  M.leftCols(6) = program.wrenchMap().transpose();
+  for (int k = 0; k < ne; ++k)
+    for (size_t i = 0; i < eqs[k].indices.size(); ++i) M(eqs[k].indices[i], 6 + k) += eqs[k].coefficients[i];
+  for (int k = 0; k < na; ++k) {
+    const LinearRow& row = ineqs[active[k]];
+    for (size_t i = 0; i < row.indices.size(); ++i) M(row.indices[i], 6 + ne + k) += row.coefficients[i];
+  }
+  for (size_t k = 0; k < surface.size(); ++k) {
+    const ForceBlock& force = program.forces()[surface[k]];
+    const Vector3d f = x.segment<3>(force.offset);
+    // Outward normal of K at f, up to scale: s = λ (−u/|u|, μ).
+    const Vector2d u = f.head<2>() / f.head<2>().norm();
+    M.block<3, 1>(force.offset, 6 + ne + na + static_cast<int>(k)) = -Vector3d(-u.x(), -u.y(), force.friction);
+  }
+  std::vector<int> rows;
+  for (int i = 0; i < n; ++i)
+    if (!apex_row[i]) rows.push_back(i);
+  MatrixXd Mr(rows.size(), unknowns);
+  VectorXd rhs(rows.size());
+  for (size_t r = 0; r < rows.size(); ++r) {
+    Mr.row(r) = M.row(rows[r]);
+    rhs[r] = -gradient[rows[r]];
+  }
+  const VectorXd dual = Mr.colPivHouseholderQr().solve(rhs);
+
+  s.wrench_dual = dual.head<6>();
+  for (int k = 0; k < ne; ++k) s.equality_dual[k] = dual[6 + k];
+  s.inequality_dual.setZero();
+  for (int k = 0; k < na; ++k) s.inequality_dual[active[k]] = dual[6 + ne + k];
+  // Cone duals: whatever stationarity leaves on each force block.
+  VectorXd r = gradient + M.leftCols(6 + ne + na) * dual.head(6 + ne + na);
+  s.cone_dual.setZero();
+  for (int j = 0; j < program.numForces(); ++j) {
+    const ForceBlock& force = program.forces()[j];
+    if (kind[j] == Kind::interior) continue;
+    s.cone_dual.segment<3>(3 * j) = r.segment<3>(force.offset);
+  }
+}
+
+}  // namespace forcedist

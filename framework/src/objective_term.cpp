@@ -1,0 +1,55 @@
+#include "forcedist/objective_term.hpp"
+
+#include <stdexcept>
+
+namespace forcedist {
+
+int TermBinder::findContact(const std::string& name) const {
+  const auto& list = contacts();
+  for (size_t i = 0; i < list.size(); ++i)
+    if (list[i].name() == name) return static_cast<int>(i);
+  return -1;
+}
+
+int TermBinder::useContactForces(int contact_index) {
+  if (contact_index < 0 || contact_index >= static_cast<int>(contacts().size()))
+    throw std::out_of_range("contact index " + std::to_string(contact_index) + " out of range");
+  const int offset = local_size_;
+  local_size_ += 3 * contacts()[contact_index].numForces();
+  onContactForces(contact_index, offset);
+  return offset;
+}
+
+int TermBinder::addAuxiliary(const std::string& name) {
+  const int offset = local_size_++;
+  onAuxiliary(name, offset);
+  return offset;
+}
+
+void TermBinder::addLinearConstraint(const std::vector<int>& indices,
+                                     const std::vector<double>& coefficients,
+                                     ConstraintSense sense, double rhs) {
+  if (indices.size() != coefficients.size())
+    throw std::invalid_argument("linear constraint: indices and coefficients differ in size");
+  for (int i : indices)
+    if (i < 0 || i >= local_size_)
+      throw std::out_of_range("linear constraint uses local variable " + std::to_string(i) +
+                              " that the term has not declared");
+  onLinearConstraint(indices, coefficients, sense, rhs);
+}
+
+void ObjectiveTerm::bind(TermBinder& binder) {
+  doBind(binder);
+  local_size_ = binder.localSize();
+  if (local_size_ <= 0) throw std::invalid_argument("the term uses no variables");
+}
+
+bool ObjectiveTerm::eval(const VectorXd& x_local, double& value, VectorXd* gradient,
+                         MatrixXd* hessian) const {
+  if (local_size_ < 0 || x_local.size() != local_size_) return false;
+  if (gradient && gradient->size() != local_size_) return false;
+  if (hessian && (hessian->rows() != local_size_ || hessian->cols() != local_size_)) return false;
+  return doEval(x_local, value, gradient, hessian);
+}
+
+}  // namespace forcedist

@@ -1,0 +1,200 @@
+#include "forcedist/program.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "forcedist/error.hpp"
+
+namespace forcedist {
+namespace {
+
+// Collects one term's declarations and maps its local variables to global ones.
+class ProgramBinder final : public TermBinder {
+ public:
+  ProgramBinder(const std::vector<ContactModel>& contacts, const std::vector<int>& contact_offsets,
+                int first_free_variable, const std::string& term_name)
+      : contacts_(contacts),
+        offsets_(contact_offsets),
+        next_variable_(first_free_variable),
+        term_name_(term_name) {}
+
+  const std::vector<ContactModel>& contacts() const override { return contacts_; }
+
+  std::vector<int> local_to_global;
+  std::vector<std::string> auxiliary_names;
+  std::vector<LinearRow> equalities, inequalities;
+  int nextVariable() const { return next_variable_; }
+
+ protected:
+  void onContactForces(int contact, int) override {
+    const int size = 3 * contacts_[contact].numForces();
+    for (int k = 0; k < size; ++k) local_to_global.push_back(offsets_[contact] + k);
+  }
+  void onAuxiliary(const std::string& name, int) override {
+    local_to_global.push_back(next_variable_++);
+    auxiliary_names.push_back(term_name_ + "." + name);
+  }
+  void onLinearConstraint(const std::vector<int>& indices, const std::vector<double>& coefficients,
+                          ConstraintSense sense, double rhs) override {
+    LinearRow row;
+    row.coefficients = coefficients;
+    row.rhs = rhs;
+    row.origin = term_name_;
+    row.from_term = true;
+    for (int i : indices) row.indices.push_back(local_to_global[i]);
+    (sense == ConstraintSense::equal ? equalities : inequalities).push_back(std::move(row));
+  }
+
+ private:
+  const std::vector<ContactModel>& contacts_;
+  const std::vector<int>& offsets_;
+  int next_variable_;
+  std::string term_name_;
+};
+
+}  // namespace
+
+Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms)
+    : contacts_(std::move(contacts)), terms_(std::move(terms)) {
+  if (contacts_.empty()) throw std::invalid_argument("a program needs at least one contact");
+  const char* axes[3] = {"fx", "fy", "fz"};
+  for (size_t c = 0; c < contacts_.size(); ++c) {
+    const ContactModel& contact = contacts_[c];
+    contact_offsets_.push_back(num_force_variables_);
+    for (int j = 0; j < contact.numForces(); ++j) {
+      forces_.push_back(ForceBlock{static_cast<int>(c), num_force_variables_,
+                                   contact.forcePoints()[j], contact.friction()});
+      for (const char* axis : axes)
+        variable_names_.push_back(contact.name() + "[" + std::to_string(j) + "]." + axis);
+      num_force_variables_ += 3;
+    }
+  }
+  contact_offsets_.push_back(num_force_variables_);  // sentinel: start of auxiliaries
+
+  // Normal-force bounds are linear rows on Σ fz of the contact.
+  for (size_t c = 0; c < contacts_.size(); ++c) {
+    const ContactModel& contact = contacts_[c];
+    LinearRow sum;
+    sum.origin = contact.name();
+    for (int j = 0; j < contact.numForces(); ++j) {
+      sum.indices.push_back(contact_offsets_[c] + 3 * j + 2);
+      sum.coefficients.push_back(1.0);
+    }
+    if (contact.minNormalForce() > 0) {
+      LinearRow lower = sum;
+      for (double& a : lower.coefficients) a = -1.0;
+      lower.rhs = -contact.minNormalForce();
+      lower.origin += ".min_normal_force";
+      inequalities_.push_back(lower);
+    }
+    if (std::isfinite(contact.maxNormalForce())) {
+      LinearRow upper = sum;
+      upper.rhs = contact.maxNormalForce();
+      upper.origin += ".max_normal_force";
+      inequalities_.push_back(upper);
+    }
+  }
+
+  num_variables_ = num_force_variables_;
+  for (TermItem& item : terms_) {
+    if (!item.term) throw std::invalid_argument("term '" + item.name + "' has no implementation");
+    ProgramBinder binder(contacts_, contact_offsets_, num_variables_, item.name);
+    try {
+      item.term->bind(binder);
+    } catch (const ParamError& e) {
+      throw TermBindError(static_cast<int>(&item - terms_.data()), e.field(), e.what());
+    } catch (const std::exception& e) {
+      throw TermBindError(static_cast<int>(&item - terms_.data()), "", e.what());
+    }
+    num_variables_ = binder.nextVariable();
+    term_indices_.push_back(binder.local_to_global);
+    for (auto& name : binder.auxiliary_names) variable_names_.push_back(name);
+    for (auto& row : binder.equalities) equalities_.push_back(std::move(row));
+    for (auto& row : binder.inequalities) inequalities_.push_back(std::move(row));
+  }
+
+  Vector3d centroid = Vector3d::Zero();
+  for (const ContactModel& contact : contacts_) centroid += contact.pose().position;
+  moment_point_ = centroid / static_cast<double>(contacts_.size());
+  wrench_map_ = Matrix6Xd::Zero(6, num_variables_);
+  for (const ContactModel& contact : contacts_) poses_.push_back(contact.pose());
+  for (size_t c = 0; c < contacts_.size(); ++c) updateWrenchMap(static_cast<int>(c));
+  updateTarget();
+}
+
+bool Program::isQuadratic() const {
+  for (const TermItem& item : terms_)
+    if (!item.term->isQuadratic()) return false;
+  return true;
+}
+
+void Program::setWrench(const Wrench& wrench) {
+  wrench_ = wrench;
+  updateTarget();
+}
+
+void Program::setPose(int contact, const Pose& pose) {
+  poses_.at(contact) = pose;
+  updateWrenchMap(contact);
+}
+
+bool Program::instanceIsValid() const {
+  if (!wrench_.isFinite()) return false;
+  for (const Pose& pose : poses_)
+    if (!pose.isFinite() || !pose.isRotationValid(1e-6)) return false;
+  return true;
+}
+
+void Program::updateWrenchMap(int c) {
+  const Pose& pose = poses_[c];
+  const ContactModel& contact = contacts_[c];
+  for (int j = 0; j < contact.numForces(); ++j) {
+    const int col = contact_offsets_[c] + 3 * j;
+    const Vector3d lever = pose.toWorld(contact.forcePoints()[j]) - moment_point_;
+    wrench_map_.block<3, 3>(0, col) = pose.rotation;
+    wrench_map_.block<3, 3>(3, col) = skew(lever) * pose.rotation;
+  }
+}
+
+void Program::updateTarget() {
+  wrench_target_.head<3>() = wrench_.force;
+  wrench_target_.tail<3>() = wrench_.momentAbout(moment_point_);
+}
+
+Program::Workspace Program::makeWorkspace() const {
+  Workspace ws;
+  for (const auto& indices : term_indices_) {
+    const auto n = static_cast<Eigen::Index>(indices.size());
+    ws.local_x.emplace_back(VectorXd::Zero(n));
+    ws.local_gradient.emplace_back(VectorXd::Zero(n));
+    ws.local_hessian.emplace_back(MatrixXd::Zero(n, n));
+  }
+  return ws;
+}
+
+bool Program::evalObjective(const VectorXd& x, Workspace& ws, double& value, VectorXd* gradient,
+                            MatrixXd* hessian) const {
+  value = 0;
+  if (gradient) gradient->setZero();
+  if (hessian) hessian->setZero();
+  for (size_t k = 0; k < terms_.size(); ++k) {
+    const std::vector<int>& idx = term_indices_[k];
+    VectorXd& xl = ws.local_x[k];
+    for (size_t i = 0; i < idx.size(); ++i) xl[i] = x[idx[i]];
+    double term_value = 0;
+    if (!terms_[k].term->eval(xl, term_value, gradient ? &ws.local_gradient[k] : nullptr,
+                              hessian ? &ws.local_hessian[k] : nullptr))
+      return false;
+    const double w = terms_[k].weight;
+    value += w * term_value;
+    if (gradient)
+      for (size_t i = 0; i < idx.size(); ++i) (*gradient)[idx[i]] += w * ws.local_gradient[k][i];
+    if (hessian)
+      for (size_t i = 0; i < idx.size(); ++i)
+        for (size_t j = 0; j < idx.size(); ++j)
+          (*hessian)(idx[i], idx[j]) += w * ws.local_hessian[k](i, j);
+  }
+  return std::isfinite(value);
+}
+
+}  // namespace forcedist

@@ -1,0 +1,138 @@
+#include "forcedist/solution_writer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <stdexcept>
+
+namespace forcedist {
+namespace {
+
+// %.10g keeps 1e-10 relative detail of forces; NaN and Inf have no JSON spelling.
+std::string num(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+std::string jsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\', out += c;
+    else if (c == '\n') out += "\\n";
+    else if (static_cast<unsigned char>(c) < 0x20) out += ' ';
+    else out += c;
+  }
+  return out + "\"";
+}
+
+template <class V>
+std::string jsonVector(const V& v) {
+  std::string out = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) out += (i ? "," : "") + num(v[i]);
+  return out + "]";
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += (c == '"') ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
+  return out + "\"";
+}
+
+class JsonlWriter final : public SolutionWriter {
+ public:
+  JsonlWriter(std::ostream& out, const Program& program) : out_(out), program_(program) {}
+
+  void write(double t, int line, const Solution& s) override {
+    std::string o = "{\"t\":" + num(t) + ",\"line\":" + std::to_string(line) + ",\"status\":\"" +
+                    toString(s.status) + "\"";
+    if (s.reason && *s.reason) o += ",\"reason\":" + jsonString(s.reason);
+    o += ",\"objective\":" + num(s.objective) + ",\"iterations\":" + std::to_string(s.iterations) +
+         ",\"solve_us\":" + num(s.solve_us) + ",\"wrench_residual\":" + num(s.wrench_residual);
+    if (s.has_certificate) o += ",\"certificate\":" + jsonVector(s.certificate);
+    o += ",\"contacts\":{";
+    for (size_t c = 0; c < program_.contacts().size(); ++c) {
+      const ContactModel& contact = program_.contacts()[c];
+      const ContactResult& r = s.contacts[c];
+      o += (c ? "," : "") + jsonString(contact.name()) + ":{\"force\":" + jsonVector(r.force) +
+           ",\"moment\":" + jsonVector(r.moment);
+      if (contact.polygon()) o += ",\"cop\":" + jsonVector(r.cop);
+      o += ",\"vertex_forces\":[";
+      for (size_t j = 0; j < r.point_forces.size(); ++j)
+        o += (j ? "," : "") + jsonVector(r.point_forces[j]);
+      o += "]}";
+    }
+    out_ << o << "}}\n" << std::flush;
+  }
+
+  void writeBadRow(double t, int line, const std::string& error) override {
+    out_ << "{\"t\":" << num(t) << ",\"line\":" << line
+         << ",\"status\":\"invalid_input\",\"error\":" << jsonString(error) << "}\n"
+         << std::flush;
+  }
+
+ private:
+  std::ostream& out_;
+  const Program& program_;
+};
+
+class CsvWriter final : public SolutionWriter {
+ public:
+  CsvWriter(std::ostream& out, const Program& program) : out_(out), program_(program) {
+    std::string h = "t,line,status,objective,iterations,solve_us,wrench_residual";
+    for (const ContactModel& c : program.contacts()) {
+      for (const char* f : {"fx", "fy", "fz", "nx", "ny", "nz"}) h += "," + c.name() + "." + f;
+      if (c.polygon()) h += "," + c.name() + ".cop_x," + c.name() + ".cop_y";
+      for (int j = 0; j < c.numForces(); ++j)
+        for (const char* f : {"fx", "fy", "fz"})
+          h += "," + c.name() + ".p" + std::to_string(j) + "." + f;
+    }
+    columns_ = 1 + static_cast<int>(std::count(h.begin(), h.end(), ','));
+    out_ << h << ",reason\n" << std::flush;
+  }
+
+  void write(double t, int line, const Solution& s) override {
+    std::string o = num(t) + "," + std::to_string(line) + "," + toString(s.status) + "," +
+                    num(s.objective) + "," + std::to_string(s.iterations) + "," + num(s.solve_us) +
+                    "," + num(s.wrench_residual);
+    for (size_t c = 0; c < program_.contacts().size(); ++c) {
+      const ContactResult& r = s.contacts[c];
+      for (int k = 0; k < 3; ++k) o += "," + num(r.force[k]);
+      for (int k = 0; k < 3; ++k) o += "," + num(r.moment[k]);
+      if (program_.contacts()[c].polygon()) o += "," + num(r.cop.x()) + "," + num(r.cop.y());
+      for (const Vector3d& f : r.point_forces)
+        for (int k = 0; k < 3; ++k) o += "," + num(f[k]);
+    }
+    out_ << o << "," << csvField(s.reason ? s.reason : "") << "\n" << std::flush;
+  }
+
+  void writeBadRow(double t, int line, const std::string& error) override {
+    out_ << num(t) << "," << line << ",invalid_input";
+    for (int k = 3; k < columns_; ++k) out_ << ',';
+    out_ << "," << csvField(error) << "\n" << std::flush;
+  }
+
+ private:
+  std::ostream& out_;
+  const Program& program_;
+  int columns_ = 0;
+};
+
+}  // namespace
+
+OutputFormat parseOutputFormat(const std::string& name) {
+  if (name == "jsonl") return OutputFormat::jsonl;
+  if (name == "csv") return OutputFormat::csv;
+  throw std::invalid_argument("unknown output format '" + name + "' (use jsonl or csv)");
+}
+
+std::unique_ptr<SolutionWriter> makeSolutionWriter(OutputFormat format, std::ostream& out,
+                                                   const Program& program) {
+  if (format == OutputFormat::csv) return std::make_unique<CsvWriter>(out, program);
+  return std::make_unique<JsonlWriter>(out, program);
+}
+
+}  // namespace forcedist

@@ -1,0 +1,29 @@
+#include "forcedist/solver.hpp"
+
+#include <chrono>
+
+namespace forcedist {
+
+Status solveInstance(const Program& program, Solver& solver, Solution& solution) noexcept {
+  solution.has_certificate = false;
+  solution.reason = "";
+  if (!program.instanceIsValid()) {
+    solution.status = Status::invalid_input;
+    solution.reason = "NaN or Inf in the wrench or a pose, or a rotation that is not orthonormal";
+    solution.x.setZero();
+    solution.objective = 0;
+    solution.iterations = 0;
+    solution.solve_us = 0;
+    computeContactResults(program, solution);
+    solution.wrench_residual = 0;
+    return solution.status;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  solver.solve(program, solution);
+  const auto stop = std::chrono::steady_clock::now();
+  solution.solve_us = std::chrono::duration<double, std::micro>(stop - start).count();
+  computeContactResults(program, solution);
+  return solution.status;
+}
+
+}  // namespace forcedist

@@ -1,0 +1,421 @@
+#include "forcedist/stack.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "forcedist/error.hpp"
+#include "forcedist/plugin_loader.hpp"
+
+namespace forcedist {
+namespace fs = std::filesystem;
+
+const std::vector<ParamSpec>& commonContactParams() {
+  static const std::vector<ParamSpec> specs = [] {
+    std::vector<ParamSpec> s;
+    s.push_back(requiredParam("name", ParamType::string, "unique contact name"));
+    s.push_back(requiredParam("type", ParamType::string, "contact model plugin"));
+    s.push_back(requiredParam("position", ParamType::vec3, "contact frame origin in world, m"));
+    ParamSpec rpy = optionalParam("rpy", ParamType::vec3,
+                                  "contact frame orientation, rad, R = Rz(yaw) Ry(pitch) Rx(roll)");
+    rpy.default_value = Vector3d(Vector3d::Zero());
+    s.push_back(rpy);
+    ParamSpec mu = requiredNumber("friction", "Coulomb friction coefficient μ (exact cone)");
+    mu.min = 0;
+    mu.min_exclusive = true;
+    s.push_back(mu);
+    s.push_back(nonNegativeNumber("min_normal_force", 0.0, "lower bound on Σ fz, N"));
+    ParamSpec max = optionalParam("max_normal_force", ParamType::number, "upper bound on Σ fz, N");
+    max.min = 0;
+    s.push_back(max);
+    s.push_back(optionalParam("effort_point", ParamType::vec3,
+                              "point whose moment ankle_effort penalises (e.g. ankle), local frame, m"));
+    return s;
+  }();
+  return specs;
+}
+
+const std::vector<ParamSpec>& commonTermParams() {
+  static const std::vector<ParamSpec> specs = [] {
+    std::vector<ParamSpec> s;
+    s.push_back(requiredParam("type", ParamType::string, "objective term plugin"));
+    s.push_back(optionalParam("name", ParamType::string, "unique term name (default: the type)"));
+    s.push_back(nonNegativeNumber("weight", 1.0, "multiplier of the term"));
+    return s;
+  }();
+  return specs;
+}
+
+namespace {
+
+class Loader {
+ public:
+  Loader(std::string source, std::string base_dir, Registries& registries)
+      : source_(std::move(source)), base_dir_(std::move(base_dir)), registries_(registries) {}
+
+  Stack load(const YAML::Node& root);
+
+ private:
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& path,
+                         const std::string& message) const {
+    std::ostringstream out;
+    out << source_;
+    if (node.IsDefined() && node.Mark().line >= 0)
+      out << ':' << node.Mark().line + 1 << ':' << node.Mark().column + 1;
+    out << ": " << (path.empty() ? "" : path + ": ") << message;
+    throw ConfigError(out.str());
+  }
+
+  std::string resolve(const std::string& relative) const {
+    const fs::path p(relative);
+    return p.is_absolute() ? p.string() : (fs::path(base_dir_) / p).lexically_normal().string();
+  }
+
+  void requireMap(const YAML::Node& node, const std::string& path) const {
+    if (!node.IsMap()) fail(node, path, "expected a map of key: value");
+  }
+  void checkKeys(const YAML::Node& map, const std::set<std::string>& known,
+                 const std::string& path) const;
+  double readNumber(const YAML::Node& node, const std::string& path) const;
+  ParamValue readValue(const YAML::Node& node, const ParamSpec& spec, const std::string& path) const;
+  Params readParams(const YAML::Node& map, const std::vector<ParamSpec>& specs,
+                    const std::string& path) const;
+  static void describeParams(std::ostream& out, const std::vector<ParamSpec>& specs,
+                             const Params& params, const std::set<std::string>& skip);
+
+  std::string source_, base_dir_;
+  Registries& registries_;
+};
+
+std::string childPath(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+void Loader::checkKeys(const YAML::Node& map, const std::set<std::string>& known,
+                       const std::string& path) const {
+  std::set<std::string> seen;
+  for (const auto& entry : map) {
+    const std::string key = entry.first.as<std::string>();
+    if (!seen.insert(key).second) fail(entry.first, childPath(path, key), "duplicate key");
+    if (!known.count(key)) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      fail(entry.first, childPath(path, key), "unknown key; expected one of: " + list);
+    }
+  }
+}
+
+double Loader::readNumber(const YAML::Node& node, const std::string& path) const {
+  double v = 0;
+  if (!node.IsScalar() || !YAML::convert<double>::decode(node, v))
+    fail(node, path, "expected a number");
+  if (std::isnan(v)) fail(node, path, "NaN is not allowed");
+  return v;
+}
+
+ParamValue Loader::readValue(const YAML::Node& node, const ParamSpec& spec,
+                             const std::string& path) const {
+  auto readVec = [&](const YAML::Node& n, int size, const std::string& p) {
+    if (!n.IsSequence() || static_cast<int>(n.size()) != size)
+      fail(n, p, "expected a list of " + std::to_string(size) + " numbers");
+    Eigen::VectorXd v(size);
+    for (int i = 0; i < size; ++i) {
+      v[i] = readNumber(n[i], p + "[" + std::to_string(i) + "]");
+      if (!std::isfinite(v[i])) fail(n[i], p + "[" + std::to_string(i) + "]", "must be finite");
+    }
+    return v;
+  };
+  auto checkRange = [&](double v) {
+    if (v < spec.min || (spec.min_exclusive && v == spec.min))
+      fail(node, path, "must be " + std::string(spec.min_exclusive ? "> " : "≥ ") +
+                           std::to_string(spec.min) + ", got " + std::to_string(v));
+    if (v > spec.max) fail(node, path, "must be ≤ " + std::to_string(spec.max));
+  };
+  switch (spec.type) {
+    case ParamType::number: {
+      const double v = readNumber(node, path);
+      checkRange(v);
+      return v;
+    }
+    case ParamType::integer: {
+      int v = 0;
+      if (!node.IsScalar() || !YAML::convert<int>::decode(node, v))
+        fail(node, path, "expected an integer");
+      checkRange(v);
+      return v;
+    }
+    case ParamType::boolean: {
+      bool v = false;
+      if (!node.IsScalar() || !YAML::convert<bool>::decode(node, v))
+        fail(node, path, "expected true or false");
+      return v;
+    }
+    case ParamType::string:
+      if (!node.IsScalar() || node.Scalar().empty()) fail(node, path, "expected a non-empty string");
+      return node.Scalar();
+    case ParamType::vec2: return Vector2d(readVec(node, 2, path));
+    case ParamType::vec3: return Vector3d(readVec(node, 3, path));
+    case ParamType::vec2_list: {
+      if (!node.IsSequence()) fail(node, path, "expected a list of [x, y] pairs");
+      std::vector<Vector2d> list;
+      for (size_t i = 0; i < node.size(); ++i)
+        list.emplace_back(readVec(node[i], 2, path + "[" + std::to_string(i) + "]"));
+      return list;
+    }
+    case ParamType::string_list: {
+      if (!node.IsSequence()) fail(node, path, "expected a list of names");
+      std::vector<std::string> list;
+      for (size_t i = 0; i < node.size(); ++i) {
+        if (!node[i].IsScalar()) fail(node[i], path + "[" + std::to_string(i) + "]", "expected a name");
+        list.push_back(node[i].Scalar());
+      }
+      return list;
+    }
+  }
+  fail(node, path, "unsupported parameter type");
+}
+
+Params Loader::readParams(const YAML::Node& map, const std::vector<ParamSpec>& specs,
+                          const std::string& path) const {
+  std::set<std::string> known;
+  for (const ParamSpec& spec : specs) known.insert(spec.name);
+  checkKeys(map, known, path);
+  Params params;
+  for (const ParamSpec& spec : specs) {
+    const YAML::Node node = map[spec.name];
+    if (node && !node.IsNull())
+      params.set(spec.name, readValue(node, spec, childPath(path, spec.name)));
+    else if (spec.required)
+      fail(map, childPath(path, spec.name), "missing (required: " + spec.doc + ")");
+    else
+      params.set(spec.name, spec.default_value);
+  }
+  return params;
+}
+
+void Loader::describeParams(std::ostream& out, const std::vector<ParamSpec>& specs,
+                            const Params& params, const std::set<std::string>& skip) {
+  for (const ParamSpec& spec : specs) {
+    if (skip.count(spec.name) || !params.has(spec.name)) continue;
+    ParamSpec shown = spec;
+    shown.required = false;
+    // Reuse the default printer for the resolved value.
+    if (spec.type == ParamType::number) shown.default_value = params.number(spec.name);
+    else if (spec.type == ParamType::integer) shown.default_value = params.integer(spec.name);
+    else if (spec.type == ParamType::boolean) shown.default_value = params.boolean(spec.name);
+    else if (spec.type == ParamType::string) shown.default_value = params.string(spec.name);
+    else if (spec.type == ParamType::vec2) shown.default_value = params.vec2(spec.name);
+    else if (spec.type == ParamType::vec3) shown.default_value = params.vec3(spec.name);
+    else if (spec.type == ParamType::vec2_list) shown.default_value = params.vec2List(spec.name);
+    else shown.default_value = params.stringList(spec.name);
+    out << ' ' << spec.name << '=' << shown.defaultText();
+  }
+}
+
+Stack Loader::load(const YAML::Node& root) {
+  requireMap(root, "");
+  checkKeys(root, {"reference_point", "contacts", "objectives", "solver", "plugins", "wrenches"}, "");
+  Stack stack;
+  stack.source = source_;
+  std::ostringstream description;
+
+  if (const YAML::Node plugins = root["plugins"]; plugins && !plugins.IsNull()) {
+    if (!plugins.IsSequence()) fail(plugins, "plugins", "expected a list of shared-library paths");
+    for (size_t i = 0; i < plugins.size(); ++i) {
+      const std::string path = "plugins[" + std::to_string(i) + "]";
+      if (!plugins[i].IsScalar()) fail(plugins[i], path, "expected a library path");
+      const std::string library = resolve(plugins[i].Scalar());
+      try {
+        loadPlugin(library, registries_);
+      } catch (const std::exception& e) {
+        fail(plugins[i], path, e.what());
+      }
+      description << "plugin " << library << '\n';
+    }
+  }
+
+  if (const YAML::Node ref = root["reference_point"]; ref && !ref.IsNull()) {
+    ParamSpec spec = requiredParam("reference_point", ParamType::vec3, "");
+    stack.reference_point = std::get<Vector3d>(readValue(ref, spec, "reference_point"));
+  }
+  if (const YAML::Node wrenches = root["wrenches"]; wrenches && !wrenches.IsNull()) {
+    if (!wrenches.IsScalar()) fail(wrenches, "wrenches", "expected a CSV file path");
+    stack.wrenches_path = resolve(wrenches.Scalar());
+  }
+
+  // --- contacts ---
+  const YAML::Node contacts = root["contacts"];
+  if (!contacts || !contacts.IsSequence() || contacts.size() == 0)
+    fail(contacts ? contacts : root, "contacts", "expected a non-empty list of contacts");
+  std::vector<ContactModel> models;
+  std::set<std::string> names;
+  for (size_t i = 0; i < contacts.size(); ++i) {
+    const YAML::Node node = contacts[i];
+    std::string path = "contacts[" + std::to_string(i) + "]";
+    requireMap(node, path);
+    const YAML::Node type_node = node["type"];
+    if (!type_node || !type_node.IsScalar()) fail(node, path + ".type", "missing contact type");
+    const std::string type = type_node.Scalar();
+    if (!registries_.contacts.has(type))
+      fail(type_node, path + ".type",
+           "unknown contact type '" + type + "'; available: " + joinNames(registries_.contacts.names()));
+    const auto& plugin = registries_.contacts.get(type);
+    std::vector<ParamSpec> specs = commonContactParams();
+    specs.insert(specs.end(), plugin.params.begin(), plugin.params.end());
+    if (node["name"] && node["name"].IsScalar()) path += " (" + node["name"].Scalar() + ")";
+    const Params params = readParams(node, specs, path);
+
+    ContactCommon common;
+    common.name = params.string("name");
+    if (!names.insert(common.name).second)
+      fail(node["name"], path + ".name", "duplicate contact name '" + common.name + "'");
+    common.pose = Pose::fromRpy(params.vec3("position"), params.vec3("rpy"));
+    common.friction = params.number("friction");
+    common.min_normal_force = params.number("min_normal_force");
+    if (params.has("max_normal_force")) {
+      common.max_normal_force = params.number("max_normal_force");
+      if (common.max_normal_force < common.min_normal_force)
+        fail(node["max_normal_force"], path + ".max_normal_force", "must be ≥ min_normal_force");
+    }
+    if (params.has("effort_point")) common.effort_point = params.vec3("effort_point");
+    try {
+      models.push_back(plugin.build(common, params));
+    } catch (const ParamError& e) {
+      const YAML::Node field = node[e.field()];
+      fail(field ? field : node, childPath(path, e.field()), e.what());
+    } catch (const std::exception& e) {
+      fail(node, path, e.what());
+    }
+    description << "contact " << common.name << ": " << type << ", " << models.back().numForces()
+                << " force point(s);";
+    describeParams(description, specs, params, {"name", "type"});
+    description << '\n';
+  }
+
+  // --- objective terms ---
+  const YAML::Node objectives = root["objectives"];
+  if (!objectives || !objectives.IsSequence() || objectives.size() == 0)
+    fail(objectives ? objectives : root, "objectives", "expected a non-empty list of objective terms");
+  std::vector<TermItem> items;
+  std::set<std::string> term_names;
+  for (size_t i = 0; i < objectives.size(); ++i) {
+    const YAML::Node node = objectives[i];
+    const std::string path = "objectives[" + std::to_string(i) + "]";
+    requireMap(node, path);
+    const YAML::Node type_node = node["type"];
+    if (!type_node || !type_node.IsScalar()) fail(node, path + ".type", "missing objective type");
+    const std::string type = type_node.Scalar();
+    if (!registries_.objectives.has(type))
+      fail(type_node, path + ".type",
+           "unknown objective type '" + type + "'; available: " +
+               joinNames(registries_.objectives.names()));
+    const auto& plugin = registries_.objectives.get(type);
+    std::vector<ParamSpec> specs = commonTermParams();
+    specs.insert(specs.end(), plugin.params.begin(), plugin.params.end());
+    const Params params = readParams(node, specs, path);
+    TermItem item;
+    item.type = type;
+    item.name = params.has("name") ? params.string("name") : type;
+    if (!term_names.insert(item.name).second)
+      fail(node, path + ".name",
+           "duplicate term name '" + item.name + "' (give the second one a `name:`)");
+    item.weight = params.number("weight");
+    try {
+      item.term = plugin.build(params);
+    } catch (const ParamError& e) {
+      const YAML::Node field = node[e.field()];
+      fail(field ? field : node, childPath(path, e.field()), e.what());
+    } catch (const std::exception& e) {
+      fail(node, path, e.what());
+    }
+    description << "term " << item.name << ": " << type << ";";
+    describeParams(description, specs, params, {"type", "name"});
+    description << '\n';
+    items.push_back(std::move(item));
+  }
+
+  try {
+    stack.program = std::make_unique<Program>(std::move(models), std::move(items));
+  } catch (const TermBindError& e) {
+    const YAML::Node node = objectives[e.term()];
+    const std::string path = "objectives[" + std::to_string(e.term()) + "]";
+    const YAML::Node field = e.field().empty() ? YAML::Node() : node[e.field()];
+    fail(field ? field : node, e.field().empty() ? path : childPath(path, e.field()), e.what());
+  }
+
+  // --- solver ---
+  YAML::Node solver_node = root["solver"];
+  if (solver_node && !solver_node.IsNull()) requireMap(solver_node, "solver");
+  YAML::Node solver_map = solver_node && solver_node.IsMap() ? solver_node : YAML::Node(YAML::NodeType::Map);
+  if (solver_map["type"] && !solver_map["type"].IsScalar())
+    fail(solver_map["type"], "solver.type", "expected a solver name");
+  const std::string type = solver_map["type"] ? solver_map["type"].Scalar() : "ipopt";
+  if (!registries_.solvers.has(type))
+    fail(solver_map["type"], "solver.type",
+         "unknown solver '" + type + "'; available: " + joinNames(registries_.solvers.names()));
+  const auto& plugin = registries_.solvers.get(type);
+  std::vector<ParamSpec> specs = plugin.params;
+  ParamSpec type_spec = optionalParam("type", ParamType::string, "solver plugin");
+  specs.insert(specs.begin(), type_spec);
+  const Params params = readParams(solver_map, specs, "solver");
+  try {
+    stack.solver = plugin.build(params);
+  } catch (const ParamError& e) {
+    const YAML::Node field = solver_map[e.field()];
+    fail(field ? field : solver_map, "solver." + e.field(), e.what());
+  } catch (const std::exception& e) {
+    fail(solver_map, "solver", e.what());
+  }
+  if (const std::string why = stack.solver->whyNotApplicable(*stack.program); !why.empty())
+    fail(solver_map, "solver.type", "solver '" + type + "' cannot take this stack: " + why);
+  stack.solver->setup(*stack.program);
+  stack.solver_type = type;
+  description << "solver " << type << ":";
+  describeParams(description, specs, params, {"type"});
+  description << '\n';
+
+  const Program& program = *stack.program;
+  description << "program: " << program.numVariables() << " variables ("
+              << program.numForceVariables() << " force, "
+              << program.numVariables() - program.numForceVariables() << " auxiliary), "
+              << program.numForces() << " friction cones, 6 wrench rows, "
+              << program.equalities().size() << " linear equalities, "
+              << program.inequalities().size() << " linear inequalities\n";
+  stack.description = description.str();
+  return stack;
+}
+
+}  // namespace
+
+Stack loadStackFromString(const std::string& text, const std::string& source_name,
+                          const std::string& base_dir, Registries& registries) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
+                      std::to_string(e.mark.column + 1) + ": YAML syntax: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw ConfigError(source_name + ": the config is empty");
+  try {
+    return Loader(source_name, base_dir, registries).load(root);
+  } catch (const YAML::Exception& e) {  // a value of the wrong YAML kind slipped past a check
+    throw ConfigError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
+                      std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+}
+
+Stack loadStack(const std::string& path, Registries& registries) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open the config file");
+  std::stringstream text;
+  text << in.rdbuf();
+  const fs::path parent = fs::path(path).parent_path();
+  return loadStackFromString(text.str(), path, parent.empty() ? "." : parent.string(), registries);
+}
+
+}  // namespace forcedist

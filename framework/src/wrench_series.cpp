@@ -1,0 +1,119 @@
+#include "forcedist/wrench_series.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "forcedist/error.hpp"
+
+namespace forcedist {
+namespace {
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) {
+    const auto first = field.find_first_not_of(" \t\r");
+    const auto last = field.find_last_not_of(" \t\r");
+    fields.push_back(first == std::string::npos ? "" : field.substr(first, last - first + 1));
+  }
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+bool parseNumber(const std::string& text, double& value) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size();
+}
+
+}  // namespace
+
+std::vector<WrenchRow> parseWrenchSeries(const std::string& text, const std::string& source,
+                                         const Vector3d& default_reference) {
+  std::istringstream in(text);
+  std::string line;
+  int line_number = 0;
+  // Header: first non-empty, non-comment line.
+  std::vector<std::string> header;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
+    header = splitCsv(line);
+    break;
+  }
+  if (header.empty()) throw ConfigError(source + ": empty wrench series (a header is required)");
+  std::map<std::string, int> column;
+  for (size_t i = 0; i < header.size(); ++i) {
+    if (column.count(header[i]))
+      throw ConfigError(source + ":" + std::to_string(line_number) + ": column '" + header[i] +
+                        "' appears twice");
+    column[header[i]] = static_cast<int>(i);
+  }
+  const std::array<const char*, 7> required = {"t", "fx", "fy", "fz", "nx", "ny", "nz"};
+  for (const char* name : required)
+    if (!column.count(name))
+      throw ConfigError(source + ":" + std::to_string(line_number) + ": header lacks column '" +
+                        name + "' (expected t,fx,fy,fz,nx,ny,nz[,px,py,pz])");
+  const int refs = static_cast<int>(column.count("px") + column.count("py") + column.count("pz"));
+  if (refs != 0 && refs != 3)
+    throw ConfigError(source + ":" + std::to_string(line_number) +
+                      ": give all of px,py,pz or none of them");
+  const std::array<const char*, 3> ref_names = {"px", "py", "pz"};
+
+  std::vector<WrenchRow> rows;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
+    WrenchRow row;
+    row.line = line_number;
+    row.t = std::numeric_limits<double>::quiet_NaN();
+    row.wrench.reference_point = default_reference;
+    const std::vector<std::string> fields = splitCsv(line);
+    auto read = [&](const char* name, double& out) {
+      const int index = column.at(name);
+      if (index >= static_cast<int>(fields.size())) {
+        row.error = "line " + std::to_string(line_number) + ": missing value for '" + name + "'";
+        return false;
+      }
+      if (!parseNumber(fields[index], out)) {
+        row.error = "line " + std::to_string(line_number) + ": '" + fields[index] +
+                    "' is not a number (column '" + name + "')";
+        return false;
+      }
+      return true;
+    };
+    if (fields.size() != header.size()) {
+      row.error = "line " + std::to_string(line_number) + ": " + std::to_string(fields.size()) +
+                  " fields, the header has " + std::to_string(header.size());
+      // Still try to read t for the output record.
+      double t = 0;
+      if (column.at("t") < static_cast<int>(fields.size()) && parseNumber(fields[column.at("t")], t))
+        row.t = t;
+      rows.push_back(row);
+      continue;
+    }
+    bool ok = read("t", row.t);
+    for (int k = 0; ok && k < 3; ++k) ok = read(required[1 + k], row.wrench.force[k]);
+    for (int k = 0; ok && k < 3; ++k) ok = read(required[4 + k], row.wrench.moment[k]);
+    for (int k = 0; ok && refs == 3 && k < 3; ++k) ok = read(ref_names[k], row.wrench.reference_point[k]);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::vector<WrenchRow> readWrenchSeries(const std::string& path, const Vector3d& default_reference) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open the wrench series");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseWrenchSeries(text.str(), path, default_reference);
+}
+
+}  // namespace forcedist

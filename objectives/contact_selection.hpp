@@ -1,0 +1,45 @@
+#pragma once
+// How a term picks its contacts: an explicit `contacts:` list, or a default rule.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "forcedist/error.hpp"
+#include "forcedist/objective_term.hpp"
+#include "forcedist/params.hpp"
+
+namespace forcedist::objectives {
+
+/// Indices of the named contacts (ParamError on an unknown or repeated name), or
+/// of every contact that `by_default` accepts when `names` is empty.
+inline std::vector<int> selectContacts(const TermBinder& binder,
+                                       const std::vector<std::string>& names,
+                                       const std::function<bool(const ContactModel&)>& by_default) {
+  std::vector<int> selected;
+  if (names.empty()) {
+    for (size_t i = 0; i < binder.contacts().size(); ++i)
+      if (by_default(binder.contacts()[i])) selected.push_back(static_cast<int>(i));
+    return selected;
+  }
+  for (const std::string& name : names) {
+    const int index = binder.findContact(name);
+    if (index < 0) {
+      std::string known;
+      for (const auto& c : binder.contacts()) known += (known.empty() ? "" : ", ") + c.name();
+      throw ParamError("contacts", "unknown contact '" + name + "'; contacts are: " + known);
+    }
+    for (int s : selected)
+      if (s == index) throw ParamError("contacts", "contact '" + name + "' is listed twice");
+    selected.push_back(index);
+  }
+  return selected;
+}
+
+inline ParamSpec contactsParam(const std::string& default_rule) {
+  ParamSpec spec = optionalParam("contacts", ParamType::string_list,
+                                 "contacts the term applies to (default: " + default_rule + ")");
+  spec.default_value = std::vector<std::string>{};
+  return spec;
+}
+
+}  // namespace forcedist::objectives

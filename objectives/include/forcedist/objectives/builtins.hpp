@@ -1,0 +1,12 @@
+#pragma once
+#include "forcedist/registry.hpp"
+
+namespace forcedist::objectives {
+
+/// Σ_i ||Σ_j (p_ij − a_i) × f_ij||²: squared moment about each contact's effort point (paper eq. 17).
+TermPlugin ankleEffortPlugin();
+/// Σ ||f||² over the chosen contacts' forces.
+TermPlugin forceNormPlugin();
+void registerBuiltins(Registries& registries);
+
+}  // namespace forcedist::objectives

@@ -1,0 +1,272 @@
+#include "ipopt_program.hpp"
+
+#include <IpDenseVector.hpp>
+#include <IpIpoptData.hpp>
+#include <IpIteratesVector.hpp>
+
+#include <cmath>
+
+namespace forcedist::plugins {
+using Ipopt::Index;
+using Ipopt::Number;
+
+namespace {
+constexpr double kInfinity = 1e19;  // Ipopt's default nlp_{lower,upper}_bound_inf
+}
+
+IpoptProgram::IpoptProgram(const Program& program, Mode mode)
+    : program_(program), mode_(mode), workspace_(program.makeWorkspace()) {
+  const bool optimize = mode == Mode::optimize;
+  n_ = optimize ? program.numVariables() : program.numForceVariables();
+  num_wrench_ = optimize ? 6 : 0;
+  for (const LinearRow& row : program.equalities())
+    if (optimize) eq_rows_.push_back(&row);
+  for (const LinearRow& row : program.inequalities())
+    if (optimize || !row.from_term) ineq_rows_.push_back(&row);
+  num_eq_ = static_cast<int>(eq_rows_.size());
+  num_ineq_ = static_cast<int>(ineq_rows_.size());
+  num_cones_ = program.numForces();
+
+  nnz_jac_ = num_wrench_ * program.numForceVariables() + 3 * num_cones_;
+  for (const LinearRow* row : eq_rows_) nnz_jac_ += static_cast<int>(row->indices.size());
+  for (const LinearRow* row : ineq_rows_) nnz_jac_ += static_cast<int>(row->indices.size());
+
+  hess_lookup_.assign(n_, std::vector<int>(n_, -1));
+  auto addEntry = [&](int r, int c) {
+    if (r < c) std::swap(r, c);
+    if (hess_lookup_[r][c] >= 0) return;
+    hess_lookup_[r][c] = static_cast<int>(hess_rows_.size());
+    hess_rows_.push_back(r);
+    hess_cols_.push_back(c);
+  };
+  if (optimize) {
+    for (size_t k = 0; k < program.terms().size(); ++k)
+      for (int r : program.termIndices(static_cast<int>(k)))
+        for (int c : program.termIndices(static_cast<int>(k))) addEntry(r, c);
+  } else {
+    for (int r = 0; r < n_; ++r)
+      for (int c = 0; c <= r; ++c) addEntry(r, c);
+  }
+  for (const ForceBlock& force : program.forces())
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c <= r; ++c) addEntry(force.offset + r, force.offset + c);
+
+  x = VectorXd::Zero(n_);
+  lambda = VectorXd::Zero(numConstraints());
+  z_lower = VectorXd::Zero(n_);
+  x_full_ = VectorXd::Zero(program.numVariables());
+  gradient_full_ = VectorXd::Zero(program.numVariables());
+  hessian_full_ = MatrixXd::Zero(program.numVariables(), program.numVariables());
+}
+
+void IpoptProgram::prepare(double scale, const VectorXd* warm_x, const VectorXd* warm_lambda,
+                           const VectorXd* warm_z) {
+  scale_ = scale;
+  if (warm_x) {
+    start_x_ = warm_x->head(n_) / scale;
+  } else {
+    // Cold start: every force vertical and equal, carrying the net normal load.
+    start_x_ = VectorXd::Zero(n_);
+    const double share = 1.0 / std::max(1, program_.numForces());
+    for (const ForceBlock& force : program_.forces()) start_x_[force.offset + 2] = share;
+  }
+  for (const ForceBlock& force : program_.forces())
+    start_x_[force.offset + 2] = std::max(start_x_[force.offset + 2], 1e-8);
+  has_warm_multipliers_ = warm_lambda && warm_z;
+  if (has_warm_multipliers_) {
+    start_lambda_ = *warm_lambda;
+    start_z_ = *warm_z;
+  }
+}
+
+bool IpoptProgram::get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_hess,
+                                IndexStyleEnum& style) {
+  n = n_;
+  m = numConstraints();
+  nnz_jac = nnz_jac_;
+  nnz_hess = static_cast<Index>(hess_rows_.size());
+  style = C_STYLE;
+  return true;
+}
+
+bool IpoptProgram::get_bounds_info(Index n, Number* x_l, Number* x_u, Index, Number* g_l,
+                                   Number* g_u) {
+  for (Index i = 0; i < n; ++i) {
+    x_l[i] = -kInfinity;
+    x_u[i] = kInfinity;
+  }
+  for (const ForceBlock& force : program_.forces()) x_l[force.offset + 2] = 0.0;
+  const Vector6d& w = program_.wrenchTarget();
+  for (int r = 0; r < num_wrench_; ++r) g_l[wrenchRow() + r] = g_u[wrenchRow() + r] = w[r] / scale_;
+  for (int k = 0; k < num_eq_; ++k) g_l[equalityRow() + k] = g_u[equalityRow() + k] = eq_rows_[k]->rhs / scale_;
+  for (int k = 0; k < num_ineq_; ++k) {
+    g_l[inequalityRow() + k] = -kInfinity;
+    g_u[inequalityRow() + k] = ineq_rows_[k]->rhs / scale_;
+  }
+  for (int j = 0; j < num_cones_; ++j) {
+    g_l[coneRow() + j] = 0.0;
+    g_u[coneRow() + j] = kInfinity;
+  }
+  return true;
+}
+
+bool IpoptProgram::get_starting_point(Index n, bool init_x, Number* x0, bool init_z,
+                                      Number* z_l, Number* z_u, Index m, bool init_lambda,
+                                      Number* lambda0) {
+  if (init_x)
+    for (Index i = 0; i < n; ++i) x0[i] = start_x_[i];
+  if (init_z || init_lambda) {
+    if (!has_warm_multipliers_) return false;
+    if (init_z)
+      for (Index i = 0; i < n; ++i) {
+        z_l[i] = start_z_[i];
+        z_u[i] = 0.0;
+      }
+    if (init_lambda)
+      for (Index i = 0; i < m; ++i) lambda0[i] = start_lambda_[i];
+  }
+  return true;
+}
+
+bool IpoptProgram::evalObjective(const Number* xs, double* value, double* gradient,
+                                 MatrixXd* hessian) {
+  if (mode_ == Mode::feasibility) {
+    const Eigen::Map<const VectorXd> xf(xs, n_);
+    const auto A = program_.wrenchMap().leftCols(n_);
+    const Vector6d r = A * xf - program_.wrenchTarget() / scale_;
+    if (value) *value = 0.5 * r.squaredNorm();
+    if (gradient) Eigen::Map<VectorXd>(gradient, n_) = A.transpose() * r;
+    if (hessian) *hessian = A.transpose() * A;
+    return true;
+  }
+  // φ̃(x̃) = φ(F x̃) / F²: ∇φ̃ = ∇φ / F and ∇²φ̃ = ∇²φ.
+  for (int i = 0; i < n_; ++i) x_full_[i] = scale_ * xs[i];
+  double phi = 0;
+  if (!program_.evalObjective(x_full_, workspace_, phi, gradient ? &gradient_full_ : nullptr, hessian))
+    return false;
+  if (value) *value = phi / (scale_ * scale_);
+  if (gradient)
+    for (int i = 0; i < n_; ++i) gradient[i] = gradient_full_[i] / scale_;
+  return true;
+}
+
+bool IpoptProgram::eval_f(Index, const Number* xs, bool, Number& f) {
+  return evalObjective(xs, &f, nullptr, nullptr);
+}
+
+bool IpoptProgram::eval_grad_f(Index, const Number* xs, bool, Number* grad) {
+  return evalObjective(xs, nullptr, grad, nullptr);
+}
+
+bool IpoptProgram::eval_g(Index, const Number* xs, bool, Index, Number* g) {
+  const Eigen::Map<const VectorXd> xv(xs, n_);
+  if (num_wrench_) {
+    const Vector6d aw = program_.wrenchMap().leftCols(program_.numForceVariables()) *
+                        xv.head(program_.numForceVariables());
+    for (int r = 0; r < 6; ++r) g[wrenchRow() + r] = aw[r];
+  }
+  auto row_value = [&](const LinearRow& row) {
+    double v = 0;
+    for (size_t k = 0; k < row.indices.size(); ++k) v += row.coefficients[k] * xs[row.indices[k]];
+    return v;
+  };
+  for (int k = 0; k < num_eq_; ++k) g[equalityRow() + k] = row_value(*eq_rows_[k]);
+  for (int k = 0; k < num_ineq_; ++k) g[inequalityRow() + k] = row_value(*ineq_rows_[k]);
+  for (int j = 0; j < num_cones_; ++j) {
+    const ForceBlock& force = program_.forces()[j];
+    const double fx = xs[force.offset], fy = xs[force.offset + 1], fz = xs[force.offset + 2];
+    if (!(fz > 0)) return false;  // outside the domain: Ipopt shortens the step
+    const double mu = force.friction;
+    g[coneRow() + j] = mu * fz - (fx * fx + fy * fy) / (mu * fz);
+  }
+  return true;
+}
+
+bool IpoptProgram::eval_jac_g(Index, const Number* xs, bool, Index, Index, Index* rows,
+                              Index* cols, Number* values) {
+  const int nf = program_.numForceVariables();
+  int k = 0;
+  if (!values) {
+    for (int r = 0; r < num_wrench_; ++r)
+      for (int c = 0; c < nf; ++c, ++k) rows[k] = wrenchRow() + r, cols[k] = c;
+    for (int e = 0; e < num_eq_; ++e)
+      for (int i : eq_rows_[e]->indices) rows[k] = equalityRow() + e, cols[k++] = i;
+    for (int e = 0; e < num_ineq_; ++e)
+      for (int i : ineq_rows_[e]->indices) rows[k] = inequalityRow() + e, cols[k++] = i;
+    for (int j = 0; j < num_cones_; ++j)
+      for (int a = 0; a < 3; ++a) rows[k] = coneRow() + j, cols[k++] = program_.forces()[j].offset + a;
+    return true;
+  }
+  for (int r = 0; r < num_wrench_; ++r)
+    for (int c = 0; c < nf; ++c) values[k++] = program_.wrenchMap()(r, c);
+  for (int e = 0; e < num_eq_; ++e)
+    for (double a : eq_rows_[e]->coefficients) values[k++] = a;
+  for (int e = 0; e < num_ineq_; ++e)
+    for (double a : ineq_rows_[e]->coefficients) values[k++] = a;
+  for (int j = 0; j < num_cones_; ++j) {
+    const ForceBlock& force = program_.forces()[j];
+    const double fx = xs[force.offset], fy = xs[force.offset + 1], fz = xs[force.offset + 2];
+    if (!(fz > 0)) return false;
+    const double mu = force.friction;
+    values[k++] = -2 * fx / (mu * fz);
+    values[k++] = -2 * fy / (mu * fz);
+    values[k++] = mu + (fx * fx + fy * fy) / (mu * fz * fz);
+  }
+  return true;
+}
+
+bool IpoptProgram::eval_h(Index, const Number* xs, bool, Number obj_factor, Index,
+                          const Number* lambda_in, bool, Index nele, Index* rows, Index* cols,
+                          Number* values) {
+  if (!values) {
+    for (Index k = 0; k < nele; ++k) rows[k] = hess_rows_[k], cols[k] = hess_cols_[k];
+    return true;
+  }
+  for (Index k = 0; k < nele; ++k) values[k] = 0.0;
+  MatrixXd& H = hessian_full_;
+  if (!evalObjective(xs, nullptr, nullptr, &H)) return false;
+  for (Index k = 0; k < nele; ++k) values[k] = obj_factor * H(hess_rows_[k], hess_cols_[k]);
+  for (int j = 0; j < num_cones_; ++j) {
+    const ForceBlock& force = program_.forces()[j];
+    const int o = force.offset;
+    const double fx = xs[o], fy = xs[o + 1], fz = xs[o + 2];
+    if (!(fz > 0)) return false;
+    const double mu = force.friction, l = lambda_in[coneRow() + j];
+    const double d = mu * fz;
+    // ∇²g: −2/(μ fz) on (fx, fy); 2 f_t/(μ fz²) across; −2||f_t||²/(μ fz³) on fz.
+    values[hessianIndex(o, o)] += l * (-2 / d);
+    values[hessianIndex(o + 1, o + 1)] += l * (-2 / d);
+    values[hessianIndex(o + 2, o)] += l * (2 * fx / (d * fz));
+    values[hessianIndex(o + 2, o + 1)] += l * (2 * fy / (d * fz));
+    values[hessianIndex(o + 2, o + 2)] += l * (-2 * (fx * fx + fy * fy) / (d * fz * fz));
+  }
+  return true;
+}
+
+int IpoptProgram::hessianIndex(int row, int col) const {
+  return row >= col ? hess_lookup_[row][col] : hess_lookup_[col][row];
+}
+
+bool IpoptProgram::intermediate_callback(Ipopt::AlgorithmMode mode, Index, Number, Number, Number,
+                                         Number mu, Number, Number, Number, Number, Index,
+                                         const Ipopt::IpoptData* data,
+                                         Ipopt::IpoptCalculatedQuantities*) {
+  if (!on_iterate || mode != Ipopt::RegularMode || !data || !IsValid(data->curr())) return true;
+  // Without fixed variables Ipopt's internal x is the TNLP's x, in order.
+  const auto* x_internal = dynamic_cast<const Ipopt::DenseVector*>(Ipopt::GetRawPtr(data->curr()->x()));
+  if (!x_internal || x_internal->Dim() != n_) return true;
+  return !on_iterate(x_internal->ExpandedValues(), mu);
+}
+
+void IpoptProgram::finalize_solution(Ipopt::SolverReturn s, Index n, const Number* xs,
+                                     const Number* z_l, const Number*, Index m, const Number*,
+                                     const Number* lambda_out, Number obj_value,
+                                     const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
+  status = s;
+  x = Eigen::Map<const VectorXd>(xs, n);
+  z_lower = Eigen::Map<const VectorXd>(z_l, n);
+  lambda = Eigen::Map<const VectorXd>(lambda_out, m);
+  objective = obj_value;
+}
+
+}  // namespace forcedist::plugins

@@ -1,0 +1,103 @@
+#pragma once
+// The assembled Program as an Ipopt TNLP, in scaled variables x̃ = x / F.
+//
+// Friction cones are written as the concave function
+//     g(f) = μ fz − (fx² + fy²) / (μ fz) ≥ 0,  with the bound fz ≥ 0,
+// which equals the exact cone on fz > 0. Unlike μ²fz² − fx² − fy² ≥ 0, its
+// gradient never vanishes (∂g/∂fz ≥ μ) and stays bounded on the cone
+// (|∂g/∂(fx,fy)| ≤ 2), so constraint qualification holds even at the apex,
+// where an unloaded vertex or hand sits. Ipopt keeps fz strictly inside its
+// bound (bound_relax_factor = 0), so g is always defined.
+#include <IpTNLP.hpp>
+
+#include <functional>
+#include <vector>
+
+#include "forcedist/program.hpp"
+
+namespace forcedist::plugins {
+
+class IpoptProgram final : public Ipopt::TNLP {
+ public:
+  enum class Mode {
+    optimize,     ///< the stack's objective subject to every constraint
+    feasibility,  ///< min ½||A f − w||² over forces only: finds a certificate when infeasible
+  };
+
+  IpoptProgram(const Program& program, Mode mode);
+
+  /// Sets the numbers of this instance: scale and starting point.
+  void prepare(double scale, const VectorXd* warm_x, const VectorXd* warm_lambda,
+               const VectorXd* warm_z);
+
+  /// Called with each iterate of the main (not restoration) phase; returning
+  /// true stops Ipopt (the caller has certified this iterate).
+  std::function<bool(const double* x_scaled, double barrier)> on_iterate;
+
+  // Results of the last solve, scaled.
+  Ipopt::SolverReturn status = Ipopt::INTERNAL_ERROR;
+  VectorXd x, lambda, z_lower;
+  double objective = 0;
+  int iterations = 0;
+
+  int numConstraints() const { return num_wrench_ + num_eq_ + num_ineq_ + num_cones_; }
+  int wrenchRow() const { return 0; }
+  int equalityRow() const { return num_wrench_; }
+  int inequalityRow() const { return num_wrench_ + num_eq_; }
+  int coneRow() const { return num_wrench_ + num_eq_ + num_ineq_; }
+
+  // --- Ipopt::TNLP ---
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac,
+                    Ipopt::Index& nnz_hess, IndexStyleEnum& style) override;
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
+                       Ipopt::Number* g_l, Ipopt::Number* g_u) override;
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
+                          Ipopt::Number* z_l, Ipopt::Number* z_u, Ipopt::Index m,
+                          bool init_lambda, Ipopt::Number* lambda) override;
+  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number& f) override;
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
+                   Ipopt::Number* grad) override;
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m,
+              Ipopt::Number* g) override;
+  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m,
+                  Ipopt::Index nele, Ipopt::Index* rows, Ipopt::Index* cols,
+                  Ipopt::Number* values) override;
+  bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor,
+              Ipopt::Index m, const Ipopt::Number* lambda, bool new_lambda, Ipopt::Index nele,
+              Ipopt::Index* rows, Ipopt::Index* cols, Ipopt::Number* values) override;
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj,
+                             Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu,
+                             Ipopt::Number d_norm, Ipopt::Number regularization,
+                             Ipopt::Number alpha_du, Ipopt::Number alpha_pr, Ipopt::Index ls_trials,
+                             const Ipopt::IpoptData* data,
+                             Ipopt::IpoptCalculatedQuantities* cq) override;
+  void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
+                         const Ipopt::Number* z_l, const Ipopt::Number* z_u, Ipopt::Index m,
+                         const Ipopt::Number* g, const Ipopt::Number* lambda,
+                         Ipopt::Number obj_value, const Ipopt::IpoptData* data,
+                         Ipopt::IpoptCalculatedQuantities* cq) override;
+
+ private:
+  bool evalObjective(const Ipopt::Number* x, double* value, double* gradient, MatrixXd* hessian);
+  int hessianIndex(int row, int col) const;
+
+  const Program& program_;
+  Mode mode_;
+  int n_ = 0;  // variables handed to Ipopt (all, or forces only)
+  int num_wrench_ = 6, num_eq_ = 0, num_ineq_ = 0, num_cones_ = 0;
+  std::vector<const LinearRow*> eq_rows_, ineq_rows_;
+  double scale_ = 1;
+  VectorXd start_x_, start_lambda_, start_z_;
+  bool has_warm_multipliers_ = false;
+
+  // Jacobian: wrench rows are dense over the force columns.
+  int nnz_jac_ = 0;
+  // Hessian: lower triangle, union of the terms' blocks and the cones' 3 × 3 blocks.
+  std::vector<int> hess_rows_, hess_cols_;
+  std::vector<std::vector<int>> hess_lookup_;  // [row][col] → index or -1 (n is small)
+  Program::Workspace workspace_;
+  VectorXd x_full_, gradient_full_;
+  MatrixXd hessian_full_;
+};
+
+}  // namespace forcedist::plugins

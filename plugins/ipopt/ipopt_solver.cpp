@@ -1,0 +1,306 @@
+#include "forcedist/plugins/ipopt_solver.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "forcedist/kkt.hpp"
+#include "forcedist/polish.hpp"
+#include "ipopt_program.hpp"
+
+namespace forcedist::plugins {
+namespace {
+
+struct IpoptOptions {
+  double tolerance = 1e-10;
+  int max_iterations = 300;
+  bool warm_start = true;
+  double certify_tolerance = 1e-6;
+  int print_level = 0;
+};
+
+class IpoptSolver final : public Solver {
+ public:
+  explicit IpoptSolver(IpoptOptions options) : options_(options) {}
+
+  void setup(const Program& program) override {
+    optimize_ = new IpoptProgram(program, IpoptProgram::Mode::optimize);
+    certified_ = makeSolution(program);
+    optimize_->on_iterate = [this, &program](const double* x_scaled, double barrier) {
+      // Far from the end the active set is still a guess: not worth a polish.
+      return barrier <= 1e-5 && certifyIterate(program, x_scaled);
+    };
+    feasibility_ = new IpoptProgram(program, IpoptProgram::Mode::feasibility);
+    app_ = makeApplication(options_.tolerance, options_.max_iterations);
+    workspace_ = program.makeWorkspace();
+    has_previous_ = false;
+  }
+
+  void resetWarmStart() override { has_previous_ = false; }
+
+  void solve(const Program& program, Solution& solution) noexcept override {
+    try {
+      solveOrThrow(program, solution);
+    } catch (const std::exception&) {
+      // Ipopt itself may throw (e.g. out of memory); the caller gets a status.
+      solution.status = Status::numerical_error;
+      solution.reason = "Ipopt raised an exception";
+      has_previous_ = false;
+    }
+  }
+
+ private:
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication(double tolerance, int max_iterations) const {
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    auto& o = *app->Options();
+    o.SetIntegerValue("print_level", options_.print_level);
+    o.SetStringValue("sb", "yes");
+    o.SetNumericValue("tol", tolerance);
+    o.SetNumericValue("constr_viol_tol", tolerance);
+    o.SetNumericValue("compl_inf_tol", tolerance);
+    o.SetNumericValue("dual_inf_tol", tolerance);
+    o.SetIntegerValue("acceptable_iter", 0);  // never stop on "acceptable": certify or report
+    o.SetIntegerValue("max_iter", max_iterations);
+    // Iterates stay strictly inside fz ≥ 0, where the cone function is defined.
+    o.SetNumericValue("bound_relax_factor", 0.0);
+    o.SetStringValue("honor_original_bounds", "yes");
+    if (app->Initialize() != Ipopt::Solve_Succeeded)
+      throw std::runtime_error("Ipopt failed to initialise");
+    return app;
+  }
+
+  static double scaleOf(const Program& program) {
+    // Forces are solved in units of F so that Ipopt's absolute tolerances are
+    // relative to the load: from 1 N to 10 kN the scaled problem looks the same.
+    double lever = 0.1;
+    for (const ForceBlock& force : program.forces())
+      lever = std::max(lever, (program.pose(force.contact).toWorld(force.point) -
+                               program.momentPoint()).norm());
+    const Vector6d& w = program.wrenchTarget();
+    double scale = std::max({1.0, w.head<3>().norm(), w.tail<3>().norm() / lever});
+    for (const ContactModel& contact : program.contacts())
+      scale = std::max(scale, contact.minNormalForce());
+    return scale;
+  }
+
+  enum class Attempt { warm, cold_adaptive, cold_monotone };
+
+  void solveOrThrow(const Program& program, Solution& solution) {
+    const double scale = scaleOf(program);
+    solution.iterations = 0;
+    bool any_converged = false;
+    Ipopt::ApplicationReturnStatus last = Ipopt::Internal_Error;
+    // Ipopt's answer is only taken once it is certified; when it is not, the
+    // instance is retried from a cold start, then with a monotone barrier
+    // (more robust near the cone apex, slower).
+    for (Attempt attempt : {Attempt::warm, Attempt::cold_adaptive, Attempt::cold_monotone}) {
+      if (attempt == Attempt::warm && !(options_.warm_start && has_previous_)) continue;
+      has_certified_ = false;
+      current_scale_ = scale;
+      last = runOnce(program, scale, attempt);
+      solution.iterations += iterationCount();
+      if (has_certified_) {  // stopped by certifyIterate()
+        const int iterations = solution.iterations;
+        std::swap(solution.x, certified_.x);
+        copyDuals(certified_, solution);
+        solution.objective = certified_.objective;
+        solution.iterations = iterations;
+        solution.status = Status::optimal;
+        remember(*optimize_, true, scale);
+        return;
+      }
+      const bool converged = last == Ipopt::Solve_Succeeded || last == Ipopt::Solved_To_Acceptable_Level;
+      any_converged = any_converged || converged;
+      // A run that stopped early can still have reached the optimum: certify it either way.
+      if (certify(program, scale, solution) == Status::optimal) {
+        solution.status = Status::optimal;
+        remember(*optimize_, true, scale);
+        return;
+      }
+      if (last == Ipopt::Infeasible_Problem_Detected) break;
+    }
+    has_previous_ = false;
+    if (certifyInfeasible(program, scale, solution)) return;
+    // Report the last iterate honestly.
+    const Status status = certify(program, scale, solution);
+    if (status == Status::suboptimal) {
+      solution.status = Status::suboptimal;
+      solution.reason = "feasible, but Ipopt's answer failed the KKT certificate";
+    } else if (last == Ipopt::Maximum_Iterations_Exceeded && !any_converged) {
+      solution.status = Status::max_iterations;
+      solution.reason = "Ipopt reached max_iterations without a certified answer";
+    } else {
+      solution.status = Status::numerical_error;
+      solution.reason = last == Ipopt::Infeasible_Problem_Detected
+                            ? "Ipopt reported infeasibility but no certificate could be verified"
+                            : "Ipopt failed to find a certified answer";
+    }
+  }
+
+  Ipopt::ApplicationReturnStatus runOnce(const Program& program, double scale, Attempt attempt) {
+    (void)program;
+    const bool warm = attempt == Attempt::warm;
+    optimize_->prepare(scale, warm ? &previous_x_ : nullptr, warm ? &previous_lambda_ : nullptr,
+                       warm ? &previous_z_ : nullptr);
+    auto& o = *app_->Options();
+    o.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
+    o.SetStringValue("mu_strategy", attempt == Attempt::cold_monotone ? "monotone" : "adaptive");
+    return app_->OptimizeTNLP(optimize_);
+  }
+
+  /// Ipopt's tolerances on the scaled problem are not the certificate: stop
+  /// at the first iterate whose KKT conditions certify, before Ipopt's own
+  /// endgame drives fz → 0 where its multipliers become ill-conditioned.
+  bool certifyIterate(const Program& program, const double* x_scaled) {
+    const double scale = current_scale_;
+    certified_.x = scale * Eigen::Map<const VectorXd>(x_scaled, program.numVariables());
+    if (!certifyPoint(program, scale, certified_)) return false;
+    has_certified_ = true;
+    return true;
+  }
+
+  /// Polishes solution.x on its active set and checks the KKT conditions of
+  /// the result; falls back to multipliers recovered by least squares.
+  bool certifyPoint(const Program& program, double scale, Solution& candidate) {
+    Solution polished = candidate;
+    if (polishSolution(program, polished, scale) &&
+        program.evalObjective(polished.x, workspace_, polished.objective, nullptr, nullptr)) {
+      last_kkt_ = kktResiduals(program, polished, workspace_, scratch_);
+      if (last_kkt_.max() <= options_.certify_tolerance) {
+        candidate = std::move(polished);
+        return true;
+      }
+    }
+    if (!program.evalObjective(candidate.x, workspace_, candidate.objective, nullptr, nullptr))
+      return false;
+    recoverMultipliers(program, candidate, scale);
+    last_kkt_ = kktResiduals(program, candidate, workspace_, scratch_);
+    return last_kkt_.max() <= options_.certify_tolerance;
+  }
+
+  static void copyDuals(const Solution& from, Solution& to) {
+    to.wrench_dual = from.wrench_dual;
+    to.equality_dual = from.equality_dual;
+    to.inequality_dual = from.inequality_dual;
+    to.cone_dual = from.cone_dual;
+  }
+
+  /// Takes Ipopt's last iterate into `solution` and checks its KKT conditions,
+  /// first with Ipopt's multipliers, then with multipliers recovered from the
+  /// primal alone (robust where Ipopt's are ill-conditioned: at the cone apex).
+  Status certify(const Program& program, double scale, Solution& solution) {
+    const IpoptProgram& p = *optimize_;
+    solution.x = scale * p.x;
+    program.evalObjective(solution.x, workspace_, solution.objective, nullptr, nullptr);
+    fillDuals(program, p, scale, solution);
+    last_kkt_ = kktResiduals(program, solution, workspace_, scratch_);
+    if (last_kkt_.max() <= options_.certify_tolerance || certifyPoint(program, scale, solution))
+      return Status::optimal;
+    if (std::max(last_kkt_.primal, last_kkt_.cone) <= options_.certify_tolerance) return Status::suboptimal;
+    return Status::numerical_error;
+  }
+
+  bool certifyInfeasible(const Program& program, double scale, Solution& solution) {
+    feasibility_->prepare(scale, nullptr, nullptr, nullptr);
+    app_->Options()->SetStringValue("warm_start_init_point", "no");
+    const Ipopt::ApplicationReturnStatus rc = app_->OptimizeTNLP(feasibility_);
+    solution.iterations += iterationCount();
+    if (rc != Ipopt::Solve_Succeeded && rc != Ipopt::Solved_To_Acceptable_Level) return false;
+    const auto nf = program.numForceVariables();
+    const Vector6d residual =
+        program.wrenchMap().leftCols(nf) * feasibility_->x - program.wrenchTarget() / scale;
+    if (residual.norm() <= 1e-7) return false;  // feasible after all
+    const Vector6d y = residual.normalized();
+    // The infimum in the margin is exact, so a positive margin is a proof.
+    if (infeasibilityMargin(program, y) <= 1e-9 * std::max(1.0, program.wrenchTarget().norm()))
+      return false;
+    solution.status = Status::infeasible;
+    solution.reason = "no admissible contact forces produce this wrench";
+    solution.certificate = y;
+    solution.has_certificate = true;
+    solution.x.head(nf) = scale * feasibility_->x;  // the closest achievable wrench
+    solution.x.tail(solution.x.size() - nf).setZero();
+    return true;
+  }
+
+  void fillDuals(const Program& program, const IpoptProgram& p, double scale, Solution& s) const {
+    // Multipliers of the scaled problem times F are those of the original one
+    // (constraints are linear in x or, for cones, homogeneous of degree 1).
+    const VectorXd& lambda = p.lambda;
+    s.wrench_dual = scale * lambda.segment<6>(p.wrenchRow());
+    s.equality_dual = scale * lambda.segment(p.equalityRow(), s.equality_dual.size());
+    s.inequality_dual = scale * lambda.segment(p.inequalityRow(), s.inequality_dual.size());
+    for (int j = 0; j < program.numForces(); ++j) {
+      const ForceBlock& force = program.forces()[j];
+      const Vector3d f = p.x.segment<3>(force.offset);
+      const double mu = force.friction, fz = std::max(f.z(), 1e-300);
+      const Vector3d dg(-2 * f.x() / (mu * fz), -2 * f.y() / (mu * fz),
+                        mu + f.head<2>().squaredNorm() / (mu * fz * fz));
+      // Ipopt's λ ≤ 0 for g ≥ 0; the bound fz ≥ 0 adds z_L along the normal.
+      s.cone_dual.segment<3>(3 * j) =
+          scale * (-lambda[p.coneRow() + j] * dg + Vector3d(0, 0, p.z_lower[force.offset + 2]));
+    }
+  }
+
+  /// Keeps x physical (prepare() divides by the next instance's scale) and the
+  /// multipliers scaled (consecutive instances have similar scales).
+  void remember(const IpoptProgram& p, bool good, double scale) {
+    has_previous_ = good;
+    if (!good) return;
+    previous_x_ = scale * p.x;
+    previous_lambda_ = p.lambda;
+    previous_z_ = p.z_lower;
+  }
+
+  int iterationCount() const {
+    auto stats = app_->Statistics();
+    return IsValid(stats) ? stats->IterationCount() : 0;
+  }
+
+  IpoptOptions options_;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  Ipopt::SmartPtr<IpoptProgram> optimize_, feasibility_;
+  Program::Workspace workspace_;
+  VectorXd scratch_;
+  KktResiduals last_kkt_;
+  Solution certified_;
+  bool has_certified_ = false;
+  double current_scale_ = 1.0;
+  bool has_previous_ = false;
+  VectorXd previous_x_, previous_lambda_, previous_z_;
+};
+
+}  // namespace
+
+SolverPlugin ipoptSolverPlugin() {
+  SolverPlugin plugin;
+  plugin.name = "ipopt";
+  plugin.doc = "Ipopt interior point on the exact program (reference solver; allocates, not real-time)";
+  plugin.params = {
+      positiveNumber("tolerance", 1e-10, "Ipopt tol, constr_viol_tol, dual_inf_tol, compl_inf_tol (scaled problem)"),
+      intParam("max_iterations", 300, "Ipopt max_iter"),
+      boolParam("warm_start", true, "start from the previous instance's primal and dual solution"),
+      positiveNumber("certify_tolerance", 1e-6, "largest relative KKT residual accepted as optimal"),
+      [] {
+        ParamSpec p = intParam("print_level", 0, "Ipopt print_level (0 silent … 12)");
+        p.min = 0;
+        p.max = 12;
+        return p;
+      }(),
+  };
+  plugin.build = [](const Params& params) -> std::unique_ptr<Solver> {
+    IpoptOptions o;
+    o.tolerance = params.number("tolerance");
+    o.max_iterations = params.integer("max_iterations");
+    o.warm_start = params.boolean("warm_start");
+    o.certify_tolerance = params.number("certify_tolerance");
+    o.print_level = params.integer("print_level");
+    return std::make_unique<IpoptSolver>(o);
+  };
+  return plugin;
+}
+
+}  // namespace forcedist::plugins
