@@ -14,140 +14,240 @@ double rowValue(const LinearRow& row, const VectorXd& x) {
   return v;
 }
 
+// One active set: which forces sit at the apex or on the cone surface, which
+// inequality rows hold with equality.
+struct ActiveSet {
+  std::vector<ForceState> force;
+  std::vector<bool> row;
+};
+
+class Polisher {
+ public:
+  Polisher(const Program& program, double force_scale)
+      : p_(program), n_(program.numVariables()), scale_(std::max(1.0, force_scale)),
+        ws_(program.makeWorkspace()), gradient_(n_), hessian_(n_, n_) {}
+
+  /// Newton on the KKT system of the equality-constrained problem of `set`.
+  bool solve(const ActiveSet& set, VectorXd& x, VectorXd& pi, int max_steps) {
+    layout(set);
+    pi = VectorXd::Zero(m_);
+    double merit = 0;
+    if (!residual(set, x, pi, merit)) return false;
+    for (int step = 0; step < max_steps; ++step) {
+      if (converged_) return true;
+      MatrixXd K = MatrixXd::Zero(n_ + m_, n_ + m_);
+      K.topLeftCorner(n_, n_) = hessian_;
+      // Proximal term: the objective is flat along internal forces (forces that
+      // cancel), so plain Newton would take huge steps there. A proximal step
+      // stays near x; at a fixed point it vanishes, so the KKT point is exact.
+      K.topLeftCorner(n_, n_).diagonal().array() += 1e-6 * std::max(1e-6, hessian_.cwiseAbs().maxCoeff());
+      K.topRightCorner(n_, m_) = J_.transpose();
+      K.bottomLeftCorner(m_, n_) = J_;
+      VectorXd rhs(n_ + m_);
+      rhs.head(n_) = -grad_l_;
+      rhs.tail(m_) = -c_;
+      const VectorXd delta = Eigen::FullPivLU<MatrixXd>(K).solve(rhs);
+      if (!delta.allFinite()) return false;
+      // Damped Newton: the surface constraints curve sharply where ||u|| is small.
+      double alpha = 1.0;
+      bool improved = false;
+      for (int halving = 0; halving < 20 && !improved; ++halving, alpha *= 0.5) {
+        VectorXd x_new = x + alpha * delta.head(n_);
+        VectorXd pi_new = pi + alpha * delta.tail(m_);
+        double merit_new = 0;
+        if (residual(set, x_new, pi_new, merit_new) && merit_new < merit * (1 - 1e-4 * alpha)) {
+          x = std::move(x_new);
+          pi = std::move(pi_new);
+          merit = merit_new;
+          improved = true;
+        }
+      }
+      if (!improved) {
+        residual(set, x, pi, merit);  // restore the workspace for the last iterate
+        break;
+      }
+    }
+    if (converged_) return true;
+    // Accept a last iterate that solves the system to working precision.
+    return grad_l_.cwiseAbs().maxCoeff() <= 1e-9 * std::max(1.0, gradient_.cwiseAbs().maxCoeff()) &&
+           c_.cwiseAbs().maxCoeff() <= 1e-9 * scale_;
+  }
+
+  /// Evaluates ∇L, c and the Lagrangian Hessian at (x, pi); merit = ||(∇L, c)||² scaled.
+  bool residual(const ActiveSet& set, const VectorXd& x, const VectorXd& pi, double& merit) {
+    double phi = 0;
+    if (!p_.evalObjective(x, ws_, phi, &gradient_, &hessian_)) return false;
+    build(set, x);
+    for (size_t k = 0; k < surface_.size(); ++k) {
+      const int o = p_.forces()[surface_[k]].offset;
+      const Vector2d u = x.segment<2>(o);
+      const double t = u.norm();
+      if (!(t > 0)) return false;
+      const Vector2d uh = u / t;
+      // ∇²(μ fz − ||u||) = −(I − ûûᵀ)/||u|| on (fx, fy), weighted by its multiplier.
+      hessian_.block<2, 2>(o, o) += pi[surface_row_ + k] * (-(Eigen::Matrix2d::Identity() - uh * uh.transpose()) / t);
+    }
+    grad_l_ = gradient_ + J_.transpose() * pi;
+    const double g_scale = std::max(1.0, gradient_.cwiseAbs().maxCoeff());
+    converged_ = grad_l_.cwiseAbs().maxCoeff() <= 1e-12 * g_scale && c_.cwiseAbs().maxCoeff() <= 1e-12 * scale_;
+    merit = (grad_l_ / g_scale).squaredNorm() + (c_ / scale_).squaredNorm();
+    return std::isfinite(merit);
+  }
+
+  /// Writes x and the duals of the convex program implied by (set, pi).
+  void exportDuals(const ActiveSet& set, const VectorXd& x, const VectorXd& pi, Solution& s) const {
+    s.x = x;
+    s.wrench_dual = pi.head<6>();
+    const int ne = static_cast<int>(p_.equalities().size());
+    for (int k = 0; k < ne; ++k) s.equality_dual[k] = pi[6 + k];
+    s.inequality_dual.setZero();
+    for (size_t k = 0; k < rows_.size(); ++k) s.inequality_dual[rows_[k]] = pi[row_row_ + k];
+    s.cone_dual.setZero();
+    for (size_t k = 0; k < apex_.size(); ++k)
+      s.cone_dual.segment<3>(3 * apex_[k]) = -pi.segment<3>(apex_row_ + 3 * k);  // L = φ + πᵀf
+    for (size_t k = 0; k < surface_.size(); ++k) {
+      const ForceBlock& force = p_.forces()[surface_[k]];
+      const Vector2d u = x.segment<2>(force.offset).normalized();
+      // L = φ + π (μ fz − ||u||), c ≥ 0 ⇒ λ = −π and s = λ ∇c.
+      s.cone_dual.segment<3>(3 * surface_[k]) = -pi[surface_row_ + k] * Vector3d(-u.x(), -u.y(), force.friction);
+    }
+    (void)set;
+  }
+
+  double scale() const { return scale_; }
+
+ private:
+  void layout(const ActiveSet& set) {
+    apex_.clear(), surface_.clear(), rows_.clear();
+    for (int j = 0; j < p_.numForces(); ++j) {
+      if (set.force[j] == ForceState::apex) apex_.push_back(j);
+      if (set.force[j] == ForceState::surface) surface_.push_back(j);
+    }
+    for (size_t k = 0; k < set.row.size(); ++k)
+      if (set.row[k]) rows_.push_back(static_cast<int>(k));
+    const int ne = static_cast<int>(p_.equalities().size());
+    row_row_ = 6 + ne;
+    apex_row_ = row_row_ + static_cast<int>(rows_.size());
+    surface_row_ = apex_row_ + 3 * static_cast<int>(apex_.size());
+    m_ = surface_row_ + static_cast<int>(surface_.size());
+  }
+
+  // Constraint rows: wrench, equalities, active inequalities, apex forces, surface forces.
+  void build(const ActiveSet&, const VectorXd& x) {
+    J_.setZero(m_, n_);
+    c_.setZero(m_);
+    J_.topRows(6) = p_.wrenchMap();
+    c_.head<6>() = p_.wrenchMap() * x - p_.wrenchTarget();
+    int r = 6;
+    auto linear = [&](const LinearRow& row) {
+      for (size_t k = 0; k < row.indices.size(); ++k) J_(r, row.indices[k]) += row.coefficients[k];
+      c_[r++] = rowValue(row, x) - row.rhs;
+    };
+    for (const LinearRow& row : p_.equalities()) linear(row);
+    for (int k : rows_) linear(p_.inequalities()[k]);
+    for (int j : apex_) {
+      const int o = p_.forces()[j].offset;
+      for (int a = 0; a < 3; ++a) J_(r, o + a) = 1.0, c_[r++] = x[o + a];
+    }
+    for (int j : surface_) {
+      const ForceBlock& force = p_.forces()[j];
+      const Vector3d f = x.segment<3>(force.offset);
+      const double t = f.head<2>().norm();
+      J_(r, force.offset) = -f.x() / t;
+      J_(r, force.offset + 1) = -f.y() / t;
+      J_(r, force.offset + 2) = force.friction;
+      c_[r++] = force.friction * f.z() - t;
+    }
+  }
+
+  const Program& p_;
+  int n_, m_ = 0, row_row_ = 0, apex_row_ = 0, surface_row_ = 0;
+  double scale_;
+  Program::Workspace ws_;
+  VectorXd gradient_, c_, grad_l_;
+  bool converged_ = false;
+  MatrixXd hessian_, J_;
+  std::vector<int> apex_, surface_, rows_;
+};
+
 }  // namespace
 
 bool polishSolution(const Program& program, Solution& s, double force_scale, double tol,
-                    int max_steps) {
-  const int n = program.numVariables();
-  const double eps = tol * std::max(1.0, force_scale);
-  VectorXd x = s.x;
+                    int max_newton_steps) {
+  Polisher polisher(program, force_scale);
+  const double eps = tol * polisher.scale();
+  VectorXd x = s.x, pi;
 
-  std::vector<ForceState> state(program.numForces());
-  int apex = 0, surface = 0;
+  ActiveSet set;
+  set.force.resize(program.numForces());
   for (int j = 0; j < program.numForces(); ++j) {
     const ForceBlock& force = program.forces()[j];
     const Vector3d f = x.segment<3>(force.offset);
-    if (f.norm() <= eps) state[j] = ForceState::apex, ++apex;
-    else if (force.friction * f.z() - f.head<2>().norm() <= eps) state[j] = ForceState::surface, ++surface;
-    else state[j] = ForceState::interior;
+    if (f.norm() <= eps) set.force[j] = ForceState::apex;
+    else if (force.friction * f.z() - f.head<2>().norm() <= eps) set.force[j] = ForceState::surface;
+    else set.force[j] = ForceState::interior;
   }
-  const auto& eqs = program.equalities();
-  const auto& ineqs = program.inequalities();
-  std::vector<int> active;
-  for (size_t k = 0; k < ineqs.size(); ++k)
-    if (ineqs[k].rhs - rowValue(ineqs[k], x) <= eps) active.push_back(static_cast<int>(k));
+  for (const LinearRow& row : program.inequalities()) set.row.push_back(row.rhs - rowValue(row, x) <= eps);
 
-  const int ne = static_cast<int>(eqs.size()), na = static_cast<int>(active.size());
-  const int m = 6 + ne + na + 3 * apex + surface;
-  if (m > n + 6 + ne + na) return false;
-
-  Program::Workspace ws = program.makeWorkspace();
-  VectorXd gradient(n);
-  MatrixXd hessian(n, n);
-  MatrixXd K(n + m, n + m);
-  VectorXd rhs(n + m), pi = VectorXd::Zero(m);
-  // Constraint rows in order: wrench, equalities, active inequalities, apex forces, surface forces.
-  auto build = [&](MatrixXd& J, VectorXd& c) {
-    J.setZero(m, n);
-    c.setZero(m);
-    J.block(0, 0, 6, n) = program.wrenchMap();
-    c.head<6>() = program.wrenchMap() * x - program.wrenchTarget();
-    int r = 6;
-    for (const LinearRow& row : eqs) {
-      for (size_t k = 0; k < row.indices.size(); ++k) J(r, row.indices[k]) += row.coefficients[k];
-      c[r++] = rowValue(row, x) - row.rhs;
-    }
-    for (int a : active) {
-      const LinearRow& row = ineqs[a];
-      for (size_t k = 0; k < row.indices.size(); ++k) J(r, row.indices[k]) += row.coefficients[k];
-      c[r++] = rowValue(row, x) - row.rhs;
-    }
-    for (int j = 0; j < program.numForces(); ++j) {
-      if (state[j] != ForceState::apex) continue;
-      const int o = program.forces()[j].offset;
-      for (int a = 0; a < 3; ++a) J(r, o + a) = 1.0, c[r++] = x[o + a];
-    }
-    for (int j = 0; j < program.numForces(); ++j) {
-      if (state[j] != ForceState::surface) continue;
+  // Primal-dual active-set corrections: release a constraint whose dual has the
+  // wrong sign, add one the polished point violates; a few rounds at most.
+  for (int round = 0; round < 20; ++round) {
+    VectorXd x_try = x;
+    if (!polisher.solve(set, x_try, pi, max_newton_steps)) return false;
+    Solution trial = s;
+    polisher.exportDuals(set, x_try, pi, trial);
+    bool changed = false;
+    const double tiny = 1e-12 * polisher.scale();
+    for (int j = 0; j < program.numForces() && !changed; ++j) {
       const ForceBlock& force = program.forces()[j];
-      const Vector3d f = x.segment<3>(force.offset);
-      const double t = f.head<2>().norm();
-      J(r, force.offset) = -f.x() / t;
-      J(r, force.offset + 1) = -f.y() / t;
-      J(r, force.offset + 2) = force.friction;
-      c[r++] = force.friction * f.z() - t;
+      const Vector3d f = x_try.segment<3>(force.offset);
+      const Vector3d sd = trial.cone_dual.segment<3>(3 * j);
+      const double mu = force.friction;
+      const double dual_scale = std::max(1.0, trial.cone_dual.cwiseAbs().maxCoeff());
+      switch (set.force[j]) {
+        case ForceState::apex:
+          if (mu * sd.head<2>().norm() - sd.z() > 1e-9 * dual_scale) {
+            // The force wants out of the apex: along the surface if the dual
+            // pushes sideways, else straight up into the cone.
+            const double side = sd.head<2>().norm();
+            if (sd.z() > 0 && side > 0) {
+              set.force[j] = ForceState::surface;
+              const Vector2d dir = -sd.head<2>() / side;
+              x_try.segment<3>(force.offset) = eps * Vector3d(mu * dir.x(), mu * dir.y(), 1.0);
+            } else {
+              set.force[j] = ForceState::interior;
+              x_try.segment<3>(force.offset) = eps * Vector3d(0, 0, 1);
+            }
+            changed = true;
+          }
+          break;
+        case ForceState::surface:
+          if (f.z() <= tiny) set.force[j] = ForceState::apex, changed = true;
+          else if (sd.z() < -1e-9 * dual_scale) set.force[j] = ForceState::interior, changed = true;
+          break;
+        case ForceState::interior:
+          if (f.head<2>().norm() - mu * f.z() > tiny) {
+            set.force[j] = f.z() > tiny ? ForceState::surface : ForceState::apex;
+            changed = true;
+          }
+          break;
+      }
     }
-  };
-
-  MatrixXd J;
-  VectorXd c;
-  bool converged = false;
-  for (int step = 0; step < max_steps; ++step) {
-    double phi = 0;
-    if (!program.evalObjective(x, ws, phi, &gradient, &hessian)) return false;
-    build(J, c);
-    // Curvature of the surface constraints, weighted by their multipliers:
-    // ∇²(μ fz − ||u||) = −(I − ûûᵀ)/||u|| on (fx, fy).
-    int r = 6 + ne + na + 3 * apex;
-    for (int j = 0; j < program.numForces(); ++j) {
-      if (state[j] != ForceState::surface) continue;
-      const int o = program.forces()[j].offset;
-      const Vector2d u = x.segment<2>(o);
-      const double t = u.norm();
-      const Vector2d uh = u / t;
-      hessian.block<2, 2>(o, o) += pi[r++] * (-(Eigen::Matrix2d::Identity() - uh * uh.transpose()) / t);
+    for (size_t k = 0; k < set.row.size() && !changed; ++k) {
+      const LinearRow& row = program.inequalities()[k];
+      const double z = trial.inequality_dual[k];
+      if (set.row[k] && z < -1e-9 * std::max(1.0, trial.inequality_dual.cwiseAbs().maxCoeff()))
+        set.row[k] = false, changed = true;
+      else if (!set.row[k] && rowValue(row, x_try) - row.rhs > tiny)
+        set.row[k] = true, changed = true;
     }
-    const VectorXd grad_lagrangian = gradient + J.transpose() * pi;
-    const double scale = std::max(1.0, gradient.cwiseAbs().maxCoeff());
-    if (step > 0 && grad_lagrangian.cwiseAbs().maxCoeff() <= 1e-13 * scale &&
-        c.cwiseAbs().maxCoeff() <= 1e-13 * std::max(1.0, force_scale)) {
-      converged = true;
-      break;
+    if (!changed) {
+      s = std::move(trial);
+      return true;
     }
-    K.setZero();
-    K.topLeftCorner(n, n) = hessian;
-    K.topRightCorner(n, m) = J.transpose();
-    K.bottomLeftCorner(m, n) = J;
-    rhs.head(n) = -grad_lagrangian;
-    rhs.tail(m) = -c;
-    // Tiny primal regularisation: the objective may be flat along internal forces.
-    K.topLeftCorner(n, n).diagonal().array() += 1e-12 * std::max(1.0, hessian.cwiseAbs().maxCoeff());
-    const Eigen::FullPivLU<MatrixXd> lu(K);
-    const VectorXd delta = lu.solve(rhs);
-    if (!delta.allFinite()) return false;
-    x += delta.head(n);
-    pi += delta.tail(m);
+    x = x_try;
   }
-  if (!converged) {
-    // Accept the last Newton iterate if it solves the system to working precision.
-    double phi = 0;
-    if (!program.evalObjective(x, ws, phi, &gradient, nullptr)) return false;
-    build(J, c);
-    const double scale = std::max(1.0, gradient.cwiseAbs().maxCoeff());
-    if ((gradient + J.transpose() * pi).cwiseAbs().maxCoeff() > 1e-10 * scale) return false;
-  }
-
-  // Map the equality multipliers back to the convex program's duals.
-  s.x = x;
-  s.wrench_dual = pi.head<6>();
-  for (int k = 0; k < ne; ++k) s.equality_dual[k] = pi[6 + k];
-  s.inequality_dual.setZero();
-  for (int k = 0; k < na; ++k) s.inequality_dual[active[k]] = pi[6 + ne + k];
-  s.cone_dual.setZero();
-  int r = 6 + ne + na;
-  for (int j = 0; j < program.numForces(); ++j)
-    if (state[j] == ForceState::apex) {
-      s.cone_dual.segment<3>(3 * j) = -pi.segment<3>(r);  // L = φ + πᵀf ⇒ s = −π
-      r += 3;
-    }
-  for (int j = 0; j < program.numForces(); ++j)
-    if (state[j] == ForceState::surface) {
-      const ForceBlock& force = program.forces()[j];
-      const Vector2d u = x.segment<2>(force.offset).normalized();
-      const double lambda = -pi[r++];  // L = φ + π c with c = μ fz − ||u|| ≥ 0 ⇒ λ = −π
-      s.cone_dual.segment<3>(3 * j) = lambda * Vector3d(-u.x(), -u.y(), force.friction);
-    }
-  return true;
+  return false;
 }
 
 }  // namespace forcedist

@@ -31,7 +31,7 @@ class IpoptSolver final : public Solver {
     certified_ = makeSolution(program);
     optimize_->on_iterate = [this, &program](const double* x_scaled, double barrier) {
       // Far from the end the active set is still a guess: not worth a polish.
-      return barrier <= 1e-5 && certifyIterate(program, x_scaled);
+      return barrier <= 1e-3 && certifyIterate(program, x_scaled);
     };
     feasibility_ = new IpoptProgram(program, IpoptProgram::Mode::feasibility);
     app_ = makeApplication(options_.tolerance, options_.max_iterations);
@@ -165,9 +165,13 @@ class IpoptSolver final : public Solver {
   /// Polishes solution.x on its active set and checks the KKT conditions of
   /// the result; falls back to multipliers recovered by least squares.
   bool certifyPoint(const Program& program, double scale, Solution& candidate) {
-    Solution polished = candidate;
-    if (polishSolution(program, polished, scale) &&
-        program.evalObjective(polished.x, workspace_, polished.objective, nullptr, nullptr)) {
+    // The active set is guessed from distances to the constraints; try a few
+    // thresholds before giving up on the polish.
+    for (double active_tol : {1e-6, 1e-8, 1e-4}) {
+      Solution polished = candidate;
+      if (!polishSolution(program, polished, scale, active_tol) ||
+          !program.evalObjective(polished.x, workspace_, polished.objective, nullptr, nullptr))
+        continue;
       last_kkt_ = kktResiduals(program, polished, workspace_, scratch_);
       if (last_kkt_.max() <= options_.certify_tolerance) {
         candidate = std::move(polished);

@@ -14,6 +14,6 @@ namespace forcedist {
 
 /// `force_scale` (N) sets what counts as active: within tol·force_scale.
 bool polishSolution(const Program& program, Solution& solution, double force_scale,
-                    double tol = 1e-6, int max_newton_steps = 8);
+                    double tol = 1e-6, int max_newton_steps = 30);
 
 }  // namespace forcedist
