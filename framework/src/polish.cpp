@@ -197,7 +197,12 @@ bool polishSolution(const Program& program, Solution& s, double force_scale, dou
     Solution trial = s;
     polisher.exportDuals(set, x_try, pi, trial);
     bool changed = false;
-    const double tiny = 1e-12 * polisher.scale();
+    // Hysteresis: a weakly active constraint (dual ≈ 0) is degenerate and may
+    // sit on either side; releasing it only for a clearly wrong sign, and
+    // adding one only for a clear violation, prevents cycling. `release` stays
+    // well below the KKT tolerance the caller checks.
+    const double tiny = 1e-10 * polisher.scale();
+    const double release = 1e-8;
     for (int j = 0; j < program.numForces() && !changed; ++j) {
       const ForceBlock& force = program.forces()[j];
       const Vector3d f = x_try.segment<3>(force.offset);
@@ -206,11 +211,12 @@ bool polishSolution(const Program& program, Solution& s, double force_scale, dou
       const double dual_scale = std::max(1.0, trial.cone_dual.cwiseAbs().maxCoeff());
       switch (set.force[j]) {
         case ForceState::apex:
-          if (mu * sd.head<2>().norm() - sd.z() > 1e-9 * dual_scale) {
-            // The force wants out of the apex: along the surface if the dual
-            // pushes sideways, else straight up into the cone.
+          if (mu * sd.head<2>().norm() - sd.z() > release * dual_scale) {
+            // The force wants out of the apex, towards the direction of K that
+            // most decreases the Lagrangian: on the surface, opposite the
+            // dual's tangential part (straight up if it has none).
             const double side = sd.head<2>().norm();
-            if (sd.z() > 0 && side > 0) {
+            if (side > 0) {
               set.force[j] = ForceState::surface;
               const Vector2d dir = -sd.head<2>() / side;
               x_try.segment<3>(force.offset) = eps * Vector3d(mu * dir.x(), mu * dir.y(), 1.0);
@@ -223,7 +229,7 @@ bool polishSolution(const Program& program, Solution& s, double force_scale, dou
           break;
         case ForceState::surface:
           if (f.z() <= tiny) set.force[j] = ForceState::apex, changed = true;
-          else if (sd.z() < -1e-9 * dual_scale) set.force[j] = ForceState::interior, changed = true;
+          else if (sd.z() < -release * dual_scale) set.force[j] = ForceState::interior, changed = true;
           break;
         case ForceState::interior:
           if (f.head<2>().norm() - mu * f.z() > tiny) {
@@ -236,7 +242,7 @@ bool polishSolution(const Program& program, Solution& s, double force_scale, dou
     for (size_t k = 0; k < set.row.size() && !changed; ++k) {
       const LinearRow& row = program.inequalities()[k];
       const double z = trial.inequality_dual[k];
-      if (set.row[k] && z < -1e-9 * std::max(1.0, trial.inequality_dual.cwiseAbs().maxCoeff()))
+      if (set.row[k] && z < -release * std::max(1.0, trial.inequality_dual.cwiseAbs().maxCoeff()))
         set.row[k] = false, changed = true;
       else if (!set.row[k] && rowValue(row, x_try) - row.rhs > tiny)
         set.row[k] = true, changed = true;
