@@ -1,1 +1,41 @@
+# One GoogleTest suite per plugin and per framework part.
+include(GoogleTest)
 
+# The example out-of-tree plugin, built here too so the loader tests can use it.
+add_library(forcedist_shear_penalty MODULE ${PROJECT_SOURCE_DIR}/examples/plugin/shear_penalty.cpp)
+target_link_libraries(forcedist_shear_penalty PRIVATE forcedist_framework)
+foreach(kind NO_ENTRY WRONG_ABI THROWS DUPLICATE)
+  string(TOLOWER ${kind} name)
+  add_library(forcedist_broken_${name} MODULE plugins/broken_plugins.cpp)
+  target_compile_definitions(forcedist_broken_${name} PRIVATE BROKEN_${kind})
+  target_link_libraries(forcedist_broken_${name} PRIVATE forcedist_framework)
+endforeach()
+
+function(forcedist_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE forcedist_builtins GTest::gtest_main forcedist_warnings)
+  target_compile_definitions(${name} PRIVATE
+    FORCEDIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FORCEDIST_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    FORCEDIST_CLI="$<TARGET_FILE:forcedist>"
+    FORCEDIST_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:forcedist_shear_penalty>")
+  add_dependencies(${name} forcedist forcedist_shear_penalty forcedist_broken_no_entry
+                   forcedist_broken_wrong_abi forcedist_broken_throws forcedist_broken_duplicate)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+forcedist_test(test_polygon)
+forcedist_test(test_wrench_map)
+forcedist_test(test_objectives)
+forcedist_test(test_contacts)
+forcedist_test(test_config)
+forcedist_test(test_wrench_series)
+forcedist_test(test_plugin_loader)
+forcedist_test(test_ipopt_solver)
+forcedist_test(test_cli)
+
+# Packaging: install to a scratch prefix, then build examples/plugin out of tree.
+add_test(NAME packaging_out_of_tree_plugin
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging_test.cmake)
+set_tests_properties(packaging_out_of_tree_plugin PROPERTIES TIMEOUT 600)

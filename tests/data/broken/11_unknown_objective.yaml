@@ -1,0 +1,5 @@
+# expect: objectives[0].type: unknown objective type 'torque'; available: ankle_effort, force_norm
+contacts:
+  - {name: hand, type: point, position: [0, 0, 1], friction: 0.5}
+objectives:
+  - {type: torque}

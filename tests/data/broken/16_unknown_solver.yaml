@@ -1,0 +1,6 @@
+# expect: solver.type: unknown solver 'knitro'; available: ipopt
+contacts:
+  - {name: hand, type: point, position: [0, 0, 1], friction: 0.5}
+objectives:
+  - {type: force_norm}
+solver: {type: knitro}

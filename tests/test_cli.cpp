@@ -1,0 +1,104 @@
+// The forcedist command as a user runs it: exit codes, bad rows reported with
+// their line while the rest is solved, both output formats, the plot.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+struct CliRun {
+  int code;
+  std::string out, err;
+};
+
+CliRun run(const std::string& args) {
+  const std::string dir = std::string(FORCEDIST_BINARY_DIR) + "/test_cli_output";
+  std::system(("mkdir -p " + dir).c_str());
+  const std::string cmd = std::string(FORCEDIST_CLI) + " " + args + " >" + dir + "/out.txt 2>" + dir + "/err.txt";
+  const int status = std::system(cmd.c_str());
+  auto slurp = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  return {WEXITSTATUS(status), slurp(dir + "/out.txt"), slurp(dir + "/err.txt")};
+}
+
+std::string scratch(const std::string& name, const std::string& text) {
+  const std::string path = std::string(FORCEDIST_BINARY_DIR) + "/test_cli_output/" + name;
+  std::system(("mkdir -p " + std::string(FORCEDIST_BINARY_DIR) + "/test_cli_output").c_str());
+  std::ofstream(path) << text;
+  return path;
+}
+
+const std::string kStack = std::string(FORCEDIST_SOURCE_DIR) + "/examples/stacks/double_support.yaml";
+
+int countLines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+}  // namespace
+
+TEST(Cli, BadRowsAreReportedAndTheRestIsSolved) {
+  const std::string csv = scratch("series.csv",
+                                  "t,fx,fy,fz,nx,ny,nz\n"
+                                  "0.00,0,0,588.6,0,-17.6,0\n"
+                                  "0.01,0,0,oops,0,-17.6,0\n"
+                                  "0.02,0,0,nan,0,-17.6,0\n"
+                                  "0.03,0,0,588.6,0,-300,0\n"
+                                  "0.04,0,0,588.6,0,-17.6,0\n");
+  const CliRun r = run("solve " + kStack + " --wrenches " + csv);
+  EXPECT_EQ(r.code, 2) << r.err;  // bad input in the series
+  ASSERT_EQ(countLines(r.out), 5) << r.out;
+  std::istringstream lines(r.out);
+  std::string line;
+  std::vector<std::string> rows;
+  while (std::getline(lines, line)) rows.push_back(line);
+  EXPECT_NE(rows[0].find("\"status\":\"optimal\""), std::string::npos);
+  EXPECT_NE(rows[1].find("\"line\":3,\"status\":\"invalid_input\",\"error\""), std::string::npos) << rows[1];
+  EXPECT_NE(rows[2].find("\"status\":\"invalid_input\""), std::string::npos) << rows[2];
+  EXPECT_NE(rows[3].find("\"status\":\"infeasible\""), std::string::npos) << rows[3];
+  EXPECT_NE(rows[3].find("\"certificate\":["), std::string::npos);
+  EXPECT_NE(rows[4].find("\"status\":\"optimal\""), std::string::npos);
+  EXPECT_NE(r.err.find("line 3: 'oops' is not a number"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("5 rows:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("solve time: median"), std::string::npos);
+}
+
+TEST(Cli, CsvOutputAndPlot) {
+  const std::string csv = scratch("ok.csv", "t,fx,fy,fz,nx,ny,nz\n0,0,0,588.6,0,-17.6,0\n0.01,1,0,590,2,-17,1\n");
+  const std::string out = std::string(FORCEDIST_BINARY_DIR) + "/test_cli_output/solutions.csv";
+  const std::string svg = std::string(FORCEDIST_BINARY_DIR) + "/test_cli_output/plot.svg";
+  const CliRun r = run("solve " + kStack + " --wrenches " + csv + " --out " + out + " --plot " + svg);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(out);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("t,line,status,objective,iterations,solve_us,wrench_residual,left_foot.fx", 0), 0u);
+  EXPECT_NE(header.find("left_foot.cop_x,left_foot.cop_y"), std::string::npos);
+  EXPECT_NE(header.find("right_foot.p3.fz"), std::string::npos);
+  std::ifstream plot(svg);
+  std::stringstream s;
+  s << plot.rdbuf();
+  EXPECT_NE(s.str().find("<svg"), std::string::npos);
+  EXPECT_NE(s.str().find("left_foot"), std::string::npos);
+}
+
+TEST(Cli, ExitCodesAndHelp) {
+  EXPECT_EQ(run("--help").code, 0);
+  EXPECT_EQ(run("solve --help").code, 0);
+  EXPECT_EQ(run("check --help").code, 0);
+  EXPECT_EQ(run("frobnicate").code, 2);
+  const CliRun broken = run("check " + std::string(FORCEDIST_SOURCE_DIR) + "/tests/data/broken/04_nonconvex_polygon.yaml");
+  EXPECT_EQ(broken.code, 2);
+  EXPECT_NE(broken.err.find("04_nonconvex_polygon.yaml:7:"), std::string::npos) << broken.err;
+  const CliRun ok = run("check " + kStack);
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_NE(ok.out.find("4580 rows, 0 unreadable"), std::string::npos) << ok.out;
+  const CliRun plugins = run("plugins");
+  EXPECT_EQ(plugins.code, 0);
+  for (const char* name : {"polygon", "point", "ankle_effort", "force_norm", "ipopt", "max_iterations"})
+    EXPECT_NE(plugins.out.find(name), std::string::npos) << name;
+}

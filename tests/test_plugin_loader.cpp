@@ -1,0 +1,73 @@
+// Plugins from shared libraries: the example term loaded from a config and
+// used, and every loader failure path exercised by a deliberately broken library.
+#include <gtest/gtest.h>
+
+#include "forcedist/error.hpp"
+#include "forcedist/plugin_loader.hpp"
+#include "test_support.hpp"
+
+using namespace forcedist;
+
+namespace {
+std::string library(const std::string& name) {
+  return std::string(FORCEDIST_TEST_PLUGIN_DIR) + "/lib" + name + ".so";
+}
+std::string loadError(const std::string& name) {
+  Registries registries = test::builtinRegistries();
+  try {
+    loadPlugin(library(name), registries);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(PluginLoader, TermFromASharedLibraryIsLoadedFromTheConfigAndUsed) {
+  Registries registries = test::builtinRegistries();
+  const std::string yaml = "plugins: [" + library("forcedist_shear_penalty") + R"(]
+contacts:
+  - {name: left, type: polygon, position: [0, 0.1, 0], rectangle: [0.2, 0.1], friction: 0.7, effort_point: [0, 0, 0.08]}
+  - {name: right, type: polygon, position: [0, -0.1, 0], rectangle: [0.2, 0.1], friction: 0.7, effort_point: [0, 0, 0.08]}
+objectives:
+  - {type: ankle_effort}
+  - {type: shear_penalty, weight: 1000.0}
+)";
+  Stack stack = test::stackFromYaml(yaml, registries);
+  ASSERT_TRUE(registries.objectives.has("shear_penalty"));
+  EXPECT_EQ(registries.objectives.get("shear_penalty").origin, library("forcedist_shear_penalty"));
+  Program& program = *stack.program;
+  Wrench w;
+  w.force = Vector3d(30, 0, 600);
+  program.setWrench(w);
+  Solution solution = makeSolution(program);
+  ASSERT_EQ(solveInstance(program, *stack.solver, solution), Status::optimal) << solution.reason;
+  // A dominant shear penalty spreads the 30 N of shear evenly over the 8
+  // vertices (the least-squares split); ankle effort alone would not.
+  for (const ContactResult& c : solution.contacts)
+    for (const Vector3d& f : c.point_forces) {
+      EXPECT_NEAR(f.x(), 30.0 / 8, 0.05);
+      EXPECT_NEAR(f.y(), 0.0, 0.05);
+    }
+}
+
+TEST(PluginLoader, MissingLibrary) {
+  EXPECT_NE(loadError("no_such_plugin").find("cannot load plugin library"), std::string::npos);
+}
+
+TEST(PluginLoader, LibraryWithoutEntryPoints) {
+  EXPECT_NE(loadError("forcedist_broken_no_entry").find("is not a forcedist plugin"), std::string::npos);
+}
+
+TEST(PluginLoader, WrongAbiVersion) {
+  EXPECT_NE(loadError("forcedist_broken_wrong_abi").find("rebuild it"), std::string::npos);
+}
+
+TEST(PluginLoader, ThrowingRegistration) {
+  EXPECT_NE(loadError("forcedist_broken_throws").find("refuses to register"), std::string::npos);
+}
+
+TEST(PluginLoader, DuplicateNameIsAnError) {
+  const std::string e = loadError("forcedist_broken_duplicate");
+  EXPECT_NE(e.find("'ankle_effort' is registered twice"), std::string::npos) << e;
+}

@@ -1,0 +1,50 @@
+#include <gtest/gtest.h>
+
+#include "forcedist/error.hpp"
+#include "forcedist/wrench_series.hpp"
+
+using namespace forcedist;
+
+TEST(WrenchSeries, ReadsRowsAndKeepsBadOnesWithTheirLine) {
+  const std::string csv =
+      "t,fx,fy,fz,nx,ny,nz\n"
+      "0.0,0,0,600,1,2,3\n"
+      "0.01,0,0,abc,0,0,0\n"
+      "\n"
+      "0.02,1,2\n"
+      "0.03,0,0,nan,0,0,0\n"
+      "0.04,0,0,590,0,0,0\n";
+  const auto rows = parseWrenchSeries(csv, "w.csv", Vector3d(0, 0, 0.1));
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_TRUE(rows[0].error.empty());
+  EXPECT_EQ(rows[0].wrench.force.z(), 600);
+  EXPECT_TRUE(rows[0].wrench.reference_point.isApprox(Vector3d(0, 0, 0.1)));
+  EXPECT_EQ(rows[1].line, 3);
+  EXPECT_NE(rows[1].error.find("'abc' is not a number (column 'fz')"), std::string::npos);
+  EXPECT_EQ(rows[2].line, 5);
+  EXPECT_NE(rows[2].error.find("3 fields, the header has 7"), std::string::npos);
+  EXPECT_DOUBLE_EQ(rows[2].t, 0.02);
+  // NaN parses: the solve reports it as invalid_input.
+  EXPECT_TRUE(rows[3].error.empty());
+  EXPECT_TRUE(std::isnan(rows[3].wrench.force.z()));
+  EXPECT_EQ(rows[4].line, 7);
+}
+
+TEST(WrenchSeries, OptionalReferencePointColumns) {
+  const auto rows = parseWrenchSeries("fz,t,fx,fy,nx,ny,nz,px,py,pz\n600,0,0,0,0,0,0,1,2,3\n", "w.csv", Vector3d::Zero());
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_TRUE(rows[0].wrench.reference_point.isApprox(Vector3d(1, 2, 3)));
+  EXPECT_EQ(rows[0].wrench.force.z(), 600);
+}
+
+TEST(WrenchSeries, HeaderProblemsAreFileErrors) {
+  EXPECT_THROW(parseWrenchSeries("", "w.csv", Vector3d::Zero()), ConfigError);
+  try {
+    parseWrenchSeries("t,fx,fy,fz,nx,ny\n", "w.csv", Vector3d::Zero());
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("w.csv:1: header lacks column 'nz'"), std::string::npos);
+  }
+  EXPECT_THROW(parseWrenchSeries("t,fx,fy,fz,nx,ny,nz,px\n", "w.csv", Vector3d::Zero()), ConfigError);
+  EXPECT_THROW(readWrenchSeries("/no/such/file.csv", Vector3d::Zero()), ConfigError);
+}
