@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Installs forcedist's build and test dependencies from Debian 12 packages.
+set -euo pipefail
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends \
+  build-essential cmake pkg-config \
+  libeigen3-dev libyaml-cpp-dev libcli11-dev coinor-libipopt-dev \
+  libgtest-dev libgmock-dev libbenchmark-dev >/dev/null
