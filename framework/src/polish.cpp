@@ -1,6 +1,6 @@
 #include "forcedist/polish.hpp"
 
-#include <Eigen/LU>
+#include <Eigen/QR>
 #include <cmath>
 
 namespace forcedist {
@@ -37,16 +37,17 @@ class Polisher {
       if (converged_) return true;
       MatrixXd K = MatrixXd::Zero(n_ + m_, n_ + m_);
       K.topLeftCorner(n_, n_) = hessian_;
-      // Proximal term: the objective is flat along internal forces (forces that
-      // cancel), so plain Newton would take huge steps there. A proximal step
-      // stays near x; at a fixed point it vanishes, so the KKT point is exact.
-      K.topLeftCorner(n_, n_).diagonal().array() += 1e-6 * std::max(1e-6, hessian_.cwiseAbs().maxCoeff());
       K.topRightCorner(n_, m_) = J_.transpose();
       K.bottomLeftCorner(m_, n_) = J_;
       VectorXd rhs(n_ + m_);
       rhs.head(n_) = -grad_l_;
       rhs.tail(m_) = -c_;
-      const VectorXd delta = Eigen::FullPivLU<MatrixXd>(K).solve(rhs);
+      // K is singular where the objective is flat along internal forces
+      // (forces that cancel) or constraints are redundant: take the
+      // minimum-norm Newton step, which stays near x in those directions.
+      Eigen::CompleteOrthogonalDecomposition<MatrixXd> cod(K);
+      cod.setThreshold(1e-13);
+      const VectorXd delta = cod.solve(rhs);
       if (!delta.allFinite()) return false;
       // Damped Newton: the surface constraints curve sharply where ||u|| is small.
       double alpha = 1.0;
@@ -115,6 +116,18 @@ class Polisher {
   }
 
   double scale() const { return scale_; }
+
+  /// After a failed solve(): the force whose apex or surface constraint is the
+  /// most violated (or −1 when the worst row is a linear one, −2 − k for active row k).
+  int worstConstraint() const {
+    Eigen::Index worst = 0;
+    c_.cwiseAbs().maxCoeff(&worst);
+    const int r = static_cast<int>(worst);
+    if (r >= surface_row_) return surface_[r - surface_row_];
+    if (r >= apex_row_) return apex_[(r - apex_row_) / 3];
+    if (r >= row_row_) return -2 - rows_[r - row_row_];
+    return -1;
+  }
 
  private:
   void layout(const ActiveSet& set) {
@@ -193,7 +206,21 @@ bool polishSolution(const Program& program, Solution& s, double force_scale, dou
   // wrong sign, add one the polished point violates; a few rounds at most.
   for (int round = 0; round < 20; ++round) {
     VectorXd x_try = x;
-    if (!polisher.solve(set, x_try, pi, max_newton_steps)) return false;
+    if (!polisher.solve(set, x_try, pi, max_newton_steps)) {
+      // The guessed constraints cannot all hold: give up the one that is
+      // violated most (a surface force goes to the apex, an apex force onto
+      // the surface, a tight row is released) and try again from x.
+      const int worst = polisher.worstConstraint();
+      if (worst == -1) return false;
+      if (worst <= -2) {
+        set.row[-2 - worst] = false;
+      } else if (set.force[worst] == ForceState::surface) {
+        set.force[worst] = ForceState::apex;
+      } else {
+        set.force[worst] = ForceState::interior;
+      }
+      continue;
+    }
     Solution trial = s;
     polisher.exportDuals(set, x_try, pi, trial);
     bool changed = false;
