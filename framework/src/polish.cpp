@@ -229,7 +229,7 @@ bool polishSolution(const Program& program, Solution& s, double force_scale, dou
     // adding one only for a clear violation, prevents cycling. `release` stays
     // well below the KKT tolerance the caller checks.
     const double tiny = 1e-10 * polisher.scale();
-    const double release = 1e-8;
+    const double release = 1e-7;
     for (int j = 0; j < program.numForces() && !changed; ++j) {
       const ForceBlock& force = program.forces()[j];
       const Vector3d f = x_try.segment<3>(force.offset);
