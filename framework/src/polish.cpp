@@ -2,6 +2,7 @@
 
 #include <Eigen/QR>
 #include <cmath>
+#include <limits>
 
 namespace forcedist {
 namespace {
@@ -183,6 +184,26 @@ class Polisher {
   std::vector<int> apex_, surface_, rows_;
 };
 
+// Largest wrong-sign dual or primal violation, relative (0 at a KKT point of
+// the convex program once stationarity holds, which the Newton solve ensures).
+double worstViolation(const Program& program, const Solution& s, double scale) {
+  double worst = 0;
+  const double dual_scale = std::max(1.0, s.cone_dual.size() ? s.cone_dual.cwiseAbs().maxCoeff() : 0.0);
+  for (int j = 0; j < program.numForces(); ++j) {
+    const ForceBlock& force = program.forces()[j];
+    const Vector3d f = s.x.segment<3>(force.offset);
+    const Vector3d sd = s.cone_dual.segment<3>(3 * j);
+    worst = std::max(worst, (f.head<2>().norm() - force.friction * f.z()) / scale);
+    worst = std::max(worst, (force.friction * sd.head<2>().norm() - sd.z()) / dual_scale);
+  }
+  for (size_t k = 0; k < program.inequalities().size(); ++k) {
+    const LinearRow& row = program.inequalities()[k];
+    worst = std::max(worst, (rowValue(row, s.x) - row.rhs) / scale);
+    worst = std::max(worst, -s.inequality_dual[k] / std::max(1.0, s.inequality_dual.cwiseAbs().maxCoeff()));
+  }
+  return worst;
+}
+
 }  // namespace
 
 bool polishSolution(const Program& program, Solution& s, double force_scale, double tol,
@@ -204,6 +225,12 @@ bool polishSolution(const Program& program, Solution& s, double force_scale, dou
 
   // Primal-dual active-set corrections: release a constraint whose dual has the
   // wrong sign, add one the polished point violates; a few rounds at most.
+  // Degenerate optima can make the corrections cycle between sets whose
+  // points all satisfy the KKT conditions to working precision, so the
+  // least-violating polished point is kept and returned at the end: the
+  // caller's certificate decides.
+  Solution best = s;
+  double best_violation = std::numeric_limits<double>::infinity();
   for (int round = 0; round < 20; ++round) {
     VectorXd x_try = x;
     if (!polisher.solve(set, x_try, pi, max_newton_steps)) {
@@ -223,6 +250,8 @@ bool polishSolution(const Program& program, Solution& s, double force_scale, dou
     }
     Solution trial = s;
     polisher.exportDuals(set, x_try, pi, trial);
+    const double violation = worstViolation(program, trial, polisher.scale());
+    if (violation < best_violation) best_violation = violation, best = trial;
     bool changed = false;
     // Hysteresis: a weakly active constraint (dual ≈ 0) is degenerate and may
     // sit on either side; releasing it only for a clearly wrong sign, and
@@ -280,7 +309,9 @@ bool polishSolution(const Program& program, Solution& s, double force_scale, dou
     }
     x = x_try;
   }
-  return false;
+  if (!std::isfinite(best_violation)) return false;
+  s = std::move(best);
+  return true;
 }
 
 }  // namespace forcedist
