@@ -102,3 +102,10 @@ TEST(Cli, ExitCodesAndHelp) {
   for (const char* name : {"polygon", "point", "ankle_effort", "force_norm", "ipopt", "max_iterations"})
     EXPECT_NE(plugins.out.find(name), std::string::npos) << name;
 }
+
+TEST(Cli, ReachingMotionWithTheDoubleSupportStackIsAllOptimal) {
+  const std::string out = std::string(FORCEDIST_BINARY_DIR) + "/test_cli_output/reaching.jsonl";
+  const CliRun r = run("solve " + kStack + " --quiet --out " + out);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("4580 rows: 4580 optimal, (ipopt)"), std::string::npos) << r.err;
+}

@@ -247,15 +247,15 @@ int IpoptProgram::hessianIndex(int row, int col) const {
   return row >= col ? hess_lookup_[row][col] : hess_lookup_[col][row];
 }
 
-bool IpoptProgram::intermediate_callback(Ipopt::AlgorithmMode mode, Index, Number, Number, Number,
-                                         Number mu, Number, Number, Number, Number, Index,
+bool IpoptProgram::intermediate_callback(Ipopt::AlgorithmMode mode, Index, Number, Number inf_pr,
+                                         Number inf_du, Number mu, Number, Number, Number, Number, Index,
                                          const Ipopt::IpoptData* data,
                                          Ipopt::IpoptCalculatedQuantities*) {
   if (!on_iterate || mode != Ipopt::RegularMode || !data || !IsValid(data->curr())) return true;
   // Without fixed variables Ipopt's internal x is the TNLP's x, in order.
   const auto* x_internal = dynamic_cast<const Ipopt::DenseVector*>(Ipopt::GetRawPtr(data->curr()->x()));
   if (!x_internal || x_internal->Dim() != n_) return true;
-  return !on_iterate(x_internal->ExpandedValues(), mu);
+  return !on_iterate(x_internal->ExpandedValues(), mu, inf_pr, inf_du);
 }
 
 void IpoptProgram::finalize_solution(Ipopt::SolverReturn s, Index n, const Number* xs,

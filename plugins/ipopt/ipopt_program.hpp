@@ -30,9 +30,10 @@ class IpoptProgram final : public Ipopt::TNLP {
   void prepare(double scale, const VectorXd* warm_x, const VectorXd* warm_lambda,
                const VectorXd* warm_z);
 
-  /// Called with each iterate of the main (not restoration) phase; returning
-  /// true stops Ipopt (the caller has certified this iterate).
-  std::function<bool(const double* x_scaled, double barrier)> on_iterate;
+  /// Called with each iterate of the main (not restoration) phase with Ipopt's
+  /// barrier parameter and its primal and dual infeasibility; returning true
+  /// stops Ipopt there (finalize_solution then reports that iterate).
+  std::function<bool(const double* x_scaled, double barrier, double inf_pr, double inf_du)> on_iterate;
 
   // Results of the last solve, scaled.
   Ipopt::SolverReturn status = Ipopt::INTERNAL_ERROR;

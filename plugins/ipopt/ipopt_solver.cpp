@@ -29,9 +29,13 @@ class IpoptSolver final : public Solver {
   void setup(const Program& program) override {
     optimize_ = new IpoptProgram(program, IpoptProgram::Mode::optimize);
     certified_ = makeSolution(program);
-    optimize_->on_iterate = [this, &program](const double* x_scaled, double barrier) {
+    optimize_->on_iterate = [this, &program](const double* x_scaled, double barrier, double inf_pr,
+                                             double inf_du) {
       // Far from the end the active set is still a guess: not worth a polish.
-      return barrier <= 1e-3 && certifyIterate(program, x_scaled);
+      if (barrier <= 1e-3 && certifyIterate(program, x_scaled)) return true;
+      // Converged in Ipopt's own measures: stop before its endgame near the
+      // apex can diverge; the caller certifies this iterate with Ipopt's duals.
+      return barrier <= 1e-9 && inf_pr <= 1e-12 && inf_du <= 1e-10;
     };
     feasibility_ = new IpoptProgram(program, IpoptProgram::Mode::feasibility);
     app_ = makeApplication(options_.tolerance, options_.max_iterations);
