@@ -52,6 +52,10 @@ const std::vector<ParamSpec>& commonTermParams() {
 
 namespace {
 
+std::string childPath(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
 class Loader {
  public:
   Loader(std::string source, std::string base_dir, Registries& registries)
@@ -87,13 +91,37 @@ class Loader {
   static void describeParams(std::ostream& out, const std::vector<ParamSpec>& specs,
                              const Params& params, const std::set<std::string>& skip);
 
+  /// The plugin named by `node`'s `type:` (or `fallback` when it has none).
+  template <class BuildFn>
+  const PluginInfo<BuildFn>& pluginFor(const YAML::Node& node, const std::string& path,
+                                       const Registry<BuildFn>& registry,
+                                       const char* fallback = nullptr) const {
+    const YAML::Node type_node = node["type"];
+    if (type_node && !type_node.IsScalar()) fail(type_node, path + ".type", "expected a plugin name");
+    if (!type_node && !fallback) fail(node, path + ".type", "missing " + registry.kind() + " type");
+    const std::string type = type_node ? type_node.Scalar() : fallback;
+    if (!registry.has(type))
+      fail(type_node ? type_node : node, path + ".type",
+           "unknown " + registry.kind() + " '" + type + "'; available: " + joinNames(registry.names()));
+    return registry.get(type);
+  }
+
+  /// Runs a plugin's builder; its errors point at the field it names, or at `node`.
+  template <class Build>
+  auto buildAt(const YAML::Node& node, const std::string& path, Build&& build) const {
+    try {
+      return build();
+    } catch (const ParamError& e) {
+      const YAML::Node field = node[e.field()];
+      fail(field ? field : node, childPath(path, e.field()), e.what());
+    } catch (const std::exception& e) {
+      fail(node, path, e.what());
+    }
+  }
+
   std::string source_, base_dir_;
   Registries& registries_;
 };
-
-std::string childPath(const std::string& parent, const std::string& key) {
-  return parent.empty() ? key : parent + "." + key;
-}
 
 void Loader::checkKeys(const YAML::Node& map, const std::set<std::string>& known,
                        const std::string& path) const {
@@ -257,13 +285,8 @@ Stack Loader::load(const YAML::Node& root) {
     const YAML::Node node = contacts[i];
     std::string path = "contacts[" + std::to_string(i) + "]";
     requireMap(node, path);
-    const YAML::Node type_node = node["type"];
-    if (!type_node || !type_node.IsScalar()) fail(node, path + ".type", "missing contact type");
-    const std::string type = type_node.Scalar();
-    if (!registries_.contacts.has(type))
-      fail(type_node, path + ".type",
-           "unknown contact type '" + type + "'; available: " + joinNames(registries_.contacts.names()));
-    const auto& plugin = registries_.contacts.get(type);
+    const auto& plugin = pluginFor(node, path, registries_.contacts);
+    const std::string& type = plugin.name;
     std::vector<ParamSpec> specs = commonContactParams();
     specs.insert(specs.end(), plugin.params.begin(), plugin.params.end());
     if (node["name"] && node["name"].IsScalar()) path += " (" + node["name"].Scalar() + ")";
@@ -282,14 +305,7 @@ Stack Loader::load(const YAML::Node& root) {
         fail(node["max_normal_force"], path + ".max_normal_force", "must be ≥ min_normal_force");
     }
     if (params.has("effort_point")) common.effort_point = params.vec3("effort_point");
-    try {
-      models.push_back(plugin.build(common, params));
-    } catch (const ParamError& e) {
-      const YAML::Node field = node[e.field()];
-      fail(field ? field : node, childPath(path, e.field()), e.what());
-    } catch (const std::exception& e) {
-      fail(node, path, e.what());
-    }
+    models.push_back(buildAt(node, path, [&] { return plugin.build(common, params); }));
     description << "contact " << common.name << ": " << type << ", " << models.back().numForces()
                 << " force point(s);";
     describeParams(description, specs, params, {"name", "type"});
@@ -306,14 +322,8 @@ Stack Loader::load(const YAML::Node& root) {
     const YAML::Node node = objectives[i];
     const std::string path = "objectives[" + std::to_string(i) + "]";
     requireMap(node, path);
-    const YAML::Node type_node = node["type"];
-    if (!type_node || !type_node.IsScalar()) fail(node, path + ".type", "missing objective type");
-    const std::string type = type_node.Scalar();
-    if (!registries_.objectives.has(type))
-      fail(type_node, path + ".type",
-           "unknown objective type '" + type + "'; available: " +
-               joinNames(registries_.objectives.names()));
-    const auto& plugin = registries_.objectives.get(type);
+    const auto& plugin = pluginFor(node, path, registries_.objectives);
+    const std::string& type = plugin.name;
     std::vector<ParamSpec> specs = commonTermParams();
     specs.insert(specs.end(), plugin.params.begin(), plugin.params.end());
     const Params params = readParams(node, specs, path);
@@ -324,14 +334,7 @@ Stack Loader::load(const YAML::Node& root) {
       fail(node, path + ".name",
            "duplicate term name '" + item.name + "' (give the second one a `name:`)");
     item.weight = params.number("weight");
-    try {
-      item.term = plugin.build(params);
-    } catch (const ParamError& e) {
-      const YAML::Node field = node[e.field()];
-      fail(field ? field : node, childPath(path, e.field()), e.what());
-    } catch (const std::exception& e) {
-      fail(node, path, e.what());
-    }
+    item.term = buildAt(node, path, [&] { return plugin.build(params); });
     description << "term " << item.name << ": " << type << ";";
     describeParams(description, specs, params, {"type", "name"});
     description << '\n';
@@ -351,25 +354,13 @@ Stack Loader::load(const YAML::Node& root) {
   YAML::Node solver_node = root["solver"];
   if (solver_node && !solver_node.IsNull()) requireMap(solver_node, "solver");
   YAML::Node solver_map = solver_node && solver_node.IsMap() ? solver_node : YAML::Node(YAML::NodeType::Map);
-  if (solver_map["type"] && !solver_map["type"].IsScalar())
-    fail(solver_map["type"], "solver.type", "expected a solver name");
-  const std::string type = solver_map["type"] ? solver_map["type"].Scalar() : "ipopt";
-  if (!registries_.solvers.has(type))
-    fail(solver_map["type"], "solver.type",
-         "unknown solver '" + type + "'; available: " + joinNames(registries_.solvers.names()));
-  const auto& plugin = registries_.solvers.get(type);
+  const auto& plugin = pluginFor(solver_map, "solver", registries_.solvers, "ipopt");
+  const std::string& type = plugin.name;
   std::vector<ParamSpec> specs = plugin.params;
   ParamSpec type_spec = optionalParam("type", ParamType::string, "solver plugin");
   specs.insert(specs.begin(), type_spec);
   const Params params = readParams(solver_map, specs, "solver");
-  try {
-    stack.solver = plugin.build(params);
-  } catch (const ParamError& e) {
-    const YAML::Node field = solver_map[e.field()];
-    fail(field ? field : solver_map, "solver." + e.field(), e.what());
-  } catch (const std::exception& e) {
-    fail(solver_map, "solver", e.what());
-  }
+  stack.solver = buildAt(solver_map, "solver", [&] { return plugin.build(params); });
   if (const std::string why = stack.solver->whyNotApplicable(*stack.program); !why.empty())
     fail(solver_map, "solver.type", "solver '" + type + "' cannot take this stack: " + why);
   stack.solver->setup(*stack.program);
