@@ -25,3 +25,19 @@ if(FORCEDIST_BUILD_TESTS)
   find_package(benchmark QUIET)
   forcedist_require(benchmark_FOUND libbenchmark-dev "Google Benchmark")
 endif()
+
+# A shared library of one layer, installed and exported as forcedist::<export_name>.
+# Usage: forcedist_layer_library(<target> <export_name> SOURCES … [PUBLIC_LINK …] [PRIVATE_LINK …])
+function(forcedist_layer_library target export_name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_LINK;PRIVATE_LINK" ${ARGN})
+  add_library(${target} SHARED ${ARG_SOURCES})
+  add_library(forcedist::${export_name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_LINK}
+    PRIVATE ${ARG_PRIVATE_LINK} $<BUILD_INTERFACE:forcedist_warnings>)
+  install(TARGETS ${target} EXPORT forcedistTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY include/forcedist DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endfunction()
