@@ -97,7 +97,7 @@ class Polisher {
   }
 
   /// Writes x and the duals of the convex program implied by (set, pi).
-  void exportDuals(const ActiveSet& set, const VectorXd& x, const VectorXd& pi, Solution& s) const {
+  void exportDuals(const VectorXd& x, const VectorXd& pi, Solution& s) const {
     s.x = x;
     s.wrench_dual = pi.head<6>();
     const int ne = static_cast<int>(p_.equalities().size());
@@ -113,7 +113,6 @@ class Polisher {
       // L = φ + π (μ fz − ||u||), c ≥ 0 ⇒ λ = −π and s = λ ∇c.
       s.cone_dual.segment<3>(3 * surface_[k]) = -pi[surface_row_ + k] * Vector3d(-u.x(), -u.y(), force.friction);
     }
-    (void)set;
   }
 
   double scale() const { return scale_; }
@@ -249,7 +248,7 @@ bool polishSolution(const Program& program, Solution& s, double force_scale, dou
       continue;
     }
     Solution trial = s;
-    polisher.exportDuals(set, x_try, pi, trial);
+    polisher.exportDuals(x_try, pi, trial);
     const double violation = worstViolation(program, trial, polisher.scale());
     if (violation < best_violation) best_violation = violation, best = trial;
     bool changed = false;

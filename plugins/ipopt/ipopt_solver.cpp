@@ -4,8 +4,6 @@
 #include <IpSolveStatistics.hpp>
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "forcedist/kkt.hpp"
 #include "forcedist/polish.hpp"
@@ -104,16 +102,14 @@ class IpoptSolver final : public Solver {
       if (attempt == Attempt::warm && !(options_.warm_start && has_previous_)) continue;
       has_certified_ = false;
       current_scale_ = scale;
-      last = runOnce(program, scale, attempt);
+      last = runOnce(scale, attempt);
       solution.iterations += iterationCount();
       if (has_certified_) {  // stopped by certifyIterate()
-        const int iterations = solution.iterations;
         std::swap(solution.x, certified_.x);
         copyDuals(certified_, solution);
         solution.objective = certified_.objective;
-        solution.iterations = iterations;
         solution.status = Status::optimal;
-        remember(*optimize_, true, scale);
+        remember(*optimize_, solution.x);
         return;
       }
       const bool converged = last == Ipopt::Solve_Succeeded || last == Ipopt::Solved_To_Acceptable_Level;
@@ -121,7 +117,7 @@ class IpoptSolver final : public Solver {
       // A run that stopped early can still have reached the optimum: certify it either way.
       if (certify(program, scale, solution) == Status::optimal) {
         solution.status = Status::optimal;
-        remember(*optimize_, true, scale);
+        remember(*optimize_, solution.x);
         return;
       }
       if (last == Ipopt::Infeasible_Problem_Detected) break;
@@ -144,8 +140,7 @@ class IpoptSolver final : public Solver {
     }
   }
 
-  Ipopt::ApplicationReturnStatus runOnce(const Program& program, double scale, Attempt attempt) {
-    (void)program;
+  Ipopt::ApplicationReturnStatus runOnce(double scale, Attempt attempt) {
     const bool warm = attempt == Attempt::warm;
     optimize_->prepare(scale, warm ? &previous_x_ : nullptr, warm ? &previous_lambda_ : nullptr,
                        warm ? &previous_z_ : nullptr);
@@ -253,12 +248,11 @@ class IpoptSolver final : public Solver {
     }
   }
 
-  /// Keeps x physical (prepare() divides by the next instance's scale) and the
-  /// multipliers scaled (consecutive instances have similar scales).
-  void remember(const IpoptProgram& p, bool good, double scale) {
-    has_previous_ = good;
-    if (!good) return;
-    previous_x_ = scale * p.x;
+  /// Keeps the certified x physical (prepare() divides by the next instance's
+  /// scale) and Ipopt's multipliers scaled (consecutive instances have similar scales).
+  void remember(const IpoptProgram& p, const VectorXd& certified_x) {
+    has_previous_ = true;
+    previous_x_ = certified_x;
     previous_lambda_ = p.lambda;
     previous_z_ = p.z_lower;
   }
