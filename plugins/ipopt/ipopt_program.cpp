@@ -95,7 +95,8 @@ bool IpoptProgram::get_bounds_info(Index n, Number* x_l, Number* x_u, Index, Num
     x_l[i] = -kInfinity;
     x_u[i] = kInfinity;
   }
-  for (const ForceBlock& force : program_.forces()) x_l[force.offset + 2] = 0.0;
+  if (cone_form == ConeForm::quotient)
+    for (const ForceBlock& force : program_.forces()) x_l[force.offset + 2] = 0.0;
   const Vector6d& w = program_.wrenchTarget();
   for (int r = 0; r < num_wrench_; ++r) g_l[wrenchRow() + r] = g_u[wrenchRow() + r] = w[r] / scale_;
   for (int k = 0; k < num_eq_; ++k) g_l[equalityRow() + k] = g_u[equalityRow() + k] = eq_rows_[k]->rhs / scale_;
@@ -174,10 +175,9 @@ bool IpoptProgram::eval_g(Index, const Number* xs, bool, Index, Number* g) {
   for (int k = 0; k < num_ineq_; ++k) g[inequalityRow() + k] = row_value(*ineq_rows_[k]);
   for (int j = 0; j < num_cones_; ++j) {
     const ForceBlock& force = program_.forces()[j];
-    const double fx = xs[force.offset], fy = xs[force.offset + 1], fz = xs[force.offset + 2];
-    if (!(fz > 0)) return false;  // outside the domain: Ipopt shortens the step
-    const double mu = force.friction;
-    g[coneRow() + j] = mu * fz - (fx * fx + fy * fy) / (mu * fz);
+    double value = 0;
+    if (!coneValue(force, xs + force.offset, value)) return false;  // Ipopt shortens the step
+    g[coneRow() + j] = value;
   }
   return true;
 }
@@ -205,12 +205,9 @@ bool IpoptProgram::eval_jac_g(Index, const Number* xs, bool, Index, Index, Index
     for (double a : ineq_rows_[e]->coefficients) values[k++] = a;
   for (int j = 0; j < num_cones_; ++j) {
     const ForceBlock& force = program_.forces()[j];
-    const double fx = xs[force.offset], fy = xs[force.offset + 1], fz = xs[force.offset + 2];
-    if (!(fz > 0)) return false;
-    const double mu = force.friction;
-    values[k++] = -2 * fx / (mu * fz);
-    values[k++] = -2 * fy / (mu * fz);
-    values[k++] = mu + (fx * fx + fy * fy) / (mu * fz * fz);
+    const Vector3d dg = coneGradient(force, Vector3d(xs[force.offset], xs[force.offset + 1], xs[force.offset + 2]));
+    if (!dg.allFinite()) return false;
+    for (int a = 0; a < 3; ++a) values[k++] = dg[a];
   }
   return true;
 }
@@ -229,18 +226,58 @@ bool IpoptProgram::eval_h(Index, const Number* xs, bool, Number obj_factor, Inde
   for (int j = 0; j < num_cones_; ++j) {
     const ForceBlock& force = program_.forces()[j];
     const int o = force.offset;
-    const double fx = xs[o], fy = xs[o + 1], fz = xs[o + 2];
-    if (!(fz > 0)) return false;
-    const double mu = force.friction, l = lambda_in[coneRow() + j];
-    const double d = mu * fz;
-    // ∇²g: −2/(μ fz) on (fx, fy); 2 f_t/(μ fz²) across; −2||f_t||²/(μ fz³) on fz.
-    values[hessianIndex(o, o)] += l * (-2 / d);
-    values[hessianIndex(o + 1, o + 1)] += l * (-2 / d);
-    values[hessianIndex(o + 2, o)] += l * (2 * fx / (d * fz));
-    values[hessianIndex(o + 2, o + 1)] += l * (2 * fy / (d * fz));
-    values[hessianIndex(o + 2, o + 2)] += l * (-2 * (fx * fx + fy * fy) / (d * fz * fz));
+    const Matrix3d Hg = coneHessian(force, Vector3d(xs[o], xs[o + 1], xs[o + 2]));
+    if (!Hg.allFinite()) return false;
+    const double l = lambda_in[coneRow() + j];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c <= r; ++c)
+        if (Hg(r, c) != 0.0) values[hessianIndex(o + r, o + c)] += l * Hg(r, c);
   }
   return true;
+}
+
+bool IpoptProgram::coneValue(const ForceBlock& force, const double* f, double& value) const {
+  const double mu = force.friction;
+  if (cone_form == ConeForm::quotient) {
+    if (!(f[2] > 0)) return false;
+    value = mu * f[2] - (f[0] * f[0] + f[1] * f[1]) / (mu * f[2]);
+  } else {
+    const double r = std::sqrt(f[0] * f[0] + f[1] * f[1] + mu * mu * f[2] * f[2]);
+    if (!(r > 0)) return false;
+    value = std::sqrt(2.0) * mu * f[2] - r;
+  }
+  return true;
+}
+
+Vector3d IpoptProgram::coneGradient(const ForceBlock& force, const Vector3d& f) const {
+  const double mu = force.friction;
+  if (cone_form == ConeForm::quotient) {
+    const double d = mu * f.z();
+    return Vector3d(-2 * f.x() / d, -2 * f.y() / d, mu + f.head<2>().squaredNorm() / (d * f.z()));
+  }
+  const Vector3d v(f.x(), f.y(), mu * f.z());
+  const double r = v.norm();
+  return Vector3d(-v.x() / r, -v.y() / r, std::sqrt(2.0) * mu - mu * v.z() / r);
+}
+
+Matrix3d IpoptProgram::coneHessian(const ForceBlock& force, const Vector3d& f) const {
+  const double mu = force.friction;
+  Matrix3d H = Matrix3d::Zero();
+  if (cone_form == ConeForm::quotient) {
+    // −2/(μ fz) on (fx, fy); 2 f_t/(μ fz²) across; −2||f_t||²/(μ fz³) on fz.
+    const double d = mu * f.z();
+    H(0, 0) = H(1, 1) = -2 / d;
+    H(2, 0) = H(0, 2) = 2 * f.x() / (d * f.z());
+    H(2, 1) = H(1, 2) = 2 * f.y() / (d * f.z());
+    H(2, 2) = -2 * f.head<2>().squaredNorm() / (d * f.z() * f.z());
+    return H;
+  }
+  // g = √2 μ fz − ||D f|| with D = diag(1, 1, μ): ∇²g = −D (I − v̂v̂ᵀ) D / ||v||.
+  const Vector3d d(1.0, 1.0, mu);
+  const Vector3d v = d.asDiagonal() * f;
+  const double r = v.norm();
+  const Vector3d vh = v / r;
+  return -(d.asDiagonal() * (Matrix3d::Identity() - vh * vh.transpose()) * d.asDiagonal()) / r;
 }
 
 int IpoptProgram::hessianIndex(int row, int col) const {

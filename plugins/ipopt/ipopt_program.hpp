@@ -1,13 +1,20 @@
 #pragma once
 // The assembled Program as an Ipopt TNLP, in scaled variables x̃ = x / F.
 //
-// Friction cones are written as the concave function
+// Friction cones are written, by default, as the concave function
 //     g(f) = μ fz − (fx² + fy²) / (μ fz) ≥ 0,  with the bound fz ≥ 0,
 // which equals the exact cone on fz > 0. Unlike μ²fz² − fx² − fy² ≥ 0, its
 // gradient never vanishes (∂g/∂fz ≥ μ) and stays bounded on the cone
-// (|∂g/∂(fx,fy)| ≤ 2), so constraint qualification holds even at the apex,
-// where an unloaded vertex or hand sits. Ipopt keeps fz strictly inside its
-// bound (bound_relax_factor = 0), so g is always defined.
+// (|∂g/∂(fx,fy)| ≤ 2), so it does not report success at wrong points where an
+// unloaded vertex or hand sits at the apex. Ipopt keeps fz strictly inside
+// its bound (bound_relax_factor = 0), so g is always defined. Near the apex
+// Ipopt's multipliers still depend on the direction from which fz → 0, so the
+// solver certifies and polishes iterates itself (docs/formulation.md).
+//
+// A second exact form, g(f) = √2 μ fz − sqrt(fx² + fy² + μ² fz²) ≥ 0 (square
+// it: μ²fz² ≥ fx² + fy², and g ≥ 0 forces fz ≥ 0), needs no bound and is
+// smooth everywhere but at f = 0; the solver falls back to it when the
+// quotient form does not certify.
 #include <IpTNLP.hpp>
 
 #include <functional>
@@ -25,6 +32,15 @@ class IpoptProgram final : public Ipopt::TNLP {
   };
 
   IpoptProgram(const Program& program, Mode mode);
+
+  /// How each cone is written (both are exact; see the header comment).
+  enum class ConeForm {
+    quotient,  ///< μ fz − (fx² + fy²)/(μ fz) ≥ 0 with the bound fz ≥ 0
+    norm,      ///< √2 μ fz − sqrt(fx² + fy² + μ² fz²) ≥ 0, no bound
+  };
+  ConeForm cone_form = ConeForm::quotient;
+  /// ∇g of force j's cone function at f (scaled units).
+  Vector3d coneGradient(const ForceBlock& force, const Vector3d& f) const;
 
   /// Sets the numbers of this instance: scale and starting point.
   void prepare(double scale, const VectorXd* warm_x, const VectorXd* warm_lambda,
@@ -79,6 +95,8 @@ class IpoptProgram final : public Ipopt::TNLP {
                          Ipopt::IpoptCalculatedQuantities* cq) override;
 
  private:
+  bool coneValue(const ForceBlock& force, const double* f, double& value) const;
+  Matrix3d coneHessian(const ForceBlock& force, const Vector3d& f) const;
   bool evalObjective(const Ipopt::Number* x, double* value, double* gradient, MatrixXd* hessian);
   int hessianIndex(int row, int col) const;
 

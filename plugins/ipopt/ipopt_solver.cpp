@@ -88,7 +88,7 @@ class IpoptSolver final : public Solver {
     return scale;
   }
 
-  enum class Attempt { warm, cold_adaptive, cold_monotone };
+  enum class Attempt { warm, cold_adaptive, cold_monotone, cold_norm_form };
 
   void solveOrThrow(const Program& program, Solution& solution) {
     const double scale = scaleOf(program);
@@ -97,8 +97,9 @@ class IpoptSolver final : public Solver {
     Ipopt::ApplicationReturnStatus last = Ipopt::Internal_Error;
     // Ipopt's answer is only taken once it is certified; when it is not, the
     // instance is retried from a cold start, then with a monotone barrier
-    // (more robust near the cone apex, slower).
-    for (Attempt attempt : {Attempt::warm, Attempt::cold_adaptive, Attempt::cold_monotone}) {
+    // (more robust near the cone apex, slower), then with the other cone form.
+    for (Attempt attempt : {Attempt::warm, Attempt::cold_adaptive, Attempt::cold_monotone,
+                            Attempt::cold_norm_form}) {
       if (attempt == Attempt::warm && !(options_.warm_start && has_previous_)) continue;
       has_certified_ = false;
       current_scale_ = scale;
@@ -147,6 +148,8 @@ class IpoptSolver final : public Solver {
     auto& o = *app_->Options();
     o.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
     o.SetStringValue("mu_strategy", attempt == Attempt::cold_monotone ? "monotone" : "adaptive");
+    optimize_->cone_form = attempt == Attempt::cold_norm_form ? IpoptProgram::ConeForm::norm
+                                                              : IpoptProgram::ConeForm::quotient;
     return app_->OptimizeTNLP(optimize_);
   }
 
@@ -238,10 +241,7 @@ class IpoptSolver final : public Solver {
     s.inequality_dual = scale * lambda.segment(p.inequalityRow(), s.inequality_dual.size());
     for (int j = 0; j < program.numForces(); ++j) {
       const ForceBlock& force = program.forces()[j];
-      const Vector3d f = p.x.segment<3>(force.offset);
-      const double mu = force.friction, fz = std::max(f.z(), 1e-300);
-      const Vector3d dg(-2 * f.x() / (mu * fz), -2 * f.y() / (mu * fz),
-                        mu + f.head<2>().squaredNorm() / (mu * fz * fz));
+      const Vector3d dg = p.coneGradient(force, p.x.segment<3>(force.offset));
       // Ipopt's λ ≤ 0 for g ≥ 0; the bound fz ≥ 0 adds z_L along the normal.
       s.cone_dual.segment<3>(3 * j) =
           scale * (-lambda[p.coneRow() + j] * dg + Vector3d(0, 0, p.z_lower[force.offset + 2]));
