@@ -169,7 +169,7 @@ class IpoptSolver final : public Solver {
   bool certifyPoint(const Program& program, double scale, Solution& candidate) {
     // The active set is guessed from distances to the constraints; try a few
     // thresholds before giving up on the polish.
-    for (double active_tol : {1e-6, 1e-8, 1e-4}) {
+    for (double active_tol : {1e-6, 1e-8, 1e-4, 1e-2}) {
       Solution polished = candidate;
       if (!polishSolution(program, polished, scale, active_tol) ||
           !program.evalObjective(polished.x, workspace_, polished.objective, nullptr, nullptr))
