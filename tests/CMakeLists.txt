@@ -26,6 +26,7 @@ endfunction()
 
 forcedist_test(test_polygon)
 forcedist_test(test_wrench_map)
+forcedist_test(test_program)
 forcedist_test(test_objectives)
 forcedist_test(test_contacts)
 forcedist_test(test_config)

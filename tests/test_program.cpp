@@ -1,0 +1,85 @@
+// Assembly of what terms declare: auxiliary variables and linear constraints
+// get global indices, and the solver honours them.
+#include <gtest/gtest.h>
+
+#include "forcedist/kkt.hpp"
+#include "test_support.hpp"
+
+using namespace forcedist;
+
+namespace {
+
+// Minimises t² + ε||f||² with fz_j ≤ t for every force of every contact: the
+// largest vertex load, through one auxiliary variable and one row per force.
+class PeakLoad final : public ObjectiveTerm {
+ protected:
+  void doBind(TermBinder& binder) override {
+    std::vector<int> offsets;
+    for (size_t c = 0; c < binder.contacts().size(); ++c) {
+      offsets.push_back(binder.useContactForces(static_cast<int>(c)));
+      forces_ += binder.contacts()[c].numForces();
+    }
+    peak_ = binder.addAuxiliary("peak");
+    for (size_t c = 0; c < offsets.size(); ++c)
+      for (int j = 0; j < binder.contacts()[c].numForces(); ++j)
+        binder.addLinearConstraint({offsets[c] + 3 * j + 2, peak_}, {1.0, -1.0},
+                                   ConstraintSense::less_equal, 0.0);
+  }
+  bool doEval(const VectorXd& x, double& value, VectorXd* g, MatrixXd* H) const override {
+    const double eps = 1e-6;
+    value = x[peak_] * x[peak_] + eps * x.head(3 * forces_).squaredNorm();
+    if (g) {
+      g->setZero();
+      g->head(3 * forces_) = 2 * eps * x.head(3 * forces_);
+      (*g)[peak_] = 2 * x[peak_];
+    }
+    if (H) {
+      H->setZero();
+      H->diagonal().head(3 * forces_).setConstant(2 * eps);
+      (*H)(peak_, peak_) = 2;
+    }
+    return true;
+  }
+
+ private:
+  int forces_ = 0, peak_ = -1;
+};
+
+}  // namespace
+
+TEST(Program, TermAuxiliariesAndConstraintsAreAssembledAndSolved) {
+  Registries registries = test::builtinRegistries();
+  Stack base = test::stackFromYaml(R"(
+contacts:
+  - {name: foot, type: polygon, position: [0, 0, 0], rectangle: [0.2, 0.1], friction: 0.7}
+objectives: [{type: force_norm, weight: 0}]
+)", registries);
+  std::vector<TermItem> terms = {{"peak", "peak_load", 1.0, std::make_shared<PeakLoad>()}};
+  Program program(base.program->contacts(), terms);
+  ASSERT_EQ(program.numVariables(), 13);  // 4 vertex forces and the peak
+  EXPECT_EQ(program.variableNames().back(), "peak.peak");
+  ASSERT_EQ(program.inequalities().size(), 4u);
+  EXPECT_EQ(program.inequalities()[2].indices, (std::vector<int>{8, 12}));
+  EXPECT_TRUE(program.inequalities()[2].from_term);
+
+  auto solver = registries.solvers.get("ipopt").build([&] {
+    Params p;
+    for (const ParamSpec& spec : registries.solvers.get("ipopt").params) p.set(spec.name, spec.default_value);
+    return p;
+  }());
+  solver->setup(program);
+  Solution s = makeSolution(program);
+  Wrench w;
+  w.force = Vector3d(0, 0, 400);  // through the centre: every vertex carries 100 N
+  program.setWrench(w);
+  ASSERT_EQ(solveInstance(program, *solver, s), Status::optimal) << s.reason;
+  EXPECT_NEAR(s.x[12], 100.0, 1e-6);
+  for (int j = 0; j < 4; ++j) EXPECT_NEAR(s.x[3 * j + 2], 100.0, 1e-6);
+  // Every row is tight; stationarity in the peak says 2 t = Σ z_k (the
+  // individual z_k are not unique: the wrench rows absorb part of them).
+  for (int k = 0; k < 4; ++k) EXPECT_GE(s.inequality_dual[k], -1e-9);
+  EXPECT_NEAR(s.inequality_dual.sum(), 2 * s.x[12], 1e-6);
+  Program::Workspace ws = program.makeWorkspace();
+  VectorXd scratch;
+  EXPECT_LE(kktResiduals(program, s, ws, scratch).max(), 1e-6);
+}
