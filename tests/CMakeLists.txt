@@ -32,7 +32,7 @@ forcedist_test(test_contacts)
 forcedist_test(test_config)
 forcedist_test(test_wrench_series)
 forcedist_test(test_plugin_loader)
-forcedist_test(test_ipopt_solver)
+forcedist_test(test_solver_battery)
 forcedist_test(test_cli)
 
 # Packaging: install to a scratch prefix, then build examples/plugin out of tree.

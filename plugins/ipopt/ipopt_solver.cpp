@@ -209,27 +209,33 @@ class IpoptSolver final : public Solver {
     return Status::numerical_error;
   }
 
+  /// Minimises ||A f − w|| over the admissible forces; a non-zero residual r
+  /// gives y = r/||r|| with inf yᵀA f − yᵀw = ||r|| > 0 at the exact minimiser.
+  /// Whatever Ipopt's status, y is only taken once that margin, computed in
+  /// closed form, is positive: the proof does not depend on the solve.
   bool certifyInfeasible(const Program& program, double scale, Solution& solution) {
-    feasibility_->prepare(scale, nullptr, nullptr, nullptr);
-    app_->Options()->SetStringValue("warm_start_init_point", "no");
-    const Ipopt::ApplicationReturnStatus rc = app_->OptimizeTNLP(feasibility_);
-    solution.iterations += iterationCount();
-    if (rc != Ipopt::Solve_Succeeded && rc != Ipopt::Solved_To_Acceptable_Level) return false;
     const auto nf = program.numForceVariables();
-    const Vector6d residual =
-        program.wrenchMap().leftCols(nf) * feasibility_->x - program.wrenchTarget() / scale;
-    if (residual.norm() <= 1e-7) return false;  // feasible after all
-    const Vector6d y = residual.normalized();
-    // The infimum in the margin is exact, so a positive margin is a proof.
-    if (infeasibilityMargin(program, y) <= 1e-9 * std::max(1.0, program.wrenchTarget().norm()))
-      return false;
-    solution.status = Status::infeasible;
-    solution.reason = "no admissible contact forces produce this wrench";
-    solution.certificate = y;
-    solution.has_certificate = true;
-    solution.x.head(nf) = scale * feasibility_->x;  // the closest achievable wrench
-    solution.x.tail(solution.x.size() - nf).setZero();
-    return true;
+    app_->Options()->SetStringValue("warm_start_init_point", "no");
+    for (auto form : {IpoptProgram::ConeForm::quotient, IpoptProgram::ConeForm::norm}) {
+      feasibility_->cone_form = form;
+      feasibility_->prepare(scale, nullptr, nullptr, nullptr);
+      app_->OptimizeTNLP(feasibility_);
+      solution.iterations += iterationCount();
+      const Vector6d residual =
+          program.wrenchMap().leftCols(nf) * feasibility_->x - program.wrenchTarget() / scale;
+      if (!residual.allFinite() || residual.norm() <= 1e-7) continue;  // feasible, or no answer
+      const Vector6d y = residual.normalized();
+      if (infeasibilityMargin(program, y) <= 1e-9 * std::max(1.0, program.wrenchTarget().norm()))
+        continue;
+      solution.status = Status::infeasible;
+      solution.reason = "no admissible contact forces produce this wrench";
+      solution.certificate = y;
+      solution.has_certificate = true;
+      solution.x.head(nf) = scale * feasibility_->x;  // the closest achievable wrench
+      solution.x.tail(solution.x.size() - nf).setZero();
+      return true;
+    }
+    return false;
   }
 
   void fillDuals(const Program& program, const IpoptProgram& p, double scale, Solution& s) const {

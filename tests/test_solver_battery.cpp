@@ -1,6 +1,7 @@
-// The ipopt reference solver: certified optima on random feasible problems,
-// the unique single-support answer, infeasibility with verified certificates,
-// and bad input that does not break the next solve.
+// One battery of problems run over every registered solver plugin: certified
+// optima on random feasible problems, the unique single-support answer,
+// infeasibility with verified certificates, and bad input that does not break
+// the next solve.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -27,7 +28,7 @@ struct Problem {
 // 1–4 contacts mixing tilted polygons and points, μ in [0.3, 1.0], optional
 // normal-force bounds, random term weights; the wrench comes from random
 // admissible forces so the problem is feasible.
-Problem randomProblem(std::mt19937& rng, Registries& registries) {
+Problem randomProblem(std::mt19937& rng, Registries& registries, const std::string& solver) {
   std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
   const int n = 1 + static_cast<int>(4 * unit(rng)) % 4;
   std::vector<ContactModel> contacts;
@@ -80,18 +81,20 @@ Problem randomProblem(std::mt19937& rng, Registries& registries) {
   w.moment = target.tail<3>();
   w.reference_point = p.program->momentPoint();
   p.program->setWrench(w);
-  p.solver = registries.solvers.get("ipopt").build(defaults(registries.solvers.get("ipopt").params));
+  p.solver = registries.solvers.get(solver).build(defaults(registries.solvers.get(solver).params));
   p.solver->setup(*p.program);
   return p;
 }
 
-Stack singleFoot(Registries& registries) {
+Stack singleFoot(Registries& registries, const std::string& solver) {
   return test::stackFromYaml(R"(
 contacts:
   - {name: foot, type: polygon, position: [0, 0, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0], friction: 0.7, effort_point: [0, 0, 0.08]}
 objectives: [{type: ankle_effort}]
-)", registries);
+solver: {type: )" + solver + "}\n", registries);
 }
+
+class SolverBattery : public ::testing::TestWithParam<std::string> {};
 
 Wrench zmpWrench(double fz, const Vector2d& zmp, const Vector2d& shear = Vector2d::Zero()) {
   Wrench w;
@@ -102,14 +105,15 @@ Wrench zmpWrench(double fz, const Vector2d& zmp, const Vector2d& shear = Vector2
 
 }  // namespace
 
-TEST(IpoptSolver, RandomFeasibleProblemsAreCertifiedOptimal) {
+TEST_P(SolverBattery, RandomFeasibleProblemsAreCertifiedOptimal) {
   Registries registries = test::builtinRegistries();
   std::mt19937 rng(2024);
+  const std::string solver = GetParam();
   int optimal = 0;
   const int trials = 300;
   for (int trial = 0; trial < trials; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
-    Problem p = randomProblem(rng, registries);
+    Problem p = randomProblem(rng, registries, solver);
     Solution s = makeSolution(*p.program);
     const Status status = solveInstance(*p.program, *p.solver, s);
     if (status != Status::optimal) {
@@ -147,9 +151,9 @@ TEST(IpoptSolver, RandomFeasibleProblemsAreCertifiedOptimal) {
   EXPECT_EQ(optimal, trials);
 }
 
-TEST(IpoptSolver, SingleSupportGivesTheUniqueAnswerCopEqualsZmp) {
+TEST_P(SolverBattery, SingleSupportGivesTheUniqueAnswerCopEqualsZmp) {
   Registries registries = test::builtinRegistries();
-  Stack stack = singleFoot(registries);
+  Stack stack = singleFoot(registries, GetParam());
   Solution s = makeSolution(*stack.program);
   for (const Vector2d& zmp : {Vector2d(0.03, 0.0), Vector2d(0.12, -0.05), Vector2d(-0.07, 0.055)}) {
     stack.program->setWrench(zmpWrench(600, zmp, Vector2d(40, -25)));
@@ -159,9 +163,9 @@ TEST(IpoptSolver, SingleSupportGivesTheUniqueAnswerCopEqualsZmp) {
   }
 }
 
-TEST(IpoptSolver, ZmpATenthOfAMillimetreInsideTheEdge) {
+TEST_P(SolverBattery, ZmpATenthOfAMillimetreInsideTheEdge) {
   Registries registries = test::builtinRegistries();
-  Stack stack = singleFoot(registries);
+  Stack stack = singleFoot(registries, GetParam());
   Solution s = makeSolution(*stack.program);
   const Vector2d zmp(0.14 - 1e-4, 0.0);
   stack.program->setWrench(zmpWrench(600, zmp));
@@ -171,18 +175,18 @@ TEST(IpoptSolver, ZmpATenthOfAMillimetreInsideTheEdge) {
   EXPECT_LT(s.contacts[0].point_forces[1].norm(), 1.0);
 }
 
-TEST(IpoptSolver, ZeroWrenchNeedsNoForce) {
+TEST_P(SolverBattery, ZeroWrenchNeedsNoForce) {
   Registries registries = test::builtinRegistries();
-  Stack stack = singleFoot(registries);
+  Stack stack = singleFoot(registries, GetParam());
   Solution s = makeSolution(*stack.program);
   stack.program->setWrench(Wrench{});
   ASSERT_EQ(solveInstance(*stack.program, *stack.solver, s), Status::optimal) << s.reason;
   EXPECT_LT(s.x.norm(), 1e-9);
 }
 
-TEST(IpoptSolver, InfeasibleWrenchesComeBackInfeasibleWithACertificate) {
+TEST_P(SolverBattery, InfeasibleWrenchesComeBackInfeasibleWithACertificate) {
   Registries registries = test::builtinRegistries();
-  Stack stack = singleFoot(registries);
+  Stack stack = singleFoot(registries, GetParam());
   Solution s = makeSolution(*stack.program);
   const Wrench cases[] = {zmpWrench(600, Vector2d(0.25, 0.0)),             // ZMP ahead of the toes
                           zmpWrench(600, Vector2d(0.0, -0.1)),             // beside the foot
@@ -199,9 +203,9 @@ TEST(IpoptSolver, InfeasibleWrenchesComeBackInfeasibleWithACertificate) {
   EXPECT_EQ(solveInstance(*stack.program, *stack.solver, s), Status::optimal);
 }
 
-TEST(IpoptSolver, NanWrenchIsInvalidInputAndTheNextSolveWorks) {
+TEST_P(SolverBattery, NanWrenchIsInvalidInputAndTheNextSolveWorks) {
   Registries registries = test::builtinRegistries();
-  Stack stack = singleFoot(registries);
+  Stack stack = singleFoot(registries, GetParam());
   Solution s = makeSolution(*stack.program);
   Wrench bad = zmpWrench(600, Vector2d(0.03, 0));
   bad.moment.x() = std::numeric_limits<double>::quiet_NaN();
@@ -211,9 +215,18 @@ TEST(IpoptSolver, NanWrenchIsInvalidInputAndTheNextSolveWorks) {
   EXPECT_EQ(solveInstance(*stack.program, *stack.solver, s), Status::optimal);
 }
 
-TEST(IpoptSolver, DoubleSupportWithAFootOnARamp) {
+TEST_P(SolverBattery, DoubleSupportWithAFootOnARamp) {
   Registries registries = test::builtinRegistries();
-  Stack stack = loadStack(test::sourcePath("examples/stacks/ramp.yaml"), registries);
+  Registries fresh = test::builtinRegistries();
+  Stack ramp = loadStack(test::sourcePath("examples/stacks/ramp.yaml"), fresh);
+  // The same ramp stack with the solver under test.
+  Stack stack = test::stackFromYaml(R"(
+contacts:
+  - {name: left_foot, type: polygon, position: [0.0, 0.1, 0.0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0.0], friction: 0.7, effort_point: [0.0, 0.0, 0.08]}
+  - {name: right_foot, type: polygon, position: [0.0, -0.1, 0.02], rpy: [0, -0.17453292519943295, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0.0], friction: 0.7, effort_point: [0.0, 0.0, 0.08]}
+objectives: [{type: ankle_effort}]
+solver: {type: )" + GetParam() + "}\n", registries);
+  ASSERT_EQ(stack.program->numVariables(), ramp.program->numVariables());
   Solution s = makeSolution(*stack.program);
   stack.program->setWrench(zmpWrench(588.6, Vector2d(0.03, 0.0)));
   ASSERT_EQ(solveInstance(*stack.program, *stack.solver, s), Status::optimal) << s.reason;
@@ -221,3 +234,9 @@ TEST(IpoptSolver, DoubleSupportWithAFootOnARamp) {
   const Vector3d world = stack.program->pose(1).rotation * s.contacts[1].force + s.contacts[0].force;
   EXPECT_LT((world - Vector3d(0, 0, 588.6)).norm(), 1e-6);
 }
+
+INSTANTIATE_TEST_SUITE_P(EverySolver, SolverBattery, ::testing::ValuesIn([] {
+                           Registries registries = test::builtinRegistries();
+                           return registries.solvers.names();
+                         }()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
