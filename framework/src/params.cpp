@@ -103,6 +103,12 @@ bool Params::has(const std::string& name) const {
   return it != values_.end() && !std::holds_alternative<std::monostate>(it->second);
 }
 
+const ParamValue& Params::value(const std::string& name) const {
+  auto it = values_.find(name);
+  if (it == values_.end()) throw std::logic_error("parameter '" + name + "' is not declared");
+  return it->second;
+}
+
 template <class T>
 const T& Params::get(const std::string& name) const {
   auto it = values_.find(name);

@@ -229,17 +229,10 @@ void Loader::describeParams(std::ostream& out, const std::vector<ParamSpec>& spe
                             const Params& params, const std::set<std::string>& skip) {
   for (const ParamSpec& spec : specs) {
     if (skip.count(spec.name) || !params.has(spec.name)) continue;
+    // Reuse the default printer for the resolved value.
     ParamSpec shown = spec;
     shown.required = false;
-    // Reuse the default printer for the resolved value.
-    if (spec.type == ParamType::number) shown.default_value = params.number(spec.name);
-    else if (spec.type == ParamType::integer) shown.default_value = params.integer(spec.name);
-    else if (spec.type == ParamType::boolean) shown.default_value = params.boolean(spec.name);
-    else if (spec.type == ParamType::string) shown.default_value = params.string(spec.name);
-    else if (spec.type == ParamType::vec2) shown.default_value = params.vec2(spec.name);
-    else if (spec.type == ParamType::vec3) shown.default_value = params.vec3(spec.name);
-    else if (spec.type == ParamType::vec2_list) shown.default_value = params.vec2List(spec.name);
-    else shown.default_value = params.stringList(spec.name);
+    shown.default_value = params.value(spec.name);
     out << ' ' << spec.name << '=' << shown.defaultText();
   }
 }

@@ -297,13 +297,12 @@ bool IpoptProgram::intermediate_callback(Ipopt::AlgorithmMode mode, Index, Numbe
 
 void IpoptProgram::finalize_solution(Ipopt::SolverReturn s, Index n, const Number* xs,
                                      const Number* z_l, const Number*, Index m, const Number*,
-                                     const Number* lambda_out, Number obj_value,
+                                     const Number* lambda_out, Number,
                                      const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
   status = s;
   x = Eigen::Map<const VectorXd>(xs, n);
   z_lower = Eigen::Map<const VectorXd>(z_l, n);
   lambda = Eigen::Map<const VectorXd>(lambda_out, m);
-  objective = obj_value;
 }
 
 }  // namespace forcedist::plugins

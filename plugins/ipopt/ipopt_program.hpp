@@ -54,8 +54,6 @@ class IpoptProgram final : public Ipopt::TNLP {
   // Results of the last solve, scaled.
   Ipopt::SolverReturn status = Ipopt::INTERNAL_ERROR;
   VectorXd x, lambda, z_lower;
-  double objective = 0;
-  int iterations = 0;
 
   int numConstraints() const { return num_wrench_ + num_eq_ + num_ineq_ + num_cones_; }
   int wrenchRow() const { return 0; }

@@ -45,6 +45,8 @@ class Params {
  public:
   void set(const std::string& name, ParamValue value) { values_[name] = std::move(value); }
   bool has(const std::string& name) const;
+  /// The value as stored (monostate when unset); throws std::logic_error if undeclared.
+  const ParamValue& value(const std::string& name) const;
 
   double number(const std::string& name) const { return get<double>(name); }
   int integer(const std::string& name) const { return get<int>(name); }
