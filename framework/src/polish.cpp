@@ -234,8 +234,8 @@ bool polishSolution(const Program& program, Solution& s, double force_scale, dou
     VectorXd x_try = x;
     if (!polisher.solve(set, x_try, pi, max_newton_steps)) {
       // The guessed constraints cannot all hold: give up the one that is
-      // violated most (a surface force goes to the apex, an apex force onto
-      // the surface, a tight row is released) and try again from x.
+      // violated most (a surface force goes to the apex, an apex force into
+      // the cone's interior, a tight row is released) and try again from x.
       const int worst = polisher.worstConstraint();
       if (worst == -1) return false;
       if (worst <= -2) {

@@ -4,9 +4,10 @@
 // equality-constrained problem exactly with a few Newton steps:
 //   A x = w, E x = e, active rows of G x = h,
 //   f_j = 0 for forces at the cone apex, μ fz − ||(fx, fy)|| = 0 on the cone surface.
-// On success, x and every dual in `solution` are replaced and the caller still
-// checks kktResiduals() (the guessed active set may have been wrong, which
-// shows as a dual of the wrong sign). Setup-time code: allocates.
+// The guessed set is corrected a few rounds (primal-dual active-set steps).
+// On success, x and every dual in `solution` are replaced by the
+// least-violating polished point, and the caller still checks kktResiduals():
+// a wrong active set shows as a dual of the wrong sign. Setup-time code: allocates.
 #include "forcedist/program.hpp"
 #include "forcedist/solution.hpp"
 
