@@ -95,6 +95,7 @@ class IpoptSolver final : public Solver {
     solution.iterations = 0;
     bool any_converged = false;
     Ipopt::ApplicationReturnStatus last = Ipopt::Internal_Error;
+    Status last_status = Status::numerical_error;  // certify() of the last attempt's iterate
     // Ipopt's answer is only taken once it is certified; when it is not, the
     // instance is retried from a cold start, then with a monotone barrier
     // (more robust near the cone apex, slower), then with the other cone form.
@@ -116,7 +117,8 @@ class IpoptSolver final : public Solver {
       const bool converged = last == Ipopt::Solve_Succeeded || last == Ipopt::Solved_To_Acceptable_Level;
       any_converged = any_converged || converged;
       // A run that stopped early can still have reached the optimum: certify it either way.
-      if (certify(program, scale, solution) == Status::optimal) {
+      last_status = certify(program, scale, solution);
+      if (last_status == Status::optimal) {
         solution.status = Status::optimal;
         remember(*optimize_, solution.x);
         return;
@@ -125,9 +127,8 @@ class IpoptSolver final : public Solver {
     }
     has_previous_ = false;
     if (certifyInfeasible(program, scale, solution)) return;
-    // Report the last iterate honestly.
-    const Status status = certify(program, scale, solution);
-    if (status == Status::suboptimal) {
+    // Report the last iterate (already in `solution`) honestly.
+    if (last_status == Status::suboptimal) {
       solution.status = Status::suboptimal;
       solution.reason = "feasible, but Ipopt's answer failed the KKT certificate";
     } else if (last == Ipopt::Maximum_Iterations_Exceeded && !any_converged) {
