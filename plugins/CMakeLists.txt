@@ -1,1 +1,2 @@
 add_subdirectory(ipopt)
+add_subdirectory(interior_point)

@@ -2,6 +2,7 @@
 
 #include "forcedist/contacts/builtins.hpp"
 #include "forcedist/objectives/builtins.hpp"
+#include "forcedist/plugins/interior_point_solver.hpp"
 #include "forcedist/plugins/ipopt_solver.hpp"
 
 namespace forcedist::cli {
@@ -9,6 +10,7 @@ namespace forcedist::cli {
 void registerAllBuiltins(Registries& registries) {
   contacts::registerBuiltins(registries);
   objectives::registerBuiltins(registries);
+  registries.solvers.add(plugins::interiorPointSolverPlugin());
   registries.solvers.add(plugins::ipoptSolverPlugin());
 }
 

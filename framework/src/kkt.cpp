@@ -84,7 +84,13 @@ KktResiduals kktResiduals(const Program& program, const Solution& s, Program::Wo
 }
 
 double infeasibilityMargin(const Program& program, const Vector6d& y) {
-  const VectorXd c = program.wrenchMap().transpose() * y;
+  VectorXd scratch;
+  return infeasibilityMargin(program, y, scratch);
+}
+
+double infeasibilityMargin(const Program& program, const Vector6d& y, VectorXd& c) {
+  c.resize(program.numVariables());
+  c.noalias() = program.wrenchMap().transpose() * y;
   double total = 0;
   for (size_t ci = 0; ci < program.contacts().size(); ++ci) {
     const ContactModel& contact = program.contacts()[ci];

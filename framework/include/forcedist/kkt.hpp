@@ -37,5 +37,7 @@ void recoverMultipliers(const Program& program, Solution& solution, double force
 /// Program::wrenchMap/wrenchTarget). Positive means y proves the wrench infeasible.
 /// Term constraints are ignored (they only tie auxiliaries, always satisfiable).
 double infeasibilityMargin(const Program& program, const Vector6d& y);
+/// The same without allocation: `scratch` holds Aᵀy (resized once).
+double infeasibilityMargin(const Program& program, const Vector6d& y, VectorXd& scratch);
 
 }  // namespace forcedist

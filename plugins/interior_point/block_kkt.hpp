@@ -1,0 +1,63 @@
+#pragma once
+// The Newton system of the interior-point method, solved by its structure:
+//
+//   [ K  Aᵀ ] [dx]   [rx]      K = block-diagonal (one block per contact and
+//   [ A  0  ] [dy] = [ry]      the auxiliaries tied to it), A = the wrench rows
+//                              plus the terms' equality rows (few).
+//
+// Each block is factored on its own (K_b = L_b L_bᵀ), Y_b = K_b⁻¹ A_bᵀ, and
+// only the small Schur complement S = Σ A_b Y_b couples the blocks, so the
+// cost grows linearly with the number of contacts. Storage is sized once by
+// setup(); factor() and solve() allocate nothing.
+#include <vector>
+
+#include "forcedist/types.hpp"
+
+namespace forcedist::plugins {
+
+/// Groups variables that interact (a Hessian entry, an inequality row, the
+/// same contact) with union–find; each group becomes one block.
+class VariablePartition {
+ public:
+  explicit VariablePartition(int n);
+  void join(int a, int b);
+  /// Groups in order of their smallest variable; each group sorted.
+  std::vector<std::vector<int>> groups();
+
+ private:
+  int find(int a);
+  std::vector<int> parent_;
+};
+
+class BlockKkt {
+ public:
+  struct Block {
+    std::vector<int> vars;  ///< global indices, sorted
+    MatrixXd K;             ///< n_b × n_b; its lower triangle holds L_b after factor()
+    MatrixXd At;            ///< n_b × m: the block's columns of A, transposed
+    MatrixXd Y;             ///< K_b⁻¹ A_bᵀ
+    VectorXd v;             ///< scratch for one right-hand side
+  };
+
+  void setup(const std::vector<std::vector<int>>& groups, int num_variables, int num_rows);
+  int numBlocks() const { return static_cast<int>(blocks_.size()); }
+  Block& block(int b) { return blocks_[b]; }
+  const Block& block(int b) const { return blocks_[b]; }
+  /// Which block variable i is in, and where.
+  int blockOf(int i) const { return block_of_[i]; }
+  int positionOf(int i) const { return position_of_[i]; }
+
+  /// Factors every K_b (+ primal_reg·I) and S (+ dual_reg·I). False when a
+  /// pivot is not positive (the caller raises the regularisation).
+  bool factor(double primal_reg, double dual_reg);
+  /// Solves for (dx, dy) given rx (size n) and ry (size m).
+  void solve(const VectorXd& rx, const VectorXd& ry, VectorXd& dx, VectorXd& dy);
+
+ private:
+  std::vector<Block> blocks_;
+  std::vector<int> block_of_, position_of_;
+  MatrixXd S_;
+  VectorXd g_;
+};
+
+}  // namespace forcedist::plugins

@@ -1,0 +1,801 @@
+// Primal-dual interior-point method for the assembled program (program.hpp):
+//
+//   minimize φ(x)  s.t.  A x = b (wrench + term equalities),
+//                        G x + s = h, s ≥ 0 (linear inequalities),
+//                        s_j = D_j f_j ∈ Q (one Lorentz cone per force),
+//
+// with D f = (μ fz, fx, fy). Nesterov–Todd scaling, Mehrotra predictor–
+// corrector (CVXOPT's coneqp, with φ's Hessian at the iterate in place of P).
+// Everything is solved in units where the load is 1 (x = F x̃) and the
+// objective is O(1), so the tolerances are relative.
+#include "forcedist/plugins/interior_point_solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "block_kkt.hpp"
+#include "forcedist/kkt.hpp"
+#include "second_order_cone.hpp"
+
+namespace forcedist::plugins {
+namespace {
+
+struct Options {
+  double tolerance = 1e-9;
+  int max_iterations = 50;
+  double time_budget_us = 0;  ///< 0: no budget
+  bool warm_start = true;
+  double warm_margin = 1e-4;  ///< how far inside the cones a warm start is pushed (scaled units)
+  double certify_tolerance = 1e-8;  ///< a stalled best iterate at or below this is optimal
+  int refinement_steps = 0;   ///< iterative refinement of each Newton direction
+};
+
+/// A linear inequality Σ coef x ≤ rhs in block-local positions.
+struct InequalityRow {
+  int block = 0;
+  std::vector<int> positions;
+  std::vector<double> coefficients;
+  double rhs = 0;
+};
+
+struct ConeSlot {
+  int offset = 0;    ///< index of fx in x
+  int block = 0;
+  int position = 0;  ///< index of fx inside the block
+  double mu = 0;
+};
+
+/// Right-hand sides of the Newton system: r_x = ∇φ + Aᵀy + Gᵀz, r_y = A x − b,
+/// r_lin / r_cone = G x + s − h, and the complementarity targets c (λ ∘ (W⁻¹ds + W dz) = −c).
+struct Residuals {
+  VectorXd x, y, lin, cone, c_lin, c_cone;
+  void resize(int n, int m, int num_lin, int num_forces) {
+    x = VectorXd::Zero(n);
+    y = VectorXd::Zero(m);
+    lin = c_lin = VectorXd::Zero(num_lin);
+    cone = c_cone = VectorXd::Zero(3 * num_forces);
+  }
+};
+
+struct Direction {
+  VectorXd x, y, z_lin, s_lin, z_cone, s_cone;
+  void resize(int n, int m, int num_lin, int num_forces) {
+    x = VectorXd::Zero(n);
+    y = VectorXd::Zero(m);
+    z_lin = s_lin = VectorXd::Zero(num_lin);
+    z_cone = s_cone = VectorXd::Zero(3 * num_forces);
+  }
+};
+
+/// D f = (μ fz, fx, fy) and Dᵀ v = (v1, v2, μ v0).
+inline Vector3d applyD(const Vector3d& f, double mu) { return Vector3d(mu * f.z(), f.x(), f.y()); }
+inline Vector3d applyDt(const Vector3d& v, double mu) { return Vector3d(v[1], v[2], mu * v[0]); }
+
+class InteriorPointSolver final : public Solver {
+ public:
+  explicit InteriorPointSolver(Options options) : o_(options) {}
+
+  void setup(const Program& program) override;
+  void resetWarmStart() override { has_previous_ = false; }
+  void solve(const Program& program, Solution& solution) noexcept override;
+
+ private:
+  enum class Outcome { optimal, infeasible, stalled, max_iterations, out_of_time, numerical_error };
+
+  // --- one solve, in scaled units ---
+  void setScaling(const Program& program);
+  bool evaluate(const Program& program, bool with_hessian);
+  void computeResiduals();
+  bool assembleAndFactor(bool identity_scaling);
+  void newtonDirection(const Residuals& r, Direction& d, bool identity_scaling);
+  void newtonError(const Residuals& r, const Direction& d);
+  void stationarityOf(const Residuals& r, const Direction& d, VectorXd& out);
+  void solveNewton(const Residuals& r, Direction& d);
+  double maxStep(const Direction& d, double limit) const;
+  bool isCentred(double alpha) const;
+  void coldStart(const Program& program);
+  void warmStart();
+  Outcome iterate(const Program& program, int& iterations,
+                  std::chrono::steady_clock::time_point start);
+  bool certifiesInfeasibility(const Program& program);
+  void writeSolution(const Program& program, Solution& solution, Outcome outcome, int iterations);
+  void remember();
+  void storeBest(double merit, double primal);
+  void restoreBest();
+
+  Options o_;
+  int n_ = 0, m_ = 0, num_forces_ = 0, num_lin_ = 0, num_eq_ = 0;
+  bool quadratic_ = true;
+  double hessian_reference_ = 1.0;  ///< max |∂²φ/∂x_i²|, original units, sets the objective scale
+  BlockKkt kkt_;
+  std::vector<ConeSlot> cones_;
+  std::vector<InequalityRow> lin_;
+  std::vector<LinearRow> eq_;      ///< the terms' equality rows (global indices)
+  std::vector<MatrixXd> hessian_;  ///< per block, original units, weighted
+  std::vector<std::vector<int>> term_blocks_, term_positions_;  ///< per term and local index
+  Program::Workspace workspace_;
+
+  // Instance scaling: x = F x̃, φ̃ = c φ.
+  double F_ = 1, c_ = 1;
+  VectorXd b_, h_;
+
+  // Iterate and its residuals (scaled units).
+  VectorXd x_, y_, z_lin_, s_lin_, z_cone_, s_cone_;
+  VectorXd gradient_, x_original_;
+  double objective_ = 0;
+  Residuals res_, error_;  ///< the KKT residuals; the Newton system's own error (refinement)
+  double mu_ = 0;
+  // Scalings and directions.
+  std::vector<soc::Scaling> scaling_;
+  VectorXd lambda_lin_;
+  VectorXd u_cone_, q_cone_, q_lin_, rhs_x_, rhs_y_;
+  Direction d_, correction_;
+  VectorXd scratch_;
+
+  // The best iterate of this attempt (by its largest KKT measure).
+  double best_merit_ = 0, best_primal_ = 0;
+  VectorXd best_x_, best_y_, best_z_lin_, best_s_lin_, best_z_cone_, best_s_cone_;
+
+  // Warm start: the previous answer in original units.
+  bool has_previous_ = false;
+  VectorXd prev_x_, prev_y_, prev_z_lin_, prev_s_lin_, prev_z_cone_, prev_s_cone_;
+};
+
+void InteriorPointSolver::setup(const Program& program) {
+  n_ = program.numVariables();
+  num_forces_ = program.numForces();
+  eq_ = program.equalities();
+  num_eq_ = static_cast<int>(eq_.size());
+  m_ = 6 + num_eq_;
+  num_lin_ = static_cast<int>(program.inequalities().size());
+  quadratic_ = program.isQuadratic();
+  workspace_ = program.makeWorkspace();
+
+  // Blocks: each contact's forces, whatever an inequality row ties, and every
+  // pair a term's Hessian couples (found at two random points: a structural
+  // zero is zero at both, an entry that merely vanishes at one is not).
+  VariablePartition partition(n_);
+  for (size_t c = 0; c < program.contacts().size(); ++c) {
+    const int begin = program.contactOffset(static_cast<int>(c));
+    const int end = program.contactOffset(static_cast<int>(c) + 1);
+    for (int i = begin + 1; i < end; ++i) partition.join(begin, i);
+  }
+  for (const LinearRow& row : program.inequalities())
+    for (size_t k = 1; k < row.indices.size(); ++k) partition.join(row.indices[0], row.indices[k]);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.5, 1.5);
+  const auto& terms = program.terms();
+  for (size_t k = 0; k < terms.size(); ++k) {
+    const std::vector<int>& indices = program.termIndices(static_cast<int>(k));
+    const int L = static_cast<int>(indices.size());
+    for (int trial = 0; trial < 2; ++trial) {
+      VectorXd& xl = workspace_.local_x[k];
+      for (int a = 0; a < L; ++a) xl[a] = u(rng);
+      double value = 0;
+      if (!terms[k].term->eval(xl, value, &workspace_.local_gradient[k], &workspace_.local_hessian[k]))
+        throw std::runtime_error("objective term '" + terms[k].name + "' failed at a test point");
+      for (int a = 0; a < L; ++a)
+        for (int b = a + 1; b < L; ++b)
+          if (workspace_.local_hessian[k](a, b) != 0.0 || workspace_.local_hessian[k](b, a) != 0.0)
+            partition.join(indices[a], indices[b]);
+    }
+  }
+  kkt_.setup(partition.groups(), n_, m_);
+
+  // Where each term's local variables land in the blocks.
+  term_blocks_.assign(terms.size(), {});
+  term_positions_.assign(terms.size(), {});
+  for (size_t k = 0; k < terms.size(); ++k)
+    for (int g : program.termIndices(static_cast<int>(k))) {
+      term_blocks_[k].push_back(kkt_.blockOf(g));
+      term_positions_[k].push_back(kkt_.positionOf(g));
+    }
+
+  cones_.clear();
+  for (const ForceBlock& f : program.forces())
+    cones_.push_back({f.offset, kkt_.blockOf(f.offset), kkt_.positionOf(f.offset), f.friction});
+  lin_.clear();
+  for (const LinearRow& row : program.inequalities()) {
+    InequalityRow r;
+    r.block = kkt_.blockOf(row.indices.front());
+    for (int i : row.indices) r.positions.push_back(kkt_.positionOf(i));
+    r.coefficients = row.coefficients;
+    r.rhs = row.rhs;
+    lin_.push_back(std::move(r));
+  }
+  // The terms' equality rows are constant columns of A.
+  for (int e = 0; e < num_eq_; ++e)
+    for (size_t k = 0; k < eq_[e].indices.size(); ++k) {
+      const int g = eq_[e].indices[k];
+      kkt_.block(kkt_.blockOf(g)).At(kkt_.positionOf(g), 6 + e) += eq_[e].coefficients[k];
+    }
+
+  hessian_.clear();
+  for (int b = 0; b < kkt_.numBlocks(); ++b) {
+    const int nb = static_cast<int>(kkt_.block(b).vars.size());
+    hessian_.push_back(MatrixXd::Zero(nb, nb));
+  }
+
+  auto resize = [](VectorXd& v, int size) { v = VectorXd::Zero(size); };
+  for (VectorXd* v : {&x_, &gradient_, &x_original_, &rhs_x_, &scratch_, &prev_x_, &best_x_}) resize(*v, n_);
+  for (VectorXd* v : {&y_, &b_, &rhs_y_, &prev_y_, &best_y_}) resize(*v, m_);
+  for (VectorXd* v : {&z_lin_, &s_lin_, &h_, &lambda_lin_, &q_lin_, &prev_z_lin_, &prev_s_lin_,
+                      &best_z_lin_, &best_s_lin_})
+    resize(*v, num_lin_);
+  for (VectorXd* v : {&z_cone_, &s_cone_, &u_cone_, &q_cone_, &prev_z_cone_, &prev_s_cone_,
+                      &best_z_cone_, &best_s_cone_})
+    resize(*v, 3 * num_forces_);
+  for (Residuals* r : {&res_, &error_}) r->resize(n_, m_, num_lin_, num_forces_);
+  for (Direction* d : {&d_, &correction_}) d->resize(n_, m_, num_lin_, num_forces_);
+  scaling_.resize(num_forces_);
+
+  // The Hessian at a generic point: the cache for quadratic stacks, and the
+  // reference that makes the scaled objective O(1).
+  for (int i = 0; i < n_; ++i) x_original_[i] = 1.0;
+  F_ = 1.0;
+  c_ = 1.0;
+  for (int i = 0; i < n_; ++i) x_[i] = 1.0;
+  if (!evaluate(program, true)) throw std::runtime_error("the objective cannot be evaluated at a test point");
+  hessian_reference_ = 1e-12;
+  for (const MatrixXd& H : hessian_)
+    if (H.size()) hessian_reference_ = std::max(hessian_reference_, H.diagonal().cwiseAbs().maxCoeff());
+  has_previous_ = false;
+}
+
+void InteriorPointSolver::setScaling(const Program& program) {
+  double lever = 0.1;
+  for (const ForceBlock& force : program.forces())
+    lever = std::max(lever, (program.pose(force.contact).toWorld(force.point) - program.momentPoint()).norm());
+  const Vector6d& w = program.wrenchTarget();
+  F_ = std::max({1.0, w.head<3>().norm(), w.tail<3>().norm() / lever});
+  for (const ContactModel& contact : program.contacts()) F_ = std::max(F_, contact.minNormalForce());
+  c_ = 1.0 / (F_ * F_ * hessian_reference_);
+
+  const Matrix6Xd& A = program.wrenchMap();
+  for (int bi = 0; bi < kkt_.numBlocks(); ++bi) {
+    BlockKkt::Block& b = kkt_.block(bi);
+    for (size_t k = 0; k < b.vars.size(); ++k) b.At.row(k).head<6>() = A.col(b.vars[k]).transpose();
+  }
+  b_.head<6>() = w / F_;
+  for (int e = 0; e < num_eq_; ++e) b_[6 + e] = eq_[e].rhs / F_;
+  for (int l = 0; l < num_lin_; ++l) h_[l] = lin_[l].rhs / F_;
+}
+
+// φ̃ and ∇φ̃ at x̃ (and the Hessian blocks in original units when asked).
+bool InteriorPointSolver::evaluate(const Program& program, bool with_hessian) {
+  x_original_ = F_ * x_;
+  gradient_.setZero();
+  objective_ = 0;
+  if (with_hessian)
+    for (MatrixXd& H : hessian_) H.setZero();
+  const auto& terms = program.terms();
+  for (size_t k = 0; k < terms.size(); ++k) {
+    const std::vector<int>& indices = program.termIndices(static_cast<int>(k));
+    VectorXd& xl = workspace_.local_x[k];
+    VectorXd& gl = workspace_.local_gradient[k];
+    MatrixXd& Hl = workspace_.local_hessian[k];
+    for (size_t a = 0; a < indices.size(); ++a) xl[a] = x_original_[indices[a]];
+    double value = 0;
+    if (!terms[k].term->eval(xl, value, &gl, with_hessian ? &Hl : nullptr)) return false;
+    const double w = terms[k].weight;
+    objective_ += w * value;
+    for (size_t a = 0; a < indices.size(); ++a) gradient_[indices[a]] += w * gl[a];
+    if (!with_hessian) continue;
+    const std::vector<int>& blocks = term_blocks_[k];
+    const std::vector<int>& positions = term_positions_[k];
+    const int L = static_cast<int>(indices.size());
+    for (int a = 0; a < L; ++a)
+      for (int c = 0; c < L; ++c)
+        if (blocks[a] == blocks[c]) hessian_[blocks[a]](positions[a], positions[c]) += w * Hl(a, c);
+  }
+  gradient_ *= c_ * F_;
+  return std::isfinite(objective_) && gradient_.allFinite();
+}
+
+void InteriorPointSolver::computeResiduals() {
+  // r_x = ∇φ̃ + Aᵀy + Gᵀz − Σ D_jᵀ z_j;  r_y = A x − b;  r_lin = G x + s − h;  r_cone = s − D f.
+  res_.x = gradient_;
+  res_.y = -b_;
+  for (int bi = 0; bi < kkt_.numBlocks(); ++bi) {
+    BlockKkt::Block& b = kkt_.block(bi);
+    for (size_t k = 0; k < b.vars.size(); ++k) b.v[k] = x_[b.vars[k]];
+    res_.y.noalias() += b.At.transpose() * b.v;
+    b.v.noalias() = b.At * y_;
+    for (size_t k = 0; k < b.vars.size(); ++k) res_.x[b.vars[k]] += b.v[k];
+  }
+  for (int l = 0; l < num_lin_; ++l) {
+    const InequalityRow& row = lin_[l];
+    const std::vector<int>& vars = kkt_.block(row.block).vars;
+    double gx = 0;
+    for (size_t k = 0; k < row.positions.size(); ++k) {
+      const int i = vars[row.positions[k]];
+      gx += row.coefficients[k] * x_[i];
+      res_.x[i] += row.coefficients[k] * z_lin_[l];
+    }
+    res_.lin[l] = gx + s_lin_[l] - h_[l];
+  }
+  double gap = s_lin_.dot(z_lin_);
+  for (int j = 0; j < num_forces_; ++j) {
+    const ConeSlot& c = cones_[j];
+    const Vector3d z = z_cone_.segment<3>(3 * j);
+    res_.x.segment<3>(c.offset) -= applyDt(z, c.mu);
+    res_.cone.segment<3>(3 * j) = s_cone_.segment<3>(3 * j) - applyD(x_.segment<3>(c.offset), c.mu);
+    gap += s_cone_.segment<3>(3 * j).dot(z);
+  }
+  mu_ = gap / std::max(1, num_lin_ + num_forces_);
+}
+
+// K_b = scaled Hessian + Σ D_jᵀ W_j⁻² D_j + Σ g_l (z_l / s_l) g_lᵀ, factored.
+bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
+  const double hessian_scale = c_ * F_ * F_;
+  for (int j = 0; j < num_forces_; ++j) {
+    soc::Scaling& sc = scaling_[j];
+    if (identity_scaling) {
+      sc.W.setIdentity();
+      sc.W_inv.setIdentity();
+      sc.W_inv2.setIdentity();
+      sc.lambda = Vector3d(1, 0, 0);
+    } else if (!soc::computeScaling(s_cone_.segment<3>(3 * j), z_cone_.segment<3>(3 * j), sc)) {
+      return false;
+    }
+  }
+  for (int l = 0; l < num_lin_; ++l)
+    lambda_lin_[l] = identity_scaling ? 1.0 : std::sqrt(s_lin_[l] * z_lin_[l]);
+
+  for (double reg : {1e-13, 1e-10, 1e-7}) {
+    for (int bi = 0; bi < kkt_.numBlocks(); ++bi) kkt_.block(bi).K = hessian_scale * hessian_[bi];
+    for (int j = 0; j < num_forces_; ++j) {
+      const ConeSlot& c = cones_[j];
+      // (Dᵀ M D)_ab = σ_a σ_b M_π(a)π(b) with π = (1, 2, 0), σ = (1, 1, μ).
+      const int pi[3] = {1, 2, 0};
+      const double sigma[3] = {1.0, 1.0, c.mu};
+      MatrixXd& K = kkt_.block(c.block).K;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          K(c.position + a, c.position + b) += sigma[a] * sigma[b] * scaling_[j].W_inv2(pi[a], pi[b]);
+    }
+    for (int l = 0; l < num_lin_; ++l) {
+      const InequalityRow& row = lin_[l];
+      const double d = identity_scaling ? 1.0 : z_lin_[l] / s_lin_[l];
+      MatrixXd& K = kkt_.block(row.block).K;
+      for (size_t a = 0; a < row.positions.size(); ++a)
+        for (size_t b = 0; b < row.positions.size(); ++b)
+          K(row.positions[a], row.positions[b]) += d * row.coefficients[a] * row.coefficients[b];
+    }
+    if (kkt_.factor(reg, reg)) return true;
+  }
+  return false;
+}
+
+// Solves the linearised KKT conditions with complementarity right-hand sides
+// −r (see Residuals): eliminate dz and ds per cone, then the block system.
+void InteriorPointSolver::newtonDirection(const Residuals& r, Direction& d, bool identity_scaling) {
+  rhs_x_ = -r.x;
+  rhs_y_ = -r.y;
+  for (int j = 0; j < num_forces_; ++j) {
+    const ConeSlot& c = cones_[j];
+    const soc::Scaling& sc = scaling_[j];
+    const Vector3d u = soc::divide(sc.lambda, r.c_cone.segment<3>(3 * j));
+    const Vector3d q = sc.W_inv2 * (r.cone.segment<3>(3 * j) - sc.W * u);
+    u_cone_.segment<3>(3 * j) = u;
+    q_cone_.segment<3>(3 * j) = q;
+    rhs_x_.segment<3>(c.offset) += applyDt(q, c.mu);  // −G_jᵀ q with G_j = −D_j
+  }
+  for (int l = 0; l < num_lin_; ++l) {
+    const InequalityRow& row = lin_[l];
+    const double z = identity_scaling ? 1.0 : z_lin_[l];
+    const double s = identity_scaling ? 1.0 : s_lin_[l];
+    q_lin_[l] = (z / s) * (r.lin[l] - r.c_lin[l] / z);
+    const std::vector<int>& vars = kkt_.block(row.block).vars;
+    for (size_t k = 0; k < row.positions.size(); ++k)
+      rhs_x_[vars[row.positions[k]]] -= row.coefficients[k] * q_lin_[l];
+  }
+  kkt_.solve(rhs_x_, rhs_y_, d.x, d.y);
+  for (int l = 0; l < num_lin_; ++l) {
+    const InequalityRow& row = lin_[l];
+    const double z = identity_scaling ? 1.0 : z_lin_[l];
+    const double s = identity_scaling ? 1.0 : s_lin_[l];
+    const std::vector<int>& vars = kkt_.block(row.block).vars;
+    double gdx = 0;
+    for (size_t k = 0; k < row.positions.size(); ++k) gdx += row.coefficients[k] * d.x[vars[row.positions[k]]];
+    d.z_lin[l] = (z / s) * gdx + q_lin_[l];
+    d.s_lin[l] = -r.lin[l] - gdx;
+  }
+  // ds and dz come from the two linear equations, not from the eliminated
+  // complementarity: ds = D dx − r_cone, and dz from stationarity (D is
+  // invertible, one cone per force). q − W⁻² D dx would multiply the rounding
+  // of dx by W⁻² (~1/μ on active cones) and spoil the dual residual at the
+  // end; this way both residuals stay exact and complementarity, which the
+  // next iteration re-centres anyway, takes the rounding.
+  stationarityOf(r, d, rhs_x_);
+  for (int j = 0; j < num_forces_; ++j) {
+    const ConeSlot& c = cones_[j];
+    const Vector3d t = rhs_x_.segment<3>(c.offset);
+    d.z_cone.segment<3>(3 * j) = Vector3d(t.z() / c.mu, t.x(), t.y());  // D⁻ᵀ t
+    d.s_cone.segment<3>(3 * j) = applyD(d.x.segment<3>(c.offset), c.mu) - r.cone.segment<3>(3 * j);
+  }
+}
+
+// out = r_x + H̃ dx + Aᵀ dy + G_linᵀ dz_lin: the stationarity row of the
+// Newton system without the cones' −Dᵀ dz.
+void InteriorPointSolver::stationarityOf(const Residuals& r, const Direction& d, VectorXd& out) {
+  out = r.x;
+  const double hessian_scale = c_ * F_ * F_;
+  for (int bi = 0; bi < kkt_.numBlocks(); ++bi) {
+    BlockKkt::Block& b = kkt_.block(bi);
+    for (size_t k = 0; k < b.vars.size(); ++k) b.v[k] = d.x[b.vars[k]];
+    for (size_t k = 0; k < b.vars.size(); ++k)
+      out[b.vars[k]] += hessian_scale * hessian_[bi].row(k).dot(b.v) + b.At.row(k).dot(d.y);
+  }
+  for (int l = 0; l < num_lin_; ++l) {
+    const InequalityRow& row = lin_[l];
+    const std::vector<int>& vars = kkt_.block(row.block).vars;
+    for (size_t k = 0; k < row.positions.size(); ++k) out[vars[row.positions[k]]] += row.coefficients[k] * d.z_lin[l];
+  }
+}
+
+// The Newton system's own error at d (for iterative refinement): solving
+// with error_ gives the correction that makes d exact to working precision.
+void InteriorPointSolver::newtonError(const Residuals& r, const Direction& d) {
+  Residuals& e = error_;
+  e.x = r.x;
+  e.y = r.y;
+  const double hessian_scale = c_ * F_ * F_;
+  for (int bi = 0; bi < kkt_.numBlocks(); ++bi) {
+    BlockKkt::Block& b = kkt_.block(bi);
+    for (size_t k = 0; k < b.vars.size(); ++k) b.v[k] = d.x[b.vars[k]];
+    e.y.noalias() += b.At.transpose() * b.v;
+    for (size_t k = 0; k < b.vars.size(); ++k) {
+      e.x[b.vars[k]] += hessian_scale * hessian_[bi].row(k).dot(b.v) + b.At.row(k).dot(d.y);
+    }
+  }
+  for (int l = 0; l < num_lin_; ++l) {
+    const InequalityRow& row = lin_[l];
+    const std::vector<int>& vars = kkt_.block(row.block).vars;
+    double gdx = 0;
+    for (size_t k = 0; k < row.positions.size(); ++k) {
+      const int i = vars[row.positions[k]];
+      gdx += row.coefficients[k] * d.x[i];
+      e.x[i] += row.coefficients[k] * d.z_lin[l];
+    }
+    e.lin[l] = r.lin[l] + gdx + d.s_lin[l];
+    e.c_lin[l] = r.c_lin[l] + z_lin_[l] * d.s_lin[l] + s_lin_[l] * d.z_lin[l];
+  }
+  for (int j = 0; j < num_forces_; ++j) {
+    const ConeSlot& c = cones_[j];
+    const soc::Scaling& sc = scaling_[j];
+    e.x.segment<3>(c.offset) -= applyDt(d.z_cone.segment<3>(3 * j), c.mu);
+    e.cone.segment<3>(3 * j) =
+        r.cone.segment<3>(3 * j) - applyD(d.x.segment<3>(c.offset), c.mu) + d.s_cone.segment<3>(3 * j);
+    e.c_cone.segment<3>(3 * j) =
+        r.c_cone.segment<3>(3 * j) +
+        soc::product(sc.lambda, sc.W_inv * d.s_cone.segment<3>(3 * j) + sc.W * d.z_cone.segment<3>(3 * j));
+  }
+}
+
+void InteriorPointSolver::solveNewton(const Residuals& r, Direction& d) {
+  newtonDirection(r, d, false);
+  for (int round = 0; round < o_.refinement_steps; ++round) {
+    newtonError(r, d);
+    newtonDirection(error_, correction_, false);
+    d.x += correction_.x;
+    d.y += correction_.y;
+    d.z_lin += correction_.z_lin;
+    d.s_lin += correction_.s_lin;
+    d.z_cone += correction_.z_cone;
+    d.s_cone += correction_.s_cone;
+  }
+  if (getenv("IPM_DEBUG3")) {
+    newtonError(r, d);
+    fprintf(stderr, "   err x %.1e y %.1e lin %.1e cone %.1e cl %.1e cc %.1e\n", error_.x.cwiseAbs().maxCoeff(), error_.y.cwiseAbs().maxCoeff(), num_lin_ ? error_.lin.cwiseAbs().maxCoeff() : 0., error_.cone.cwiseAbs().maxCoeff(), num_lin_ ? error_.c_lin.cwiseAbs().maxCoeff() : 0., error_.c_cone.cwiseAbs().maxCoeff());
+  }
+}
+
+bool InteriorPointSolver::isCentred(double alpha) const {
+  const double beta = 1e-3;
+  double gap = 0;
+  for (int l = 0; l < num_lin_; ++l) gap += (s_lin_[l] + alpha * d_.s_lin[l]) * (z_lin_[l] + alpha * d_.z_lin[l]);
+  for (int j = 0; j < num_forces_; ++j)
+    gap += (s_cone_.segment<3>(3 * j) + alpha * d_.s_cone.segment<3>(3 * j))
+               .dot(z_cone_.segment<3>(3 * j) + alpha * d_.z_cone.segment<3>(3 * j));
+  const double floor = beta * gap / std::max(1, num_lin_ + num_forces_);
+  for (int l = 0; l < num_lin_; ++l)
+    if ((s_lin_[l] + alpha * d_.s_lin[l]) * (z_lin_[l] + alpha * d_.z_lin[l]) < floor) return false;
+  for (int j = 0; j < num_forces_; ++j) {
+    const double ns = soc::lorentzNorm(s_cone_.segment<3>(3 * j) + alpha * d_.s_cone.segment<3>(3 * j));
+    const double nz = soc::lorentzNorm(z_cone_.segment<3>(3 * j) + alpha * d_.z_cone.segment<3>(3 * j));
+    if (ns * nz < floor) return false;
+  }
+  return true;
+}
+
+double InteriorPointSolver::maxStep(const Direction& d, double limit) const {
+  double alpha = limit;
+  for (int l = 0; l < num_lin_; ++l) {
+    if (d.s_lin[l] < 0) alpha = std::min(alpha, -s_lin_[l] / d.s_lin[l]);
+    if (d.z_lin[l] < 0) alpha = std::min(alpha, -z_lin_[l] / d.z_lin[l]);
+  }
+  for (int j = 0; j < num_forces_; ++j) {
+    alpha = std::min(alpha, soc::maxStep(s_cone_.segment<3>(3 * j), d.s_cone.segment<3>(3 * j)));
+    alpha = std::min(alpha, soc::maxStep(z_cone_.segment<3>(3 * j), d.z_cone.segment<3>(3 * j)));
+  }
+  return alpha;
+}
+
+// CVXOPT's start: with W = I, x minimises φ's model plus ½||G x − h||² on A x = b;
+// s and z are then shifted into the cones by a common multiple of e.
+void InteriorPointSolver::coldStart(const Program& program) {
+  x_.setZero();
+  y_.setZero();
+  s_lin_.setZero();
+  z_lin_.setZero();
+  s_cone_.setZero();
+  z_cone_.setZero();
+  evaluate(program, !quadratic_);
+  computeResiduals();  // r_lin = −h, r_cone = 0, r_y = −b
+  res_.c_lin.setZero();
+  res_.c_cone.setZero();
+  if (!assembleAndFactor(true)) return;
+  newtonDirection(res_, d_, true);
+  x_ = d_.x;
+  y_ = d_.y;
+  double ts = -1e300, tz = -1e300;
+  for (int l = 0; l < num_lin_; ++l) {
+    ts = std::max(ts, -d_.s_lin[l]);
+    tz = std::max(tz, -d_.z_lin[l]);
+  }
+  for (int j = 0; j < num_forces_; ++j) {
+    const Vector3d s = d_.s_cone.segment<3>(3 * j), z = d_.z_cone.segment<3>(3 * j);
+    ts = std::max(ts, s.tail<2>().norm() - s[0]);
+    tz = std::max(tz, z.tail<2>().norm() - z[0]);
+  }
+  const double shift_s = ts >= -1e-8 ? 1.0 + ts : 0.0;
+  const double shift_z = tz >= -1e-8 ? 1.0 + tz : 0.0;
+  s_lin_ = d_.s_lin.array() + shift_s;
+  z_lin_ = d_.z_lin.array() + shift_z;
+  s_cone_ = d_.s_cone;
+  z_cone_ = d_.z_cone;
+  for (int j = 0; j < num_forces_; ++j) {
+    s_cone_[3 * j] += shift_s;
+    z_cone_[3 * j] += shift_z;
+  }
+}
+
+void InteriorPointSolver::warmStart() {
+  // The previous answer, rescaled to this instance and pushed inside the cones.
+  const double dual = c_ * F_;
+  x_ = prev_x_ / F_;
+  y_ = prev_y_ * dual;
+  s_lin_ = prev_s_lin_ / F_;
+  z_lin_ = prev_z_lin_ * dual;
+  s_cone_ = prev_s_cone_ / F_;
+  z_cone_ = prev_z_cone_ * dual;
+  const double margin = o_.warm_margin;
+  for (int l = 0; l < num_lin_; ++l) {
+    s_lin_[l] = std::max(s_lin_[l], margin);
+    z_lin_[l] = std::max(z_lin_[l], margin);
+  }
+  for (int j = 0; j < num_forces_; ++j) {
+    Vector3d s = s_cone_.segment<3>(3 * j), z = z_cone_.segment<3>(3 * j);
+    soc::pushInside(s, margin);
+    soc::pushInside(z, margin);
+    s_cone_.segment<3>(3 * j) = s;
+    z_cone_.segment<3>(3 * j) = z;
+  }
+}
+
+bool InteriorPointSolver::certifiesInfeasibility(const Program& program) {
+  const Vector6d y = y_.head<6>();
+  const double norm = y.norm();
+  if (!(norm > 0)) return false;
+  // Positive margin is a proof; the threshold only absorbs rounding.
+  return infeasibilityMargin(program, y / norm, scratch_) > 1e-12 * F_;
+}
+
+InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program, int& iterations,
+                                                           std::chrono::steady_clock::time_point start) {
+  const double tol = o_.tolerance;
+  const double b_norm = std::max(1.0, b_.cwiseAbs().maxCoeff());
+  best_merit_ = std::numeric_limits<double>::infinity();
+  int best_k = 0;
+  // Leaves the best iterate seen in place, with its residuals.
+  auto finish = [&](Outcome outcome) {
+    if (outcome == Outcome::optimal || outcome == Outcome::infeasible) return outcome;
+    if (!std::isfinite(best_merit_)) return outcome;
+    restoreBest();
+    evaluate(program, false);
+    computeResiduals();
+    if (getenv("IPM_DEBUG2")) fprintf(stderr, "STALL best=%.2e primal=%.2e\n", best_merit_, best_primal_);
+    if (best_merit_ <= o_.certify_tolerance) return Outcome::optimal;
+    return best_primal_ <= tol && outcome != Outcome::out_of_time ? Outcome::stalled : outcome;
+  };
+  for (int k = 0;; ++k) {
+    if (!evaluate(program, !quadratic_)) return finish(Outcome::numerical_error);
+    computeResiduals();
+    // The framework's KKT measures (kkt.hpp) in scaled units: relative to the
+    // wrench, to the gradient, and to max(1, |φ|) in original units.
+    const double primal = std::max({res_.y.cwiseAbs().maxCoeff(), num_lin_ ? res_.lin.cwiseAbs().maxCoeff() : 0.0,
+                                    num_forces_ ? res_.cone.cwiseAbs().maxCoeff() : 0.0}) / b_norm;
+    const double dual = res_.x.cwiseAbs().maxCoeff() / std::max(c_ * F_, gradient_.cwiseAbs().maxCoeff());
+    const double gap = mu_ * std::max(1, num_lin_ + num_forces_) / std::max(c_, std::abs(c_ * objective_));
+    const double merit = std::max({primal, dual, gap});
+    if (getenv("IPM_DEBUG")) fprintf(stderr, "k=%d pr=%.2e du=%.2e gap=%.2e mu=%.2e |y|=%.2e\n", k, primal, dual, gap, mu_, y_.norm());
+    if (merit <= tol) return Outcome::optimal;
+    if (primal > tol && k > 0 && certifiesInfeasibility(program)) return Outcome::infeasible;
+    if (merit < best_merit_) {
+      storeBest(merit, primal);
+      best_k = k;
+    } else if (k - best_k >= (best_merit_ <= o_.certify_tolerance ? 2 : 5)) {
+      // Rounding has taken over: near the end, the distance of an active
+      // cone's slack to the boundary (~μ) is below the digits of its entries.
+      return finish(Outcome::stalled);
+    }
+    if (k >= o_.max_iterations) return finish(Outcome::max_iterations);
+    if (o_.time_budget_us > 0 &&
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() >
+            o_.time_budget_us)
+      return finish(Outcome::out_of_time);
+    ++iterations;
+
+    if (!assembleAndFactor(false)) return finish(Outcome::numerical_error);
+    // Predictor: the affine-scaling direction (rc = λ ∘ λ).
+    for (int l = 0; l < num_lin_; ++l) res_.c_lin[l] = lambda_lin_[l] * lambda_lin_[l];
+    for (int j = 0; j < num_forces_; ++j)
+      res_.c_cone.segment<3>(3 * j) = soc::product(scaling_[j].lambda, scaling_[j].lambda);
+    solveNewton(res_, d_);
+    const double alpha_affine = maxStep(d_, 1.0);
+    const double sigma = std::pow(1.0 - alpha_affine, 3);
+    // Corrector: centring σμ and Mehrotra's second-order term (W⁻¹Δs_a) ∘ (W Δz_a).
+    for (int l = 0; l < num_lin_; ++l)
+      res_.c_lin[l] += d_.s_lin[l] * d_.z_lin[l] - sigma * mu_;
+    for (int j = 0; j < num_forces_; ++j) {
+      const soc::Scaling& sc = scaling_[j];
+      Vector3d rc = soc::product(sc.W_inv * d_.s_cone.segment<3>(3 * j), sc.W * d_.z_cone.segment<3>(3 * j));
+      rc[0] -= sigma * mu_;
+      res_.c_cone.segment<3>(3 * j) += rc;
+    }
+    solveNewton(res_, d_);
+    double alpha = std::min(1.0, 0.99 * maxStep(d_, 1e300));
+    // Stay in a neighbourhood of the central path: a pair far more complementary
+    // than the average makes the next affine step collapse (α_aff → 0).
+    for (int backtrack = 0; backtrack < 8 && !isCentred(alpha); ++backtrack) alpha *= 0.7;
+    if (getenv("IPM_DEBUG")) fprintf(stderr, "   a_aff=%.3e sigma=%.2e alpha=%.3e\n", alpha_affine, sigma, alpha);
+    if (!(alpha > 0)) return finish(Outcome::numerical_error);
+    x_ += alpha * d_.x;
+    y_ += alpha * d_.y;
+    s_lin_ += alpha * d_.s_lin;
+    z_lin_ += alpha * d_.z_lin;
+    s_cone_ += alpha * d_.s_cone;
+    z_cone_ += alpha * d_.z_cone;
+  }
+}
+
+void InteriorPointSolver::storeBest(double merit, double primal) {
+  best_merit_ = merit;
+  best_primal_ = primal;
+  best_x_ = x_;
+  best_y_ = y_;
+  best_z_lin_ = z_lin_;
+  best_s_lin_ = s_lin_;
+  best_z_cone_ = z_cone_;
+  best_s_cone_ = s_cone_;
+}
+
+void InteriorPointSolver::restoreBest() {
+  x_ = best_x_;
+  y_ = best_y_;
+  z_lin_ = best_z_lin_;
+  s_lin_ = best_s_lin_;
+  z_cone_ = best_z_cone_;
+  s_cone_ = best_s_cone_;
+}
+
+void InteriorPointSolver::remember() {
+  const double dual = 1.0 / (c_ * F_);
+  prev_x_ = F_ * x_;
+  prev_y_ = dual * y_;
+  prev_s_lin_ = F_ * s_lin_;
+  prev_z_lin_ = dual * z_lin_;
+  prev_s_cone_ = F_ * s_cone_;
+  prev_z_cone_ = dual * z_cone_;
+  has_previous_ = true;
+}
+
+void InteriorPointSolver::writeSolution(const Program& program, Solution& solution, Outcome outcome,
+                                        int iterations) {
+  const double dual = 1.0 / (c_ * F_);
+  solution.iterations = iterations;
+  solution.x = F_ * x_;
+  solution.objective = objective_;
+  solution.wrench_dual = dual * y_.head<6>();
+  for (int e = 0; e < num_eq_; ++e) solution.equality_dual[e] = dual * y_[6 + e];
+  solution.inequality_dual = dual * z_lin_;
+  for (int j = 0; j < num_forces_; ++j)
+    solution.cone_dual.segment<3>(3 * j) = dual * applyDt(z_cone_.segment<3>(3 * j), cones_[j].mu);
+  switch (outcome) {
+    case Outcome::optimal:
+      solution.status = Status::optimal;
+      break;
+    case Outcome::infeasible:
+      solution.status = Status::infeasible;
+      solution.reason = "no admissible contact forces produce this wrench";
+      solution.certificate = y_.head<6>().normalized();
+      solution.has_certificate = true;
+      break;
+    case Outcome::stalled:
+      solution.status = Status::suboptimal;
+      solution.reason = "interior point: progress stalled short of the tolerance; best feasible iterate returned";
+      break;
+    case Outcome::max_iterations:
+      solution.status = Status::max_iterations;
+      solution.reason = "interior point: max_iterations reached; last iterate returned";
+      break;
+    case Outcome::out_of_time:
+      solution.status = Status::max_iterations;
+      solution.reason = "interior point: time_budget_us exhausted; last iterate returned";
+      break;
+    case Outcome::numerical_error:
+      solution.status = Status::numerical_error;
+      solution.reason = "interior point: the Newton system could not be factored";
+      break;
+  }
+  (void)program;
+}
+
+void InteriorPointSolver::solve(const Program& program, Solution& solution) noexcept {
+  const auto start = std::chrono::steady_clock::now();
+  setScaling(program);
+  int iterations = 0;
+  Outcome outcome = Outcome::numerical_error;
+  if (o_.warm_start && has_previous_) {
+    warmStart();
+    outcome = iterate(program, iterations, start);
+  }
+  // A cold start when there was no previous answer or the warm one failed.
+  if (outcome != Outcome::optimal && outcome != Outcome::infeasible && outcome != Outcome::out_of_time &&
+      outcome != Outcome::stalled) {
+    coldStart(program);
+    outcome = iterate(program, iterations, start);
+  }
+  if (outcome == Outcome::optimal)
+    remember();
+  else
+    has_previous_ = false;
+  writeSolution(program, solution, outcome, iterations);
+}
+
+}  // namespace
+
+SolverPlugin interiorPointSolverPlugin() {
+  SolverPlugin plugin;
+  plugin.name = "interior_point";
+  plugin.doc =
+      "primal-dual interior point with exact friction cones, per-contact elimination; real-time "
+      "(no allocation, bounded iterations)";
+  plugin.params = {
+      positiveNumber("tolerance", 1e-9, "relative KKT residuals (as in kkt.hpp) at which iterations stop"),
+      positiveNumber("certify_tolerance", 1e-8,
+                     "largest relative KKT residual reported optimal when rounding stops progress earlier"),
+      [] {
+        ParamSpec p = intParam("max_iterations", 50, "iterations per attempt (warm, then cold)");
+        p.min = 1;
+        return p;
+      }(),
+      nonNegativeNumber("time_budget_us", 0, "stop after this many µs with the last iterate (0: no budget)"),
+      boolParam("warm_start", true, "start from the previous instance's primal and dual solution"),
+  };
+  plugin.build = [](const Params& params) -> std::unique_ptr<Solver> {
+    Options o;
+    o.tolerance = params.number("tolerance");
+    o.certify_tolerance = params.number("certify_tolerance");
+    o.max_iterations = params.integer("max_iterations");
+    o.time_budget_us = params.number("time_budget_us");
+    o.warm_start = params.boolean("warm_start");
+    return std::make_unique<InteriorPointSolver>(o);
+  };
+  return plugin;
+}
+
+}  // namespace forcedist::plugins

@@ -1,0 +1,94 @@
+#pragma once
+// Jordan algebra of the 3-D second-order cone Q = {(t, u) : t ≥ ||u||} and its
+// Nesterov–Todd scaling (Vandenberghe, "The CVXOPT linear and quadratic cone
+// program solvers", §4). A friction cone ||(fx, fy)|| ≤ μ fz is Q after the
+// linear map D f = (μ fz, fx, fy). Everything is fixed-size and inline.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "forcedist/types.hpp"
+
+namespace forcedist::plugins::soc {
+
+/// sqrt(t² − ||u||²), computed as sqrt((t − ||u||)(t + ||u||)) to keep digits
+/// near the boundary; 0 outside the interior.
+inline double lorentzNorm(const Vector3d& v) {
+  const double r = v.tail<2>().norm();
+  const double d = (v[0] - r) * (v[0] + r);
+  return d > 0 ? std::sqrt(d) : 0.0;
+}
+
+/// a ∘ b = (aᵀb, a0 b1 + b0 a1).
+inline Vector3d product(const Vector3d& a, const Vector3d& b) {
+  Vector3d out;
+  out[0] = a.dot(b);
+  out.tail<2>() = a[0] * b.tail<2>() + b[0] * a.tail<2>();
+  return out;
+}
+
+/// u with λ ∘ u = r (λ in the interior).
+inline Vector3d divide(const Vector3d& lambda, const Vector3d& r) {
+  const double det = (lambda[0] - lambda.tail<2>().norm()) * (lambda[0] + lambda.tail<2>().norm());
+  Vector3d u;
+  u[0] = (lambda[0] * r[0] - lambda.tail<2>().dot(r.tail<2>())) / det;
+  u.tail<2>() = (r.tail<2>() - u[0] * lambda.tail<2>()) / lambda[0];
+  return u;
+}
+
+/// Largest α ≥ 0 with s + α d ∈ Q, for s in the interior (∞ when unbounded).
+/// Maps s to the identity by a hyperbolic rotation, where the test is 1 + αρ0 ≥ α||ρ1||.
+inline double maxStep(const Vector3d& s, const Vector3d& d) {
+  const double n = lorentzNorm(s);
+  if (!(n > 0)) return 0.0;
+  const Vector3d sb = s / n, dh = d / n;
+  const double rho0 = sb[0] * dh[0] - sb.tail<2>().dot(dh.tail<2>());
+  const Vector2d rho1 = dh.tail<2>() - sb.tail<2>() * ((rho0 + dh[0]) / (sb[0] + 1.0));
+  const double rate = rho1.norm() - rho0;
+  return rate > 0 ? 1.0 / rate : std::numeric_limits<double>::infinity();
+}
+
+/// The NT scaling W of a pair (s, z) in the interior: W z = W⁻¹ s = λ, W
+/// symmetric. With w̄ = (a, q) the scaling point (w̄ᵀJw̄ = 1, J = diag(1, −1, −1)),
+/// W = η [a qᵀ; q I + qqᵀ/(1 + a)] is the Lorentz boost by w̄, and
+/// W² = η² (2w̄w̄ᵀ − J), W⁻² = (2Jw̄w̄ᵀJ − J)/η².
+struct Scaling {
+  Matrix3d W, W_inv, W_inv2;  ///< W, W⁻¹, W⁻²
+  Vector3d lambda;
+};
+
+inline bool computeScaling(const Vector3d& s, const Vector3d& z, Scaling& out) {
+  const double ns = lorentzNorm(s), nz = lorentzNorm(z);
+  if (!(ns > 0) || !(nz > 0)) return false;
+  const Vector3d sb = s / ns, zb = z / nz;
+  const double gamma = std::sqrt(0.5 * (1.0 + sb.dot(zb)));
+  const double a = (sb[0] + zb[0]) / (2.0 * gamma);
+  const Vector2d q = (sb.tail<2>() - zb.tail<2>()) / (2.0 * gamma);
+  const double eta = std::sqrt(ns / nz);
+  const Eigen::Matrix2d boost = Eigen::Matrix2d::Identity() + q * q.transpose() / (1.0 + a);
+  out.W(0, 0) = a;
+  out.W.block<1, 2>(0, 1) = q.transpose();
+  out.W.block<2, 1>(1, 0) = q;
+  out.W.block<2, 2>(1, 1) = boost;
+  out.W_inv = out.W;
+  out.W_inv.block<1, 2>(0, 1) = -q.transpose();
+  out.W_inv.block<2, 1>(1, 0) = -q;
+  out.W *= eta;
+  out.W_inv /= eta;
+  // W⁻² = (2 v vᵀ − J)/η² with v = J w̄.
+  const Vector3d v(a, -q.x(), -q.y());
+  out.W_inv2 = 2.0 * v * v.transpose();
+  out.W_inv2(0, 0) -= 1.0;
+  out.W_inv2(1, 1) += 1.0;
+  out.W_inv2(2, 2) += 1.0;
+  out.W_inv2 /= eta * eta;
+  out.lambda.noalias() = out.W * z;
+  return std::isfinite(out.W_inv2.sum()) && std::isfinite(out.lambda.sum());
+}
+
+/// Moves v into the interior so that t − ||u|| ≥ margin (for a warm start).
+inline void pushInside(Vector3d& v, double margin) {
+  v[0] = std::max(v[0], v.tail<2>().norm() + margin);
+}
+
+}  // namespace forcedist::plugins::soc
