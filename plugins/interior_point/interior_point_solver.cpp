@@ -99,7 +99,7 @@ class InteriorPointSolver final : public Solver {
   void warmStart();
   Outcome iterate(const Program& program, int& iterations,
                   std::chrono::steady_clock::time_point start);
-  bool certifiesInfeasibility(const Program& program);
+  bool certifiesInfeasibility(const Program& program, bool thorough);
   void writeSolution(const Program& program, Solution& solution, Outcome outcome, int iterations);
   void remember();
   void storeBest(double merit, double primal);
@@ -133,6 +133,7 @@ class InteriorPointSolver final : public Solver {
   VectorXd u_cone_, q_cone_, q_lin_, rhs_x_, rhs_y_;
   Direction d_, correction_;
   VectorXd scratch_;
+  Vector6d certificate_ = Vector6d::Zero();
 
   // The best iterate of this attempt (by its largest KKT measure).
   double best_merit_ = 0, best_primal_ = 0;
@@ -586,12 +587,29 @@ void InteriorPointSolver::warmStart() {
   }
 }
 
-bool InteriorPointSolver::certifiesInfeasibility(const Program& program) {
-  const Vector6d y = y_.head<6>();
-  const double norm = y.norm();
+bool InteriorPointSolver::certifiesInfeasibility(const Program& program, bool thorough) {
+  const double norm = y_.head<6>().norm();
   if (!(norm > 0)) return false;
+  certificate_ = y_.head<6>() / norm;
   // Positive margin is a proof; the threshold only absorbs rounding.
-  return infeasibilityMargin(program, y / norm, scratch_) > 1e-12 * F_;
+  if (infeasibilityMargin(program, certificate_, scratch_) > 1e-12 * F_) return true;
+  if (!thorough) return false;
+  // y often converges to the boundary of the set of certificates (a shear
+  // exactly at μ fz): tilt it slightly towards pushing on the contacts.
+  for (const ContactModel& contact : program.contacts()) {
+    (void)contact;
+  }
+  for (double t : {1e-8, 1e-6, 1e-4, 1e-2}) {
+    for (int c = -1; c < static_cast<int>(program.contacts().size()); ++c) {
+      Vector6d push = Vector6d::Zero();
+      for (int i = 0; i < static_cast<int>(program.contacts().size()); ++i)
+        if (c < 0 || c == i) push.head<3>() += program.pose(i).rotation.col(2);
+      if (!(push.norm() > 0)) continue;
+      certificate_ = (y_.head<6>() / norm + t * push.normalized()).normalized();
+      if (infeasibilityMargin(program, certificate_, scratch_) > 1e-12 * F_) return true;
+    }
+  }
+  return false;
 }
 
 InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program, int& iterations,
@@ -603,6 +621,8 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
   // Leaves the best iterate seen in place, with its residuals.
   auto finish = [&](Outcome outcome) {
     if (outcome == Outcome::optimal || outcome == Outcome::infeasible) return outcome;
+    // A breakdown on an infeasible problem leaves y large along the certificate.
+    if (certifiesInfeasibility(program, true)) return Outcome::infeasible;
     if (!std::isfinite(best_merit_)) return outcome;
     restoreBest();
     evaluate(program, false);
@@ -623,7 +643,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     const double merit = std::max({primal, dual, gap});
     if (getenv("IPM_DEBUG")) fprintf(stderr, "k=%d pr=%.2e du=%.2e gap=%.2e mu=%.2e |y|=%.2e\n", k, primal, dual, gap, mu_, y_.norm());
     if (merit <= tol) return Outcome::optimal;
-    if (primal > tol && k > 0 && certifiesInfeasibility(program)) return Outcome::infeasible;
+    if (primal > tol && k > 0 && certifiesInfeasibility(program, false)) return Outcome::infeasible;
     if (merit < best_merit_) {
       storeBest(merit, primal);
       best_k = k;
@@ -721,7 +741,7 @@ void InteriorPointSolver::writeSolution(const Program& program, Solution& soluti
     case Outcome::infeasible:
       solution.status = Status::infeasible;
       solution.reason = "no admissible contact forces produce this wrench";
-      solution.certificate = y_.head<6>().normalized();
+      solution.certificate = certificate_;
       solution.has_certificate = true;
       break;
     case Outcome::stalled:
