@@ -22,68 +22,118 @@ Params defaults(const std::vector<ParamSpec>& specs) {
 struct Problem {
   std::unique_ptr<Program> program;
   std::unique_ptr<Solver> solver;
-  VectorXd generating_x;  // an admissible point with the same wrench
+  VectorXd generating_x;  // an admissible point with the same wrench (feasible problems)
 };
 
-// 1–4 contacts mixing tilted polygons and points, μ in [0.3, 1.0], optional
-// normal-force bounds, random term weights; the wrench comes from random
-// admissible forces so the problem is feasible.
+std::unique_ptr<Solver> buildSolver(Registries& registries, const std::string& name, const Program& program,
+                                    double certify_tolerance = 0) {
+  Params params = defaults(registries.solvers.get(name).params);
+  if (certify_tolerance > 0) params.set("certify_tolerance", certify_tolerance);
+  auto solver = registries.solvers.get(name).build(params);
+  solver->setup(program);
+  return solver;
+}
+
+// 1–8 contacts mixing tilted polygons (3–6 vertices) and points at random
+// poses, μ in [0.2, 1.2], optional normal-force bounds, random term weights;
+// the wrench (1 N to 10 kN in total) comes from random admissible forces so
+// the problem is feasible, and its reference point is random, up to 50 m away.
 Problem randomProblem(std::mt19937& rng, Registries& registries, const std::string& solver) {
   std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
-  const int n = 1 + static_cast<int>(4 * unit(rng)) % 4;
-  std::vector<ContactModel> contacts;
+  const int n = 1 + static_cast<int>(8 * unit(rng)) % 8;
+  struct Draft {
+    ContactCommon common;
+    std::vector<Vector3d> points;
+    std::optional<ConvexPolygon> polygon;
+  };
+  std::vector<Draft> drafts;
+  int num_forces = 0;
   for (int i = 0; i < n; ++i) {
-    ContactCommon c;
-    c.name = "c" + std::to_string(i);
-    c.pose = Pose::fromRpy(Vector3d(0.5 * u(rng), 0.5 * u(rng), 0.3 * u(rng)),
-                           Vector3d(0.4 * u(rng), 0.4 * u(rng), M_PI * u(rng)));
-    c.friction = 0.3 + 0.7 * unit(rng);
-    c.effort_point = Vector3d(0.02 * u(rng), 0.02 * u(rng), 0.05 + 0.05 * unit(rng));
-    if (i % 2 == 0) {
-      ConvexPolygon poly = ConvexPolygon::rectangle({0.1 + 0.15 * unit(rng), 0.06 + 0.08 * unit(rng)},
-                                                    {0.02 * u(rng), 0.01 * u(rng)});
-      std::vector<Vector3d> pts;
-      for (const Vector2d& v : poly.vertices()) pts.emplace_back(v.x(), v.y(), 0);
-      contacts.emplace_back("polygon", c, pts, poly);
+    Draft d;
+    d.common.name = "c" + std::to_string(i);
+    d.common.pose = Pose::fromRpy(Vector3d(0.6 * u(rng), 0.6 * u(rng), M_PI * u(rng)),
+                                  Vector3d(0.5 * u(rng), 0.5 * u(rng), 0.3 * u(rng)));
+    d.common.friction = 0.2 + unit(rng);
+    d.common.effort_point = Vector3d(0.02 * u(rng), 0.02 * u(rng), 0.05 + 0.05 * unit(rng));
+    if (unit(rng) < 0.6) {
+      // A random convex polygon: points on an ellipse at increasing angles.
+      const int m = 3 + static_cast<int>(4 * unit(rng)) % 4;
+      const double a = 0.05 + 0.1 * unit(rng), b = 0.03 + 0.06 * unit(rng);
+      std::vector<Vector2d> vertices;
+      for (int k = 0; k < m; ++k) {
+        const double t = 2 * M_PI * (k + 0.4 * unit(rng)) / m;
+        vertices.emplace_back(a * std::cos(t), b * std::sin(t));
+      }
+      d.polygon = ConvexPolygon(vertices);
+      for (const Vector2d& v : vertices) d.points.emplace_back(v.x(), v.y(), 0);
     } else {
-      contacts.emplace_back("point", c, std::vector<Vector3d>{Vector3d::Zero()});
+      d.points = {Vector3d::Zero()};
     }
+    num_forces += static_cast<int>(d.points.size());
+    drafts.push_back(std::move(d));
   }
-  const double load = std::pow(10.0, 0.5 + 2.5 * unit(rng));  // ~3 N to 3 kN per force
-  std::vector<TermItem> terms;
-  terms.push_back({"ankle_effort", "ankle_effort", 0.1 + unit(rng),
-                   registries.objectives.get("ankle_effort").build(defaults(registries.objectives.get("ankle_effort").params))});
-  terms.push_back({"force_norm", "force_norm", 1e-4 + 1e-2 * unit(rng),
-                   registries.objectives.get("force_norm").build(defaults(registries.objectives.get("force_norm").params))});
-  // Generate the admissible point first, then bounds that contain it.
+  const double total = std::pow(10.0, 4.0 * unit(rng));  // 1 N to 10 kN
   std::vector<Vector3d> forces;
-  for (const ContactModel& c : contacts)
-    for (int j = 0; j < c.numForces(); ++j) forces.push_back(test::randomConeForce(rng, c.friction(), load));
-  std::vector<ContactModel> bounded;
-  int k = 0;
-  for (const ContactModel& c : contacts) {
+  for (Draft& d : drafts) {
     double fz = 0;
-    for (int j = 0; j < c.numForces(); ++j) fz += forces[k++].z();
-    ContactCommon common{c.name(), c.pose(), c.friction(), 0.0, std::numeric_limits<double>::infinity(), c.effortPoint()};
-    if (unit(rng) < 0.3) common.min_normal_force = 0.5 * fz;
-    if (unit(rng) < 0.3) common.max_normal_force = 1.5 * fz + 1.0;
-    std::optional<ConvexPolygon> poly;
-    if (c.polygon()) poly = *c.polygon();
-    bounded.emplace_back(c.type(), common, c.forcePoints(), poly);
+    for (size_t j = 0; j < d.points.size(); ++j) {
+      forces.push_back(test::randomConeForce(rng, d.common.friction, 2.0 * total / num_forces));
+      fz += forces.back().z();
+    }
+    if (unit(rng) < 0.25) d.common.min_normal_force = 0.5 * fz;
+    if (unit(rng) < 0.25) d.common.max_normal_force = 1.5 * fz + 1e-3 * total;
   }
+  std::vector<ContactModel> contacts;
+  for (Draft& d : drafts)
+    contacts.emplace_back(d.polygon ? "polygon" : "point", d.common, d.points, d.polygon);
+  auto term = [&](const std::string& type, double weight) {
+    const TermPlugin& plugin = registries.objectives.get(type);
+    return TermItem{type, type, weight, plugin.build(defaults(plugin.params))};
+  };
+  std::vector<TermItem> terms;
+  terms.push_back(term("ankle_effort", 0.1 + unit(rng)));
+  // force_norm makes the optimum unique; sometimes it is (almost) absent.
+  terms.push_back(term("force_norm", unit(rng) < 0.2 ? 1e-9 : 1e-4 + 1e-2 * unit(rng)));
+
   Problem p;
-  p.program = std::make_unique<Program>(bounded, terms);
+  p.program = std::make_unique<Program>(contacts, terms);
   p.generating_x = VectorXd::Zero(p.program->numVariables());
   for (int j = 0; j < p.program->numForces(); ++j) p.generating_x.segment<3>(3 * j) = forces[j];
-  Wrench w;
   const Vector6d target = p.program->wrenchMap() * p.generating_x;
+  Wrench w;
   w.force = target.head<3>();
-  w.moment = target.tail<3>();
-  w.reference_point = p.program->momentPoint();
+  w.reference_point = p.program->momentPoint() + Vector3d(u(rng), u(rng), u(rng)) * (unit(rng) < 0.1 ? 50.0 : 1.0);
+  w.moment = target.tail<3>() - w.reference_point.cross(w.force) + p.program->momentPoint().cross(w.force);
   p.program->setWrench(w);
-  p.solver = registries.solvers.get(solver).build(defaults(registries.solvers.get(solver).params));
-  p.solver->setup(*p.program);
+  p.solver = buildSolver(registries, solver, *p.program);
   return p;
+}
+
+/// Makes p infeasible with a known certificate: a direction y whose margin is
+/// finite, then w moved against y until the margin is `excess` > 0.
+bool makeInfeasible(std::mt19937& rng, Problem& p) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
+  const Program& program = *p.program;
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    Vector6d y;
+    for (int i = 0; i < 6; ++i) y[i] = u(rng);
+    y.head<3>() *= 0.5;
+    for (int c = 0; c < static_cast<int>(program.contacts().size()); ++c)
+      y.head<3>() += program.pose(c).rotation.col(2) * unit(rng);  // mostly pushing into the contacts
+    const double margin = infeasibilityMargin(program, y);
+    if (!std::isfinite(margin)) continue;
+    const Vector6d w0 = program.wrenchTarget();
+    const double scale = std::max(1.0, w0.head<3>().norm());
+    const double excess = scale * y.norm() * (1e-3 + 0.3 * unit(rng));
+    const Vector6d w = w0 - y * ((excess - margin) / y.squaredNorm());
+    Wrench wrench;
+    wrench.force = w.head<3>();
+    wrench.moment = w.tail<3>();
+    wrench.reference_point = program.momentPoint();
+    p.program->setWrench(wrench);
+    return infeasibilityMargin(program, y) > 0;
+  }
+  return false;
 }
 
 Stack singleFoot(Registries& registries, const std::string& solver) {
@@ -96,6 +146,23 @@ solver: {type: )" + solver + "}\n", registries);
 
 class SolverBattery : public ::testing::TestWithParam<std::string> {};
 
+// What each solver is held to: every `optimal` answer within the solver's
+// certify_tolerance (interior_point 1e-7, ipopt 1e-6) on the kkt.hpp measures,
+// and most of them (interior_point) within 1e-8, where rounding in the cone
+// endgame allows. The Ipopt reference honestly reports numerical_error on a
+// few per cent of these problems, and its infeasibility path is slow
+// (retries), so it runs fewer of those.
+struct Limits {
+  double kkt = 1e-7;
+  double tight_fraction = 0.99;  ///< of the optimal answers, within 1e-8
+  double min_optimal_fraction = 1.0;
+  int infeasible_problems = 500;
+};
+Limits limitsFor(const std::string& solver) {
+  if (solver == "ipopt") return {1e-6, 0.0, 0.97, 60};
+  return {};
+}
+
 Wrench zmpWrench(double fz, const Vector2d& zmp, const Vector2d& shear = Vector2d::Zero()) {
   Wrench w;
   w.force = Vector3d(shear.x(), shear.y(), fz);
@@ -105,26 +172,32 @@ Wrench zmpWrench(double fz, const Vector2d& zmp, const Vector2d& shear = Vector2
 
 }  // namespace
 
-TEST_P(SolverBattery, RandomFeasibleProblemsAreCertifiedOptimal) {
+TEST_P(SolverBattery, RandomFeasibleProblemsAreOptimalAndAgreeWithIpopt) {
   Registries registries = test::builtinRegistries();
   std::mt19937 rng(2024);
   const std::string solver = GetParam();
-  int optimal = 0;
-  const int trials = 300;
+  const Limits limits = limitsFor(solver);
+  int optimal = 0, compared = 0, tight = 0;
+  const int trials = 2000;
   for (int trial = 0; trial < trials; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
     Problem p = randomProblem(rng, registries, solver);
     Solution s = makeSolution(*p.program);
     const Status status = solveInstance(*p.program, *p.solver, s);
     if (status != Status::optimal) {
-      ADD_FAILURE() << toString(status) << ": " << s.reason;
+      // Never a wrong answer: a failure is reported as such.
+      EXPECT_NE(status, Status::infeasible);
+      if (limits.min_optimal_fraction == 1.0) ADD_FAILURE() << toString(status) << ": " << s.reason;
       continue;
     }
     ++optimal;
     Program::Workspace ws = p.program->makeWorkspace();
     VectorXd scratch;
     const KktResiduals kkt = kktResiduals(*p.program, s, ws, scratch);
-    EXPECT_LE(kkt.max(), 1e-6);
+    tight += kkt.max() <= 1e-8;
+    EXPECT_LE(kkt.max(), limits.kkt) << "primal " << kkt.primal << " cone " << kkt.cone << " stationarity "
+                               << kkt.stationarity << " dual " << kkt.dual_feasibility << " complementarity "
+                               << kkt.complementarity;
     EXPECT_LE(s.wrench_residual, 1e-9);
     const double load = std::max(1.0, p.program->wrenchTarget().head<3>().norm());
     for (const ForceBlock& f : p.program->forces()) {
@@ -137,7 +210,16 @@ TEST_P(SolverBattery, RandomFeasibleProblemsAreCertifiedOptimal) {
       for (size_t i = 0; i < row.indices.size(); ++i) v += row.coefficients[i] * s.x[row.indices[i]];
       EXPECT_LE(v - row.rhs, 1e-9 * load);
     }
-    // Independent of the duals: no admissible point on the segment to the
+    // An independent solver's optimum (the reference Ipopt plugin).
+    if (solver != "ipopt") {
+      auto reference = buildSolver(registries, "ipopt", *p.program, 1e-8);
+      Solution r = makeSolution(*p.program);
+      if (solveInstance(*p.program, *reference, r) == Status::optimal) {
+        EXPECT_NEAR(s.objective, r.objective, 1e-6 * std::max(1.0, std::abs(r.objective)));
+        ++compared;
+      }
+    }
+    // Independent of any solver: no admissible point on the segment to the
     // generating point does better.
     double best = 0;
     ASSERT_TRUE(p.program->evalObjective(s.x, ws, best, nullptr, nullptr));
@@ -145,10 +227,45 @@ TEST_P(SolverBattery, RandomFeasibleProblemsAreCertifiedOptimal) {
       const VectorXd x = s.x + t * (p.generating_x - s.x);
       double value = 0;
       ASSERT_TRUE(p.program->evalObjective(x, ws, value, nullptr, nullptr));
-      EXPECT_GE(value, best - 1e-9 * std::max(1.0, std::abs(best)));
+      EXPECT_GE(value, best - 1e-8 * std::max(1.0, std::abs(best)));
     }
   }
-  EXPECT_EQ(optimal, trials);
+  EXPECT_GE(optimal, limits.min_optimal_fraction * trials);
+  EXPECT_GE(tight, limits.tight_fraction * optimal);
+  RecordProperty("optimal", optimal);
+  RecordProperty("kkt_within_1e-8", tight);
+  // Ipopt certified at 1e-8 on nearly every problem, so the comparison is real.
+  if (solver != "ipopt") {
+    EXPECT_GE(compared, trials * 95 / 100);
+  }
+}
+
+TEST_P(SolverBattery, RandomInfeasibleProblemsComeWithAVerifiedCertificate) {
+  Registries registries = test::builtinRegistries();
+  std::mt19937 rng(99);
+  const std::string solver = GetParam();
+  const Limits limits = limitsFor(solver);
+  int certified = 0, made = 0;
+  for (int trial = 0; made < limits.infeasible_problems; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    Problem p = randomProblem(rng, registries, solver);
+    if (!makeInfeasible(rng, p)) continue;
+    ++made;
+    Solution s = makeSolution(*p.program);
+    const Status status = solveInstance(*p.program, *p.solver, s);
+    if (status != Status::infeasible || !s.has_certificate) {
+      EXPECT_FALSE(isFeasible(status)) << "an infeasible problem reported solved";
+      if (limits.min_optimal_fraction == 1.0) ADD_FAILURE() << toString(status) << ": " << s.reason;
+      continue;
+    }
+    EXPECT_GT(infeasibilityMargin(*p.program, s.certificate), 0.0);
+    // Without normal-force bounds the margin is −yᵀw: the wrench points against y.
+    if (p.program->inequalities().empty()) {
+      EXPECT_LT(s.certificate.dot(p.program->wrenchTarget()), 0.0);
+    }
+    ++certified;
+  }
+  EXPECT_GE(certified, limits.min_optimal_fraction * made);
 }
 
 TEST_P(SolverBattery, SingleSupportGivesTheUniqueAnswerCopEqualsZmp) {

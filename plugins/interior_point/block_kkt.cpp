@@ -57,7 +57,7 @@ void BlockKkt::setup(const std::vector<std::vector<int>>& groups, int n, int m) 
   g_ = VectorXd::Zero(m);
 }
 
-bool BlockKkt::factor(double primal_reg, double dual_reg) {
+bool BlockKkt::factor(double primal_reg, double dual_reg, double soft) {
   S_.setZero();
   for (Block& b : blocks_) {
     b.K.diagonal().array() += primal_reg;
@@ -69,6 +69,7 @@ bool BlockKkt::factor(double primal_reg, double dual_reg) {
     S_.noalias() += b.At.transpose() * b.Y;
   }
   S_.diagonal().array() += dual_reg;
+  S_.diagonal().head(std::min<Eigen::Index>(6, S_.rows())).array() += soft;
   Eigen::LLT<Eigen::Ref<MatrixXd>> llt(S_);
   return llt.info() == Eigen::Success;
 }

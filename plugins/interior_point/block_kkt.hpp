@@ -47,10 +47,11 @@ class BlockKkt {
   int blockOf(int i) const { return block_of_[i]; }
   int positionOf(int i) const { return position_of_[i]; }
 
-  /// Factors every K_b (+ primal_reg·I) and S (+ dual_reg·I). False when a
-  /// pivot is not positive (the caller raises the regularisation).
-  bool factor(double primal_reg, double dual_reg);
-  /// Solves for (dx, dy) given rx (size n) and ry (size m).
+  /// Factors every K_b (+ primal_reg·I) and S (+ dual_reg·I, + soft on the
+  /// 6 wrench rows). False when a pivot is not positive (the caller raises
+  /// the regularisation).
+  bool factor(double primal_reg, double dual_reg, double soft = 0.0);
+  /// Solves K dx + Aᵀdy = rx, A dx − (dual_reg + soft) dy = ry for (dx, dy).
   void solve(const VectorXd& rx, const VectorXd& ry, VectorXd& dx, VectorXd& dy);
 
  private:

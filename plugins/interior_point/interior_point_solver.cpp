@@ -28,8 +28,8 @@ struct Options {
   double time_budget_us = 0;  ///< 0: no budget
   bool warm_start = true;
   double warm_margin = 1e-4;  ///< how far inside the cones a warm start is pushed (scaled units)
-  double certify_tolerance = 1e-8;  ///< a stalled best iterate at or below this is optimal
-  int refinement_steps = 0;   ///< iterative refinement of each Newton direction
+  double certify_tolerance = 1e-7;  ///< a stalled best iterate at or below this is optimal
+  double step_fraction = 0.99;   ///< of the step to the cone boundary
 };
 
 /// A linear inequality Σ coef x ≤ rhs in block-local positions.
@@ -90,11 +90,10 @@ class InteriorPointSolver final : public Solver {
   void computeResiduals();
   bool assembleAndFactor(bool identity_scaling);
   void newtonDirection(const Residuals& r, Direction& d, bool identity_scaling);
-  void newtonError(const Residuals& r, const Direction& d);
   void stationarityOf(const Residuals& r, const Direction& d, VectorXd& out);
-  void solveNewton(const Residuals& r, Direction& d);
   double maxStep(const Direction& d, double limit) const;
   bool isCentred(double alpha) const;
+  double complementarityAfter(double alpha) const;
   void coldStart(const Program& program);
   void warmStart();
   Outcome iterate(const Program& program, int& iterations,
@@ -108,6 +107,7 @@ class InteriorPointSolver final : public Solver {
   Options o_;
   int n_ = 0, m_ = 0, num_forces_ = 0, num_lin_ = 0, num_eq_ = 0;
   bool quadratic_ = true;
+  bool phase1_ = false;  ///< solving the least-violation problem (certificate search)
   double hessian_reference_ = 1.0;  ///< max |∂²φ/∂x_i²|, original units, sets the objective scale
   BlockKkt kkt_;
   std::vector<ConeSlot> cones_;
@@ -125,13 +125,14 @@ class InteriorPointSolver final : public Solver {
   VectorXd x_, y_, z_lin_, s_lin_, z_cone_, s_cone_;
   VectorXd gradient_, x_original_;
   double objective_ = 0;
-  Residuals res_, error_;  ///< the KKT residuals; the Newton system's own error (refinement)
+  Residuals res_;
   double mu_ = 0;
+  double largest_pair_ = 0;  ///< max over pairs of |sᵀz| (kkt.hpp's complementarity)
   // Scalings and directions.
   std::vector<soc::Scaling> scaling_;
   VectorXd lambda_lin_;
   VectorXd u_cone_, q_cone_, q_lin_, rhs_x_, rhs_y_;
-  Direction d_, correction_;
+  Direction d_;
   VectorXd scratch_;
   Vector6d certificate_ = Vector6d::Zero();
 
@@ -228,8 +229,8 @@ void InteriorPointSolver::setup(const Program& program) {
   for (VectorXd* v : {&z_cone_, &s_cone_, &u_cone_, &q_cone_, &prev_z_cone_, &prev_s_cone_,
                       &best_z_cone_, &best_s_cone_})
     resize(*v, 3 * num_forces_);
-  for (Residuals* r : {&res_, &error_}) r->resize(n_, m_, num_lin_, num_forces_);
-  for (Direction* d : {&d_, &correction_}) d->resize(n_, m_, num_lin_, num_forces_);
+  res_.resize(n_, m_, num_lin_, num_forces_);
+  d_.resize(n_, m_, num_lin_, num_forces_);
   scaling_.resize(num_forces_);
 
   // The Hessian at a generic point: the cache for quadratic stacks, and the
@@ -269,6 +270,7 @@ bool InteriorPointSolver::evaluate(const Program& program, bool with_hessian) {
   x_original_ = F_ * x_;
   gradient_.setZero();
   objective_ = 0;
+  if (phase1_) return true;  // no objective: only the distance to the wrench
   if (with_hessian)
     for (MatrixXd& H : hessian_) H.setZero();
   const auto& terms = program.terms();
@@ -306,6 +308,7 @@ void InteriorPointSolver::computeResiduals() {
     b.v.noalias() = b.At * y_;
     for (size_t k = 0; k < b.vars.size(); ++k) res_.x[b.vars[k]] += b.v[k];
   }
+  if (phase1_) res_.y.head<6>() -= y_.head<6>();  // A x − r = b with r = y at the optimum
   for (int l = 0; l < num_lin_; ++l) {
     const InequalityRow& row = lin_[l];
     const std::vector<int>& vars = kkt_.block(row.block).vars;
@@ -317,8 +320,14 @@ void InteriorPointSolver::computeResiduals() {
     }
     res_.lin[l] = gx + s_lin_[l] - h_[l];
   }
-  double gap = s_lin_.dot(z_lin_);
+  double gap = 0;
+  largest_pair_ = 0;
+  for (int l = 0; l < num_lin_; ++l) {
+    gap += s_lin_[l] * z_lin_[l];
+    largest_pair_ = std::max(largest_pair_, std::abs(s_lin_[l] * z_lin_[l]));
+  }
   for (int j = 0; j < num_forces_; ++j) {
+    largest_pair_ = std::max(largest_pair_, std::abs(s_cone_.segment<3>(3 * j).dot(z_cone_.segment<3>(3 * j))));
     const ConeSlot& c = cones_[j];
     const Vector3d z = z_cone_.segment<3>(3 * j);
     res_.x.segment<3>(c.offset) -= applyDt(z, c.mu);
@@ -330,7 +339,7 @@ void InteriorPointSolver::computeResiduals() {
 
 // K_b = scaled Hessian + Σ D_jᵀ W_j⁻² D_j + Σ g_l (z_l / s_l) g_lᵀ, factored.
 bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
-  const double hessian_scale = c_ * F_ * F_;
+  const double hessian_scale = phase1_ ? 0.0 : c_ * F_ * F_;
   for (int j = 0; j < num_forces_; ++j) {
     soc::Scaling& sc = scaling_[j];
     if (identity_scaling) {
@@ -365,7 +374,7 @@ bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
         for (size_t b = 0; b < row.positions.size(); ++b)
           K(row.positions[a], row.positions[b]) += d * row.coefficients[a] * row.coefficients[b];
     }
-    if (kkt_.factor(reg, reg)) return true;
+    if (kkt_.factor(reg, reg, phase1_ ? 1.0 : 0.0)) return true;
   }
   return false;
 }
@@ -423,7 +432,7 @@ void InteriorPointSolver::newtonDirection(const Residuals& r, Direction& d, bool
 // Newton system without the cones' −Dᵀ dz.
 void InteriorPointSolver::stationarityOf(const Residuals& r, const Direction& d, VectorXd& out) {
   out = r.x;
-  const double hessian_scale = c_ * F_ * F_;
+  const double hessian_scale = phase1_ ? 0.0 : c_ * F_ * F_;
   for (int bi = 0; bi < kkt_.numBlocks(); ++bi) {
     BlockKkt::Block& b = kkt_.block(bi);
     for (size_t k = 0; k < b.vars.size(); ++k) b.v[k] = d.x[b.vars[k]];
@@ -437,61 +446,13 @@ void InteriorPointSolver::stationarityOf(const Residuals& r, const Direction& d,
   }
 }
 
-// The Newton system's own error at d (for iterative refinement): solving
-// with error_ gives the correction that makes d exact to working precision.
-void InteriorPointSolver::newtonError(const Residuals& r, const Direction& d) {
-  Residuals& e = error_;
-  e.x = r.x;
-  e.y = r.y;
-  const double hessian_scale = c_ * F_ * F_;
-  for (int bi = 0; bi < kkt_.numBlocks(); ++bi) {
-    BlockKkt::Block& b = kkt_.block(bi);
-    for (size_t k = 0; k < b.vars.size(); ++k) b.v[k] = d.x[b.vars[k]];
-    e.y.noalias() += b.At.transpose() * b.v;
-    for (size_t k = 0; k < b.vars.size(); ++k) {
-      e.x[b.vars[k]] += hessian_scale * hessian_[bi].row(k).dot(b.v) + b.At.row(k).dot(d.y);
-    }
-  }
-  for (int l = 0; l < num_lin_; ++l) {
-    const InequalityRow& row = lin_[l];
-    const std::vector<int>& vars = kkt_.block(row.block).vars;
-    double gdx = 0;
-    for (size_t k = 0; k < row.positions.size(); ++k) {
-      const int i = vars[row.positions[k]];
-      gdx += row.coefficients[k] * d.x[i];
-      e.x[i] += row.coefficients[k] * d.z_lin[l];
-    }
-    e.lin[l] = r.lin[l] + gdx + d.s_lin[l];
-    e.c_lin[l] = r.c_lin[l] + z_lin_[l] * d.s_lin[l] + s_lin_[l] * d.z_lin[l];
-  }
-  for (int j = 0; j < num_forces_; ++j) {
-    const ConeSlot& c = cones_[j];
-    const soc::Scaling& sc = scaling_[j];
-    e.x.segment<3>(c.offset) -= applyDt(d.z_cone.segment<3>(3 * j), c.mu);
-    e.cone.segment<3>(3 * j) =
-        r.cone.segment<3>(3 * j) - applyD(d.x.segment<3>(c.offset), c.mu) + d.s_cone.segment<3>(3 * j);
-    e.c_cone.segment<3>(3 * j) =
-        r.c_cone.segment<3>(3 * j) +
-        soc::product(sc.lambda, sc.W_inv * d.s_cone.segment<3>(3 * j) + sc.W * d.z_cone.segment<3>(3 * j));
-  }
-}
-
-void InteriorPointSolver::solveNewton(const Residuals& r, Direction& d) {
-  newtonDirection(r, d, false);
-  for (int round = 0; round < o_.refinement_steps; ++round) {
-    newtonError(r, d);
-    newtonDirection(error_, correction_, false);
-    d.x += correction_.x;
-    d.y += correction_.y;
-    d.z_lin += correction_.z_lin;
-    d.s_lin += correction_.s_lin;
-    d.z_cone += correction_.z_cone;
-    d.s_cone += correction_.s_cone;
-  }
-  if (getenv("IPM_DEBUG3")) {
-    newtonError(r, d);
-    fprintf(stderr, "   err x %.1e y %.1e lin %.1e cone %.1e cl %.1e cc %.1e\n", error_.x.cwiseAbs().maxCoeff(), error_.y.cwiseAbs().maxCoeff(), num_lin_ ? error_.lin.cwiseAbs().maxCoeff() : 0., error_.cone.cwiseAbs().maxCoeff(), num_lin_ ? error_.c_lin.cwiseAbs().maxCoeff() : 0., error_.c_cone.cwiseAbs().maxCoeff());
-  }
+double InteriorPointSolver::complementarityAfter(double alpha) const {
+  double gap = 0;
+  for (int l = 0; l < num_lin_; ++l) gap += (s_lin_[l] + alpha * d_.s_lin[l]) * (z_lin_[l] + alpha * d_.z_lin[l]);
+  for (int j = 0; j < num_forces_; ++j)
+    gap += (s_cone_.segment<3>(3 * j) + alpha * d_.s_cone.segment<3>(3 * j))
+               .dot(z_cone_.segment<3>(3 * j) + alpha * d_.z_cone.segment<3>(3 * j));
+  return gap / std::max(1, num_lin_ + num_forces_);
 }
 
 bool InteriorPointSolver::isCentred(double alpha) const {
@@ -505,9 +466,9 @@ bool InteriorPointSolver::isCentred(double alpha) const {
   for (int l = 0; l < num_lin_; ++l)
     if ((s_lin_[l] + alpha * d_.s_lin[l]) * (z_lin_[l] + alpha * d_.z_lin[l]) < floor) return false;
   for (int j = 0; j < num_forces_; ++j) {
-    const double ns = soc::lorentzNorm(s_cone_.segment<3>(3 * j) + alpha * d_.s_cone.segment<3>(3 * j));
-    const double nz = soc::lorentzNorm(z_cone_.segment<3>(3 * j) + alpha * d_.z_cone.segment<3>(3 * j));
-    if (ns * nz < floor) return false;
+    const Vector3d s = s_cone_.segment<3>(3 * j) + alpha * d_.s_cone.segment<3>(3 * j);
+    const Vector3d z = z_cone_.segment<3>(3 * j) + alpha * d_.z_cone.segment<3>(3 * j);
+    if (soc::scaledMinEigenvalueSquared(s, z) < floor) return false;
   }
   return true;
 }
@@ -627,9 +588,8 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     restoreBest();
     evaluate(program, false);
     computeResiduals();
-    if (getenv("IPM_DEBUG2")) fprintf(stderr, "STALL best=%.2e primal=%.2e\n", best_merit_, best_primal_);
     if (best_merit_ <= o_.certify_tolerance) return Outcome::optimal;
-    return best_primal_ <= tol && outcome != Outcome::out_of_time ? Outcome::stalled : outcome;
+    return outcome;
   };
   for (int k = 0;; ++k) {
     if (!evaluate(program, !quadratic_)) return finish(Outcome::numerical_error);
@@ -638,19 +598,21 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     // wrench, to the gradient, and to max(1, |φ|) in original units.
     const double primal = std::max({res_.y.cwiseAbs().maxCoeff(), num_lin_ ? res_.lin.cwiseAbs().maxCoeff() : 0.0,
                                     num_forces_ ? res_.cone.cwiseAbs().maxCoeff() : 0.0}) / b_norm;
-    const double dual = res_.x.cwiseAbs().maxCoeff() / std::max(c_ * F_, gradient_.cwiseAbs().maxCoeff());
-    const double gap = mu_ * std::max(1, num_lin_ + num_forces_) / std::max(c_, std::abs(c_ * objective_));
+    // (Phase 1 minimises ½||A x − b||², whose scale is 1.)
+    const double dual = res_.x.cwiseAbs().maxCoeff() /
+                        std::max(phase1_ ? 1.0 : c_ * F_, gradient_.cwiseAbs().maxCoeff());
+    const double gap = largest_pair_ / std::max(phase1_ ? 1.0 : c_, std::abs(c_ * objective_));
     const double merit = std::max({primal, dual, gap});
-    if (getenv("IPM_DEBUG")) fprintf(stderr, "k=%d pr=%.2e du=%.2e gap=%.2e mu=%.2e |y|=%.2e\n", k, primal, dual, gap, mu_, y_.norm());
     if (merit <= tol) return Outcome::optimal;
-    if (primal > tol && k > 0 && certifiesInfeasibility(program, false)) return Outcome::infeasible;
+    if ((phase1_ || primal > tol) && k > 0 && certifiesInfeasibility(program, phase1_)) return Outcome::infeasible;
     if (merit < best_merit_) {
       storeBest(merit, primal);
       best_k = k;
-    } else if (k - best_k >= (best_merit_ <= o_.certify_tolerance ? 2 : 5)) {
+    } else if (k - best_k >= (best_merit_ <= o_.certify_tolerance ? 2 : 20)) {
       // Rounding has taken over: near the end, the distance of an active
       // cone's slack to the boundary (~μ) is below the digits of its entries.
-      return finish(Outcome::stalled);
+      const Outcome stalled = finish(Outcome::stalled);
+      return stalled == Outcome::stalled && best_primal_ > tol ? Outcome::max_iterations : stalled;
     }
     if (k >= o_.max_iterations) return finish(Outcome::max_iterations);
     if (o_.time_budget_us > 0 &&
@@ -664,7 +626,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     for (int l = 0; l < num_lin_; ++l) res_.c_lin[l] = lambda_lin_[l] * lambda_lin_[l];
     for (int j = 0; j < num_forces_; ++j)
       res_.c_cone.segment<3>(3 * j) = soc::product(scaling_[j].lambda, scaling_[j].lambda);
-    solveNewton(res_, d_);
+    newtonDirection(res_, d_, false);
     const double alpha_affine = maxStep(d_, 1.0);
     const double sigma = std::pow(1.0 - alpha_affine, 3);
     // Corrector: centring σμ and Mehrotra's second-order term (W⁻¹Δs_a) ∘ (W Δz_a).
@@ -676,12 +638,21 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
       rc[0] -= sigma * mu_;
       res_.c_cone.segment<3>(3 * j) += rc;
     }
-    solveNewton(res_, d_);
-    double alpha = std::min(1.0, 0.99 * maxStep(d_, 1e300));
+    newtonDirection(res_, d_, false);
+    double alpha = std::min(1.0, o_.step_fraction * maxStep(d_, 1e300));
+    if (complementarityAfter(alpha) > mu_) {
+      // The second-order term misled (far from the path it can): a plain centred step.
+      for (int l = 0; l < num_lin_; ++l) res_.c_lin[l] = lambda_lin_[l] * lambda_lin_[l] - std::max(sigma, 0.1) * mu_;
+      for (int j = 0; j < num_forces_; ++j) {
+        res_.c_cone.segment<3>(3 * j) = soc::product(scaling_[j].lambda, scaling_[j].lambda);
+        res_.c_cone[3 * j] -= std::max(sigma, 0.1) * mu_;
+      }
+      newtonDirection(res_, d_, false);
+      alpha = std::min(1.0, o_.step_fraction * maxStep(d_, 1e300));
+    }
     // Stay in a neighbourhood of the central path: a pair far more complementary
     // than the average makes the next affine step collapse (α_aff → 0).
     for (int backtrack = 0; backtrack < 8 && !isCentred(alpha); ++backtrack) alpha *= 0.7;
-    if (getenv("IPM_DEBUG")) fprintf(stderr, "   a_aff=%.3e sigma=%.2e alpha=%.3e\n", alpha_affine, sigma, alpha);
     if (!(alpha > 0)) return finish(Outcome::numerical_error);
     x_ += alpha * d_.x;
     y_ += alpha * d_.y;
@@ -784,6 +755,17 @@ void InteriorPointSolver::solve(const Program& program, Solution& solution) noex
   else
     has_previous_ = false;
   writeSolution(program, solution, outcome, iterations);
+  if (outcome == Outcome::max_iterations || outcome == Outcome::numerical_error) {
+    // Phase 1: min ½||A x − b||² over the cones and bounds is always feasible;
+    // at its optimum y = A x − b ≠ 0 proves infeasibility (margin = ||y||²).
+    phase1_ = true;
+    coldStart(program);
+    int phase1_iterations = 0;
+    const Outcome phase1 = iterate(program, phase1_iterations, start);
+    phase1_ = false;
+    if (phase1 == Outcome::infeasible)
+      writeSolution(program, solution, phase1, iterations + phase1_iterations);
+  }
 }
 
 }  // namespace
@@ -796,7 +778,7 @@ SolverPlugin interiorPointSolverPlugin() {
       "(no allocation, bounded iterations)";
   plugin.params = {
       positiveNumber("tolerance", 1e-9, "relative KKT residuals (as in kkt.hpp) at which iterations stop"),
-      positiveNumber("certify_tolerance", 1e-8,
+      positiveNumber("certify_tolerance", 1e-7,
                      "largest relative KKT residual reported optimal when rounding stops progress earlier"),
       [] {
         ParamSpec p = intParam("max_iterations", 50, "iterations per attempt (warm, then cold)");

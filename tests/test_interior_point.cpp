@@ -1,0 +1,219 @@
+// The interior_point solver beyond the shared battery: its cone algebra, the
+// real-time contract (no heap allocation after setup, bounded work), and
+// warm starting.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <fstream>
+#include <new>
+#include <random>
+#include <sstream>
+
+#include "forcedist/wrench_series.hpp"
+#include "second_order_cone.hpp"
+#include "test_support.hpp"
+
+// --- every heap allocation of this process is counted while `counting` is on.
+// malloc is wrapped too: Eigen allocates with malloc, not operator new.
+namespace {
+std::atomic<bool> counting{false};
+std::atomic<long> allocations{0};
+}  // namespace
+
+extern "C" void* __libc_malloc(size_t);
+extern "C" void* __libc_calloc(size_t, size_t);
+extern "C" void* __libc_realloc(void*, size_t);
+extern "C" void* __libc_memalign(size_t, size_t);
+extern "C" {
+void* malloc(size_t size) {
+  if (counting) ++allocations;
+  return __libc_malloc(size);
+}
+void* calloc(size_t n, size_t size) {
+  if (counting) ++allocations;
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, size_t size) {
+  if (counting) ++allocations;
+  return __libc_realloc(p, size);
+}
+int posix_memalign(void** out, size_t alignment, size_t size) {
+  if (counting) ++allocations;
+  *out = __libc_memalign(alignment, size);
+  return *out ? 0 : ENOMEM;
+}
+void* aligned_alloc(size_t alignment, size_t size) {
+  if (counting) ++allocations;
+  return __libc_memalign(alignment, size);
+}
+}
+void* operator new(size_t size) {
+  if (counting) ++allocations;
+  if (void* p = __libc_malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](size_t size) { return operator new(size); }
+// The pairs below free what __libc_malloc returned; GCC cannot see that.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, size_t) noexcept { std::free(p); }
+void operator delete[](void* p, size_t) noexcept { std::free(p); }
+
+using namespace forcedist;
+
+namespace {
+
+std::string withSolver(const std::string& path, const std::string& solver_line) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const auto at = yaml.find("solver:");
+  yaml.replace(at, yaml.find('\n', at) - at, solver_line);
+  return yaml;
+}
+
+Stack reachingStack(Registries& registries, const std::string& solver_line) {
+  const std::string path = test::sourcePath("examples/stacks/double_support.yaml");
+  return loadStackFromString(withSolver(path, solver_line), path,
+                             test::sourcePath("examples/stacks"), registries);
+}
+
+std::vector<WrenchRow> reachingRows() {
+  return readWrenchSeries(test::sourcePath("examples/motions/reaching.csv"), Vector3d::Zero());
+}
+
+Vector3d randomInterior(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Vector3d v(0, u(rng), u(rng));
+  v[0] = v.tail<2>().norm() + 0.01 + std::abs(u(rng));
+  return v;
+}
+
+}  // namespace
+
+TEST(SecondOrderCone, NesterovToddScalingMapsZAndSToTheSamePoint) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const Vector3d s = randomInterior(rng), z = randomInterior(rng);
+    plugins::soc::Scaling sc;
+    ASSERT_TRUE(plugins::soc::computeScaling(s, z, sc));
+    EXPECT_LT((sc.W * z - sc.W_inv * s).norm(), 1e-12 * (1 + sc.lambda.norm()));
+    EXPECT_LT((sc.W * sc.W_inv - Matrix3d::Identity()).norm(), 1e-12);
+    EXPECT_LT((sc.W_inv * sc.W_inv - sc.W_inv2).norm(), 1e-10 * sc.W_inv2.norm());
+    EXPECT_LT((sc.W - sc.W.transpose()).norm(), 1e-14 * sc.W.norm());
+    // λ is in the cone and the scaled complementarity is invariant: λᵀλ = sᵀz.
+    EXPECT_GT(plugins::soc::lorentzNorm(sc.lambda), 0);
+    EXPECT_NEAR(sc.lambda.squaredNorm(), s.dot(z), 1e-12 * s.dot(z));
+    EXPECT_NEAR(plugins::soc::scaledMinEigenvalueSquared(s, z),
+                std::pow(sc.lambda[0] - sc.lambda.tail<2>().norm(), 2), 1e-9 * s.dot(z));
+  }
+}
+
+TEST(SecondOrderCone, JordanDivisionInvertsTheProductAndMaxStepFindsTheBoundary) {
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const Vector3d lambda = randomInterior(rng);
+    const Vector3d r(u(rng), u(rng), u(rng));
+    EXPECT_LT((plugins::soc::product(lambda, plugins::soc::divide(lambda, r)) - r).norm(), 1e-10 * (1 + r.norm()));
+    const Vector3d s = randomInterior(rng), d(u(rng), u(rng), u(rng));
+    const double alpha = plugins::soc::maxStep(s, d);
+    if (!std::isfinite(alpha)) {
+      EXPECT_GE(plugins::soc::lorentzNorm(s + 1e6 * d), 0);  // never leaves
+      EXPECT_GE((s + 1e6 * d)[0], (s + 1e6 * d).tail<2>().norm() - 1e-6);
+      continue;
+    }
+    const Vector3d at = s + alpha * d, before = s + 0.999 * alpha * d, after = s + 1.001 * alpha * d;
+    EXPECT_NEAR(at[0], at.tail<2>().norm(), 1e-9 * (1 + at.norm()));
+    EXPECT_GT(before[0] - before.tail<2>().norm(), 0);
+    EXPECT_LT(after[0] - after.tail<2>().norm(), 0);
+  }
+}
+
+TEST(InteriorPoint, TenThousandSolvesAfterSetupAllocateNothing) {
+  Registries registries = test::builtinRegistries();
+  Stack stack = reachingStack(registries, "solver: {type: interior_point}");
+  const std::vector<WrenchRow> rows = reachingRows();
+  Solution s = makeSolution(*stack.program);
+  int optimal = 0;
+  allocations = 0;
+  for (int k = 0; k < 10000; ++k) {
+    const WrenchRow& row = rows[k % rows.size()];
+    counting = true;
+    stack.program->setWrench(row.wrench);
+    const Status status = solveInstance(*stack.program, *stack.solver, s);
+    counting = false;
+    optimal += status == Status::optimal;
+  }
+  EXPECT_EQ(allocations.load(), 0);
+  EXPECT_EQ(optimal, 10000);
+  // The counter works: a solve path that allocates is seen.
+  counting = true;
+  std::vector<double> probe(16);
+  counting = false;
+  EXPECT_GT(allocations.load(), 0);
+}
+
+TEST(InteriorPoint, InfeasibleAndInvalidRowsAllocateNothingEither) {
+  Registries registries = test::builtinRegistries();
+  Stack stack = reachingStack(registries, "solver: {type: interior_point}");
+  Solution s = makeSolution(*stack.program);
+  Wrench pull;
+  pull.force = Vector3d(0, 0, -100);  // pulling: infeasible, goes through phase 1
+  Wrench nan;
+  nan.force = Vector3d(0, 0, std::numeric_limits<double>::quiet_NaN());
+  allocations = 0;
+  counting = true;
+  stack.program->setWrench(pull);
+  const Status a = solveInstance(*stack.program, *stack.solver, s);
+  stack.program->setWrench(nan);
+  const Status b = solveInstance(*stack.program, *stack.solver, s);
+  counting = false;
+  EXPECT_EQ(a, Status::infeasible);
+  EXPECT_EQ(b, Status::invalid_input);
+  EXPECT_EQ(allocations.load(), 0);
+}
+
+TEST(InteriorPoint, WarmStartTakesFewerIterationsOnTheReachingMotion) {
+  Registries registries = test::builtinRegistries();
+  Stack warm = reachingStack(registries, "solver: {type: interior_point}");
+  Registries again = test::builtinRegistries();
+  Stack cold = reachingStack(again, "solver: {type: interior_point, warm_start: false}");
+  const std::vector<WrenchRow> rows = reachingRows();
+  Solution s = makeSolution(*warm.program);
+  long warm_iterations = 0, cold_iterations = 0;
+  for (const WrenchRow& row : rows) {
+    warm.program->setWrench(row.wrench);
+    ASSERT_EQ(solveInstance(*warm.program, *warm.solver, s), Status::optimal) << "line " << row.line;
+    warm_iterations += s.iterations;
+    cold.program->setWrench(row.wrench);
+    ASSERT_EQ(solveInstance(*cold.program, *cold.solver, s), Status::optimal) << "line " << row.line;
+    cold_iterations += s.iterations;
+  }
+  EXPECT_LT(warm_iterations, cold_iterations);
+  RecordProperty("warm_iterations_mean", std::to_string(double(warm_iterations) / rows.size()));
+  RecordProperty("cold_iterations_mean", std::to_string(double(cold_iterations) / rows.size()));
+}
+
+TEST(InteriorPoint, BudgetsStopTheSolveWithAStatusAndTheNextSolveRecovers) {
+  Registries registries = test::builtinRegistries();
+  const std::vector<WrenchRow> rows = reachingRows();
+  for (const char* line : {"solver: {type: interior_point, max_iterations: 1, warm_start: false}",
+                           "solver: {type: interior_point, time_budget_us: 0.001, warm_start: false}"}) {
+    SCOPED_TRACE(line);
+    Stack stack = reachingStack(registries, line);
+    Solution s = makeSolution(*stack.program);
+    stack.program->setWrench(rows[100].wrench);
+    EXPECT_EQ(solveInstance(*stack.program, *stack.solver, s), Status::max_iterations);
+    EXPECT_NE(std::string(s.reason), "");
+    EXPECT_TRUE(s.x.allFinite());
+    EXPECT_LE(s.iterations, 1);
+  }
+  Stack stack = reachingStack(registries, "solver: {type: interior_point}");
+  Solution s = makeSolution(*stack.program);
+  stack.program->setWrench(rows[100].wrench);
+  EXPECT_EQ(solveInstance(*stack.program, *stack.solver, s), Status::optimal);
+}
