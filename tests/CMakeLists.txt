@@ -42,3 +42,9 @@ add_test(NAME packaging_out_of_tree_plugin
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging_test.cmake)
 set_tests_properties(packaging_out_of_tree_plugin PROPERTIES TIMEOUT 600)
+
+# The benchmark program (docs/performance.md); built, not run by ctest.
+add_executable(forcedist_bench bench/forcedist_bench.cpp)
+target_link_libraries(forcedist_bench PRIVATE forcedist_builtins forcedist_warnings)
+target_compile_definitions(forcedist_bench PRIVATE FORCEDIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(forcedist_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -99,7 +99,7 @@ TEST(Cli, ExitCodesAndHelp) {
   EXPECT_NE(ok.out.find("4580 rows, 0 unreadable"), std::string::npos) << ok.out;
   const CliRun plugins = run("plugins");
   EXPECT_EQ(plugins.code, 0);
-  for (const char* name : {"polygon", "point", "ankle_effort", "force_norm", "ipopt", "max_iterations"})
+  for (const char* name : {"polygon", "point", "ankle_effort", "force_norm", "ipopt", "interior_point", "time_budget_us", "max_iterations"})
     EXPECT_NE(plugins.out.find(name), std::string::npos) << name;
 }
 

@@ -80,7 +80,7 @@ contacts:
   - {name: hand, type: point, position: [0, 0, 1], friction: 0.5}
 objectives: [{type: force_norm}]
 )", registries);
-  EXPECT_EQ(s.solver_type, "ipopt");
+  EXPECT_EQ(s.solver_type, "interior_point");
   EXPECT_EQ(s.program->terms()[0].weight, 1.0);
   EXPECT_TRUE(s.reference_point.isZero());
   EXPECT_EQ(s.program->contacts()[0].minNormalForce(), 0.0);

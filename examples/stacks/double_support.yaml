@@ -20,5 +20,5 @@ contacts:
     effort_point: [0.0, 0.0, 0.08]
 objectives:
   - {type: ankle_effort, weight: 1.0}
-solver: {type: ipopt}
+solver: {type: interior_point}
 wrenches: ../motions/reaching.csv

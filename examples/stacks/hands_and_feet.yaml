@@ -30,5 +30,5 @@ contacts:
 objectives:
   - {type: ankle_effort, weight: 1.0}
   - {type: force_norm, weight: 1.0e-3, contacts: [left_hand, right_hand]}
-solver: {type: ipopt}
+solver: {type: interior_point}
 wrenches: ../motions/reaching.csv

@@ -347,7 +347,7 @@ Stack Loader::load(const YAML::Node& root) {
   YAML::Node solver_node = root["solver"];
   if (solver_node && !solver_node.IsNull()) requireMap(solver_node, "solver");
   YAML::Node solver_map = solver_node && solver_node.IsMap() ? solver_node : YAML::Node(YAML::NodeType::Map);
-  const auto& plugin = pluginFor(solver_map, "solver", registries_.solvers, "ipopt");
+  const auto& plugin = pluginFor(solver_map, "solver", registries_.solvers, "interior_point");
   const std::string& type = plugin.name;
   std::vector<ParamSpec> specs = plugin.params;
   ParamSpec type_spec = optionalParam("type", ParamType::string, "solver plugin");

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace forcedist::plugins {
@@ -47,6 +48,9 @@ void BlockKkt::setup(const std::vector<std::vector<int>>& groups, int n, int m) 
     b.At = MatrixXd::Zero(nb, m);
     b.Y = MatrixXd::Zero(nb, m);
     b.v = VectorXd::Zero(nb);
+    b.inv_diag = VectorXd::Zero(nb);
+    if (m == 6 && nb == 3) b.kernel = Block::Kernel::point;
+    if (m == 6 && nb == 12) b.kernel = Block::Kernel::quad;
     for (int k = 0; k < nb; ++k) {
       block_of_[vars[k]] = static_cast<int>(blocks_.size());
       position_of_[vars[k]] = k;
@@ -54,12 +58,103 @@ void BlockKkt::setup(const std::vector<std::vector<int>>& groups, int n, int m) 
     blocks_.push_back(std::move(b));
   }
   S_ = MatrixXd::Zero(m, m);
+  s_inv_diag_ = VectorXd::Zero(m);
   g_ = VectorXd::Zero(m);
 }
+
+namespace {
+
+// Fixed-size kernels for the common block sizes (a point contact: 3, a
+// four-vertex polygon: 12) with the 6 wrench rows. Plain loops with
+// compile-time bounds: the compiler unrolls them, where Eigen's general
+// triangular-solve and GEMM paths cost more in set-up than in arithmetic.
+template <int N>
+bool choleskyInPlace(double* K) {  // column-major, lower triangle
+  for (int j = 0; j < N; ++j) {
+    double d = K[j + N * j];
+    for (int k = 0; k < j; ++k) d -= K[j + N * k] * K[j + N * k];
+    if (!(d > 0)) return false;
+    d = std::sqrt(d);
+    K[j + N * j] = d;
+    for (int i = j + 1; i < N; ++i) {
+      double v = K[i + N * j];
+      for (int k = 0; k < j; ++k) v -= K[i + N * k] * K[j + N * k];
+      K[i + N * j] = v / d;
+    }
+  }
+  return true;
+}
+
+// (L Lᵀ)⁻¹ applied to the M columns of Y at once: the inner loops run across
+// columns, independent of each other, so they vectorise; the diagonal is
+// inverted once.
+template <int N, int M>
+void solveWithFactor(const double* L, const double* inv_diag, double* Y) {  // Y column-major N × M
+  for (int i = 0; i < N; ++i) {
+    double t[M];
+    for (int c = 0; c < M; ++c) t[c] = Y[i + N * c];
+    for (int k = 0; k < i; ++k) {
+      const double l = L[i + N * k];
+      for (int c = 0; c < M; ++c) t[c] -= l * Y[k + N * c];
+    }
+    for (int c = 0; c < M; ++c) Y[i + N * c] = t[c] * inv_diag[i];
+  }
+  for (int i = N - 1; i >= 0; --i) {
+    double t[M];
+    for (int c = 0; c < M; ++c) t[c] = Y[i + N * c];
+    for (int k = i + 1; k < N; ++k) {
+      const double l = L[k + N * i];
+      for (int c = 0; c < M; ++c) t[c] -= l * Y[k + N * c];
+    }
+    for (int c = 0; c < M; ++c) Y[i + N * c] = t[c] * inv_diag[i];
+  }
+}
+
+template <int N, int M>
+bool factorFixed(BlockKkt::Block& b, double primal_reg, MatrixXd& S_storage) {
+  double* K = b.K.data();
+  for (int i = 0; i < N; ++i) K[i + N * i] += primal_reg;
+  if (!choleskyInPlace<N>(K)) return false;
+  for (int i = 0; i < N; ++i) b.inv_diag[i] = 1.0 / K[i + N * i];
+  b.Y = b.At;
+  solveWithFactor<N, M>(K, b.inv_diag.data(), b.Y.data());
+  Eigen::Map<const Eigen::Matrix<double, N, M>> At(b.At.data());
+  Eigen::Map<const Eigen::Matrix<double, N, M>> Y(b.Y.data());
+  Eigen::Map<Eigen::Matrix<double, M, M>> S(S_storage.data());
+  S += At.transpose().lazyProduct(Y);
+  return true;
+}
+
+template <int N, int M>
+void forwardFixed(BlockKkt::Block& b, const VectorXd& rx, VectorXd& g) {
+  double* v = b.v.data();
+  for (int k = 0; k < N; ++k) v[k] = rx[b.vars[k]];
+  solveWithFactor<N, 1>(b.K.data(), b.inv_diag.data(), v);
+  Eigen::Map<const Eigen::Matrix<double, N, M>> At(b.At.data());
+  Eigen::Map<Eigen::Matrix<double, M, 1>>(g.data()) += At.transpose().lazyProduct(Eigen::Map<const Eigen::Matrix<double, N, 1>>(v));
+}
+
+template <int N, int M>
+void backwardFixed(BlockKkt::Block& b, const VectorXd& dy, VectorXd& dx) {
+  Eigen::Map<const Eigen::Matrix<double, N, M>> Y(b.Y.data());
+  Eigen::Matrix<double, N, 1> v = Eigen::Map<const Eigen::Matrix<double, N, 1>>(b.v.data());
+  v -= Y.lazyProduct(Eigen::Map<const Eigen::Matrix<double, M, 1>>(dy.data()));
+  for (int k = 0; k < N; ++k) dx[b.vars[k]] = v[k];
+}
+
+}  // namespace
 
 bool BlockKkt::factor(double primal_reg, double dual_reg, double soft) {
   S_.setZero();
   for (Block& b : blocks_) {
+    if (b.kernel == Block::Kernel::point) {
+      if (!factorFixed<3, 6>(b, primal_reg, S_)) return false;
+      continue;
+    }
+    if (b.kernel == Block::Kernel::quad) {
+      if (!factorFixed<12, 6>(b, primal_reg, S_)) return false;
+      continue;
+    }
     b.K.diagonal().array() += primal_reg;
     // In place: L_b overwrites the lower triangle of K_b, nothing is allocated.
     Eigen::LLT<Eigen::Ref<MatrixXd>> llt(b.K);
@@ -70,6 +165,11 @@ bool BlockKkt::factor(double primal_reg, double dual_reg, double soft) {
   }
   S_.diagonal().array() += dual_reg;
   S_.diagonal().head(std::min<Eigen::Index>(6, S_.rows())).array() += soft;
+  if (S_.rows() == 6) {
+    if (!choleskyInPlace<6>(S_.data())) return false;
+    for (int i = 0; i < 6; ++i) s_inv_diag_[i] = 1.0 / S_(i, i);
+    return true;
+  }
   Eigen::LLT<Eigen::Ref<MatrixXd>> llt(S_);
   return llt.info() == Eigen::Success;
 }
@@ -78,15 +178,35 @@ void BlockKkt::solve(const VectorXd& rx, const VectorXd& ry, VectorXd& dx, Vecto
   // dx_b = K_b⁻¹ (rx_b − A_bᵀ dy) and Σ A_b dx_b = ry give S dy = Σ A_b K_b⁻¹ rx_b − ry.
   g_ = -ry;
   for (Block& b : blocks_) {
+    if (b.kernel == Block::Kernel::point) {
+      forwardFixed<3, 6>(b, rx, g_);
+      continue;
+    }
+    if (b.kernel == Block::Kernel::quad) {
+      forwardFixed<12, 6>(b, rx, g_);
+      continue;
+    }
     for (size_t k = 0; k < b.vars.size(); ++k) b.v[k] = rx[b.vars[k]];
     b.K.triangularView<Eigen::Lower>().solveInPlace(b.v);
     b.K.triangularView<Eigen::Lower>().adjoint().solveInPlace(b.v);
     g_.noalias() += b.At.transpose() * b.v;
   }
   dy = g_;
-  S_.triangularView<Eigen::Lower>().solveInPlace(dy);
-  S_.triangularView<Eigen::Lower>().adjoint().solveInPlace(dy);
+  if (S_.rows() == 6) {
+    solveWithFactor<6, 1>(S_.data(), s_inv_diag_.data(), dy.data());
+  } else {
+    S_.triangularView<Eigen::Lower>().solveInPlace(dy);
+    S_.triangularView<Eigen::Lower>().adjoint().solveInPlace(dy);
+  }
   for (Block& b : blocks_) {
+    if (b.kernel == Block::Kernel::point) {
+      backwardFixed<3, 6>(b, dy, dx);
+      continue;
+    }
+    if (b.kernel == Block::Kernel::quad) {
+      backwardFixed<12, 6>(b, dy, dx);
+      continue;
+    }
     b.v.noalias() -= b.Y * dy;
     for (size_t k = 0; k < b.vars.size(); ++k) dx[b.vars[k]] = b.v[k];
   }

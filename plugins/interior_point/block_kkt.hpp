@@ -37,6 +37,10 @@ class BlockKkt {
     MatrixXd At;            ///< n_b × m: the block's columns of A, transposed
     MatrixXd Y;             ///< K_b⁻¹ A_bᵀ
     VectorXd v;             ///< scratch for one right-hand side
+    VectorXd inv_diag;      ///< 1 / diag(L_b) (fixed-size kernels)
+    /// Which kernel factors it: fixed-size for 3 (a point) and 12 (four
+    /// vertices) with the 6 wrench rows, dynamic-size otherwise.
+    enum class Kernel { dynamic, point, quad } kernel = Kernel::dynamic;
   };
 
   void setup(const std::vector<std::vector<int>>& groups, int num_variables, int num_rows);
@@ -58,7 +62,7 @@ class BlockKkt {
   std::vector<Block> blocks_;
   std::vector<int> block_of_, position_of_;
   MatrixXd S_;
-  VectorXd g_;
+  VectorXd g_, s_inv_diag_;
 };
 
 }  // namespace forcedist::plugins

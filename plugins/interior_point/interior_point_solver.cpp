@@ -131,6 +131,7 @@ class InteriorPointSolver final : public Solver {
   // Scalings and directions.
   std::vector<soc::Scaling> scaling_;
   VectorXd lambda_lin_;
+  VectorXd jnorm2_s_, jnorm2_z_;  ///< sᵀJs, zᵀJz per cone at the iterate (step lengths)
   VectorXd u_cone_, q_cone_, q_lin_, rhs_x_, rhs_y_;
   Direction d_;
   VectorXd scratch_;
@@ -232,6 +233,8 @@ void InteriorPointSolver::setup(const Program& program) {
   res_.resize(n_, m_, num_lin_, num_forces_);
   d_.resize(n_, m_, num_lin_, num_forces_);
   scaling_.resize(num_forces_);
+  jnorm2_s_ = VectorXd::Ones(num_forces_);
+  jnorm2_z_ = VectorXd::Ones(num_forces_);
 
   // The Hessian at a generic point: the cache for quadratic stacks, and the
   // reference that makes the scaled objective O(1).
@@ -347,8 +350,12 @@ bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
       sc.W_inv.setIdentity();
       sc.W_inv2.setIdentity();
       sc.lambda = Vector3d(1, 0, 0);
-    } else if (!soc::computeScaling(s_cone_.segment<3>(3 * j), z_cone_.segment<3>(3 * j), sc)) {
-      return false;
+    } else {
+      const Vector3d s = s_cone_.segment<3>(3 * j), z = z_cone_.segment<3>(3 * j);
+      const double ns = soc::lorentzNorm(s), nz = soc::lorentzNorm(z);
+      jnorm2_s_[j] = ns * ns;
+      jnorm2_z_[j] = nz * nz;
+      if (!soc::computeScaling(s, z, ns, nz, sc)) return false;
     }
   }
   for (int l = 0; l < num_lin_; ++l)
@@ -435,9 +442,16 @@ void InteriorPointSolver::stationarityOf(const Residuals& r, const Direction& d,
   const double hessian_scale = phase1_ ? 0.0 : c_ * F_ * F_;
   for (int bi = 0; bi < kkt_.numBlocks(); ++bi) {
     BlockKkt::Block& b = kkt_.block(bi);
-    for (size_t k = 0; k < b.vars.size(); ++k) b.v[k] = d.x[b.vars[k]];
-    for (size_t k = 0; k < b.vars.size(); ++k)
-      out[b.vars[k]] += hessian_scale * hessian_[bi].row(k).dot(b.v) + b.At.row(k).dot(d.y);
+    const int nb = static_cast<int>(b.vars.size());
+    for (int k = 0; k < nb; ++k) b.v[k] = d.x[b.vars[k]];
+    // v ← H̃ v + A_bᵀ dy, as plain loops over the (small) block.
+    const MatrixXd& H = hessian_[bi];
+    for (int k = 0; k < nb; ++k) {
+      double t = b.At.row(k).dot(d.y);
+      if (hessian_scale != 0.0)
+        for (int c = 0; c < nb; ++c) t += hessian_scale * H(c, k) * b.v[c];  // H symmetric: read columns
+      out[b.vars[k]] += t;
+    }
   }
   for (int l = 0; l < num_lin_; ++l) {
     const InequalityRow& row = lin_[l];
@@ -474,16 +488,16 @@ bool InteriorPointSolver::isCentred(double alpha) const {
 }
 
 double InteriorPointSolver::maxStep(const Direction& d, double limit) const {
-  double alpha = limit;
+  double rate = 1.0 / limit;  // largest 1/α over the constraints: one division at the end
   for (int l = 0; l < num_lin_; ++l) {
-    if (d.s_lin[l] < 0) alpha = std::min(alpha, -s_lin_[l] / d.s_lin[l]);
-    if (d.z_lin[l] < 0) alpha = std::min(alpha, -z_lin_[l] / d.z_lin[l]);
+    rate = std::max(rate, -d.s_lin[l] / s_lin_[l]);
+    rate = std::max(rate, -d.z_lin[l] / z_lin_[l]);
   }
   for (int j = 0; j < num_forces_; ++j) {
-    alpha = std::min(alpha, soc::maxStep(s_cone_.segment<3>(3 * j), d.s_cone.segment<3>(3 * j)));
-    alpha = std::min(alpha, soc::maxStep(z_cone_.segment<3>(3 * j), d.z_cone.segment<3>(3 * j)));
+    rate = std::max(rate, soc::boundaryRate(s_cone_.segment<3>(3 * j), jnorm2_s_[j], d.s_cone.segment<3>(3 * j)));
+    rate = std::max(rate, soc::boundaryRate(z_cone_.segment<3>(3 * j), jnorm2_z_[j], d.z_cone.segment<3>(3 * j)));
   }
-  return alpha;
+  return 1.0 / rate;
 }
 
 // CVXOPT's start: with W = I, x minimises φ's model plus ½||G x − h||² on A x = b;
@@ -603,7 +617,8 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
                         std::max(phase1_ ? 1.0 : c_ * F_, gradient_.cwiseAbs().maxCoeff());
     const double gap = largest_pair_ / std::max(phase1_ ? 1.0 : c_, std::abs(c_ * objective_));
     const double merit = std::max({primal, dual, gap});
-    if (merit <= tol) return Outcome::optimal;
+    // The wrench residual gets a tenth of the tolerance: it is cheap and users read it.
+    if (primal <= 0.1 * tol && dual <= tol && gap <= tol) return Outcome::optimal;
     if ((phase1_ || primal > tol) && k > 0 && certifiesInfeasibility(program, phase1_)) return Outcome::infeasible;
     if (merit < best_merit_) {
       storeBest(merit, primal);

@@ -14,10 +14,9 @@ namespace forcedist::plugins::soc {
 /// sqrt(t² − ||u||²), computed as sqrt((t − ||u||)(t + ||u||)) to keep digits
 /// near the boundary; 0 outside the interior.
 inline double lorentzNorm(const Vector3d& v) {
-  using L = long double;
-  const L r = std::sqrt(L(v[1]) * v[1] + L(v[2]) * v[2]);
-  const L d = (L(v[0]) - r) * (L(v[0]) + r);
-  return d > 0 ? double(std::sqrt(d)) : 0.0;
+  const double r = v.tail<2>().norm();
+  const double d = (v[0] - r) * (v[0] + r);
+  return d > 0 ? std::sqrt(d) : 0.0;
 }
 
 /// a ∘ b = (aᵀb, a0 b1 + b0 a1).
@@ -38,20 +37,25 @@ inline Vector3d divide(const Vector3d& lambda, const Vector3d& r) {
                   double((r[2] - u0 * lambda[2]) / lambda[0]));
 }
 
+/// 1/α for the largest α ≥ 0 with s + α d ∈ Q (≤ 0: any α), given
+/// c = sᵀJs > 0 computed once per iterate (see maxStep).
+inline double boundaryRate(const Vector3d& s, double c, const Vector3d& d) {
+  const double a = d[0] * d[0] - d.tail<2>().squaredNorm();
+  const double b = s[0] * d[0] - s.tail<2>().dot(d.tail<2>());
+  const double root = std::sqrt(std::max(0.0, b * b - a * c));
+  return b > 0 ? -a / (b + root) : (root - b) / c;
+}
+
 /// Largest α ≥ 0 with s + α d ∈ Q, for s in the interior (∞ when unbounded).
-/// Maps s to the identity by a hyperbolic rotation, where the test is 1 + αρ0 ≥ α||ρ1||.
+/// With a = dᵀJd, b = sᵀJd, c = sᵀJs > 0, the boundary is a + 2bβ + cβ² = 0 in
+/// β = 1/α, and 1/α_max is its larger root (b² ≥ ac inside the cone); the
+/// root is taken in the form that does not cancel.
 inline double maxStep(const Vector3d& s, const Vector3d& d) {
-  using L = long double;
-  const L r = std::sqrt(L(s[1]) * s[1] + L(s[2]) * s[2]);
-  const L det = (L(s[0]) - r) * (L(s[0]) + r);
-  if (!(det > 0)) return 0.0;
-  const L n = std::sqrt(det);
-  const L sb[3] = {s[0] / n, s[1] / n, s[2] / n}, dh[3] = {d[0] / n, d[1] / n, d[2] / n};
-  const L rho0 = sb[0] * dh[0] - sb[1] * dh[1] - sb[2] * dh[2];
-  const L k = (rho0 + dh[0]) / (sb[0] + 1);
-  const L rho1 = std::sqrt((dh[1] - sb[1] * k) * (dh[1] - sb[1] * k) + (dh[2] - sb[2] * k) * (dh[2] - sb[2] * k));
-  const L rate = rho1 - rho0;
-  return rate > 0 ? double(1 / rate) : std::numeric_limits<double>::infinity();
+  const double r = s.tail<2>().norm();
+  const double c = (s[0] - r) * (s[0] + r);
+  if (!(c > 0)) return 0.0;
+  const double rate = boundaryRate(s, c, d);
+  return rate > 0 ? 1.0 / rate : std::numeric_limits<double>::infinity();
 }
 
 /// The NT scaling W of a pair (s, z) in the interior: W z = W⁻¹ s = λ, W
@@ -63,35 +67,36 @@ struct Scaling {
   Vector3d lambda;
 };
 
-inline bool computeScaling(const Vector3d& s, const Vector3d& z, Scaling& out) {
-  using L = long double;
-  auto jnorm = [](const Vector3d& v) -> L {
-    const L r = std::sqrt(L(v[1]) * v[1] + L(v[2]) * v[2]);
-    const L d = (L(v[0]) - r) * (L(v[0]) + r);
-    return d > 0 ? std::sqrt(d) : L(0);
-  };
-  const L ns = jnorm(s), nz = jnorm(z);
+inline bool computeScaling(const Vector3d& s, const Vector3d& z, double ns, double nz, Scaling& out) {
   if (!(ns > 0) || !(nz > 0)) return false;
-  L sb[3], zb[3];
-  for (int i = 0; i < 3; ++i) { sb[i] = s[i] / ns; zb[i] = z[i] / nz; }
-  const L gamma = std::sqrt(0.5L * (1.0L + sb[0] * zb[0] + sb[1] * zb[1] + sb[2] * zb[2]));
-  const L a = (sb[0] + zb[0]) / (2.0L * gamma);
-  const L q1 = (sb[1] - zb[1]) / (2.0L * gamma), q2 = (sb[2] - zb[2]) / (2.0L * gamma);
-  const L eta = std::sqrt(ns / nz);
-  const L b11 = 1 + q1 * q1 / (1 + a), b12 = q1 * q2 / (1 + a), b22 = 1 + q2 * q2 / (1 + a);
-  out.W << double(a), double(q1), double(q2), double(q1), double(b11), double(b12), double(q2), double(b12), double(b22);
-  out.W_inv << double(a), double(-q1), double(-q2), double(-q1), double(b11), double(b12), double(-q2), double(b12), double(b22);
-  const L v[3] = {a, -q1, -q2};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out.W_inv2(i, j) = double((2 * v[i] * v[j] + (i == j ? (i == 0 ? -1 : 1) : 0)) / (eta * eta));
-  // λ = W z in extended precision too.
-  const L lz0 = eta * (a * z[0] + q1 * z[1] + q2 * z[2]);
-  const L lz1 = eta * (q1 * z[0] + b11 * z[1] + b12 * z[2]);
-  const L lz2 = eta * (q2 * z[0] + b12 * z[1] + b22 * z[2]);
-  out.W *= double(eta);
-  out.W_inv /= double(eta);
-  out.lambda = Vector3d(double(lz0), double(lz1), double(lz2));
+  const Vector3d sb = s / ns, zb = z / nz;
+  const double gamma = std::sqrt(0.5 * (1.0 + sb.dot(zb)));
+  const double a = (sb[0] + zb[0]) / (2.0 * gamma);
+  const Vector2d q = (sb.tail<2>() - zb.tail<2>()) / (2.0 * gamma);
+  const double eta = std::sqrt(ns / nz);
+  const Eigen::Matrix2d boost = Eigen::Matrix2d::Identity() + q * q.transpose() / (1.0 + a);
+  out.W(0, 0) = a;
+  out.W.block<1, 2>(0, 1) = q.transpose();
+  out.W.block<2, 1>(1, 0) = q;
+  out.W.block<2, 2>(1, 1) = boost;
+  out.W_inv = out.W;
+  out.W_inv.block<1, 2>(0, 1) = -q.transpose();
+  out.W_inv.block<2, 1>(1, 0) = -q;
+  // W⁻² = (2 v vᵀ − J)/η² with v = J w̄.
+  const Vector3d v(a, -q.x(), -q.y());
+  out.W_inv2 = 2.0 * v * v.transpose();
+  out.W_inv2(0, 0) -= 1.0;
+  out.W_inv2(1, 1) += 1.0;
+  out.W_inv2(2, 2) += 1.0;
+  out.W_inv2 /= eta * eta;
+  out.lambda.noalias() = eta * (out.W * z);
+  out.W *= eta;
+  out.W_inv /= eta;
   return std::isfinite(out.W_inv2.sum()) && std::isfinite(out.lambda.sum());
+}
+
+inline bool computeScaling(const Vector3d& s, const Vector3d& z, Scaling& out) {
+  return computeScaling(s, z, lorentzNorm(s), lorentzNorm(z), out);
 }
 
 /// λ_min(λ)² for the NT-scaled point λ of (s, z), without forming W: from

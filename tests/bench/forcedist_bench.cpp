@@ -1,0 +1,191 @@
+// forcedist_bench: solve-time figures for docs/performance.md.
+//
+//   build/bin/forcedist_bench [--ipopt-stride K] [--rows N]
+//
+// For each case it runs the series warm started with `interior_point` and, on
+// every K-th instance of the same series (default 10), with `ipopt`, in this
+// process, and prints median / p99 / max µs, iterations, statuses and the
+// ratio of the medians on the instances both solved. Cases: the reaching
+// motion with the double-support and the hands-and-feet stacks, and a sweep
+// of 2, 4, 8 and 16 rectangular contacts on a smooth random wrench series.
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "builtins.hpp"
+#include "forcedist/stack.hpp"
+#include "forcedist/wrench_series.hpp"
+
+using namespace forcedist;
+
+namespace {
+
+struct Figures {
+  std::vector<double> us;
+  std::vector<int> iterations;
+  std::map<std::string, int> statuses;
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5))];
+}
+
+std::string statusText(const Figures& f) {
+  std::string out;
+  for (const auto& [name, count] : f.statuses) out += (out.empty() ? "" : ", ") + std::to_string(count) + " " + name;
+  return out;
+}
+
+void printRow(const std::string& name, const std::string& solver, const Figures& f) {
+  double mean = 0;
+  int max_it = 0;
+  for (int it : f.iterations) {
+    mean += it;
+    max_it = std::max(max_it, it);
+  }
+  mean /= std::max<size_t>(1, f.iterations.size());
+  std::printf("%-26s %-15s %6zu %10.1f %10.1f %10.1f %7.2f %5d   %s\n", name.c_str(), solver.c_str(), f.us.size(),
+              percentile(f.us, 0.5), percentile(f.us, 0.99), percentile(f.us, 1.0), mean, max_it,
+              statusText(f).c_str());
+}
+
+Stack stackWithSolver(const std::string& path, const std::string& solver, Registries& registries) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const auto at = yaml.find("solver:");
+  if (at != std::string::npos) yaml.replace(at, yaml.find('\n', at) - at, "solver: {type: " + solver + "}");
+  const std::string dir = path.substr(0, path.find_last_of('/'));
+  return loadStackFromString(yaml, path, dir, registries);
+}
+
+/// A ring of `n` 0.22 × 0.12 m contacts tilted up to 0.3 rad, ankle effort
+/// plus a small force norm.
+std::string sweepStack(int n, const std::string& solver) {
+  std::ostringstream y;
+  y << "contacts:\n";
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    y << "  - {name: c" << i << ", type: polygon, position: [" << 0.4 * std::cos(a) << ", " << 0.4 * std::sin(a)
+      << ", " << 0.05 * (i % 3) << "], rpy: [" << 0.3 * std::sin(a) << ", " << 0.2 * std::cos(a) << ", " << a
+      << "], rectangle: [0.22, 0.12], friction: 0.7, effort_point: [0, 0, 0.08]}\n";
+  }
+  y << "objectives: [{type: ankle_effort}, {type: force_norm, weight: 1.0e-4}]\n";
+  y << "solver: {type: " << solver << "}\n";
+  return y.str();
+}
+
+/// A smooth, feasible series: every force is a slowly rotating interior cone force.
+std::vector<Wrench> smoothSeries(const Program& program, int rows) {
+  std::vector<Wrench> out;
+  VectorXd x = VectorXd::Zero(program.numVariables());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 2 * M_PI);
+  std::vector<double> phase(program.numForces());
+  for (double& p : phase) p = u(rng);
+  for (int k = 0; k < rows; ++k) {
+    const double t = 0.002 * k;
+    for (int j = 0; j < program.numForces(); ++j) {
+      const ForceBlock& f = program.forces()[j];
+      const double fz = 60 * (1.2 + std::sin(t + phase[j]));
+      const double r = 0.5 * f.friction * fz * (0.5 + 0.5 * std::sin(0.7 * t + 2 * phase[j]));
+      x.segment<3>(f.offset) = Vector3d(r * std::cos(t + phase[j]), r * std::sin(t + phase[j]), fz);
+    }
+    const Vector6d target = program.wrenchMap() * x;
+    Wrench w;
+    w.force = target.head<3>();
+    w.moment = target.tail<3>();
+    w.reference_point = program.momentPoint();
+    out.push_back(w);
+  }
+  return out;
+}
+
+/// Runs `wrenches` through both solvers; ipopt only on every stride-th row.
+void runCase(const std::string& name, Stack& fast, Stack& reference, const std::vector<Wrench>& wrenches,
+             int stride) {
+  Figures ip, ref, ip_on_ref_rows;
+  Solution s = makeSolution(*fast.program), r = makeSolution(*reference.program);
+  for (size_t k = 0; k < wrenches.size(); ++k) {
+    fast.program->setWrench(wrenches[k]);
+    const Status status = solveInstance(*fast.program, *fast.solver, s);
+    ip.us.push_back(s.solve_us);
+    ip.iterations.push_back(s.iterations);
+    ++ip.statuses[toString(status)];
+    if (stride > 0 && k % stride == 0) {
+      ip_on_ref_rows.us.push_back(s.solve_us);
+      reference.program->setWrench(wrenches[k]);
+      const Status rs = solveInstance(*reference.program, *reference.solver, r);
+      ref.us.push_back(r.solve_us);
+      ref.iterations.push_back(r.iterations);
+      ++ref.statuses[toString(rs)];
+    }
+  }
+  printRow(name, fast.solver_type, ip);
+  if (stride > 0) {
+    printRow("", reference.solver_type + " (1/" + std::to_string(stride) + ")", ref);
+    std::printf("%-26s ratio of medians on the same %zu instances: ipopt / interior_point = %.0fx\n", "",
+                ref.us.size(), percentile(ref.us, 0.5) / percentile(ip_on_ref_rows.us, 0.5));
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int stride = 10, rows = 0;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--ipopt-stride") && i + 1 < argc) {
+      stride = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--rows") && i + 1 < argc) {
+      rows = std::atoi(argv[++i]);
+    } else {
+      std::fprintf(stderr,
+                   "usage: forcedist_bench [--ipopt-stride K] [--rows N]\n"
+                   "  --ipopt-stride K  solve every K-th instance with ipopt too (0: never; default 10)\n"
+                   "  --rows N          limit every series to N instances\n");
+      return std::strcmp(argv[i], "--help") ? 2 : 0;
+    }
+  }
+  try {
+    const std::string root = FORCEDIST_SOURCE_DIR;
+    std::vector<Wrench> reaching;
+    for (const WrenchRow& row : readWrenchSeries(root + "/examples/motions/reaching.csv", Vector3d::Zero()))
+      if (row.error.empty()) reaching.push_back(row.wrench);
+    if (rows > 0 && static_cast<int>(reaching.size()) > rows) reaching.resize(rows);
+
+    std::printf("%-26s %-15s %6s %10s %10s %10s %7s %5s   %s\n", "case", "solver", "rows", "median us", "p99 us",
+                "max us", "iter", "max", "statuses");
+    for (const char* stack : {"double_support", "hands_and_feet"}) {
+      Registries a, b;
+      cli::registerAllBuiltins(a);
+      cli::registerAllBuiltins(b);
+      const std::string path = root + "/examples/stacks/" + stack + ".yaml";
+      Stack fast = stackWithSolver(path, "interior_point", a);
+      Stack reference = stackWithSolver(path, "ipopt", b);
+      runCase(std::string("reaching/") + stack, fast, reference, reaching, stride);
+    }
+    for (int n : {2, 4, 8, 16}) {
+      Registries a, b;
+      cli::registerAllBuiltins(a);
+      cli::registerAllBuiltins(b);
+      Stack fast = loadStackFromString(sweepStack(n, "interior_point"), "sweep.yaml", root, a);
+      Stack reference = loadStackFromString(sweepStack(n, "ipopt"), "sweep.yaml", root, b);
+      const std::vector<Wrench> series = smoothSeries(*fast.program, rows > 0 ? rows : 2000);
+      runCase("sweep/" + std::to_string(n) + " contacts", fast, reference, series, stride);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "forcedist_bench: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
