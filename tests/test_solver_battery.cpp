@@ -305,15 +305,17 @@ TEST_P(SolverBattery, InfeasibleWrenchesComeBackInfeasibleWithACertificate) {
   Registries registries = test::builtinRegistries();
   Stack stack = singleFoot(registries, GetParam());
   Solution s = makeSolution(*stack.program);
-  const Wrench cases[] = {zmpWrench(600, Vector2d(0.25, 0.0)),             // ZMP ahead of the toes
-                          zmpWrench(600, Vector2d(0.0, -0.1)),             // beside the foot
-                          zmpWrench(600, Vector2d(0.03, 0), Vector2d(500, 0)),  // shear beyond μ fz
-                          zmpWrench(-100, Vector2d(0.03, 0))};             // pulling on the ground
-  for (const Wrench& w : cases) {
+  const std::pair<Wrench, const char*> cases[] = {
+      {zmpWrench(600, Vector2d(0.25, 0.0)), "ZMP"},                        // ahead of the toes
+      {zmpWrench(600, Vector2d(0.0, -0.1)), "ZMP"},                        // beside the foot
+      {zmpWrench(600, Vector2d(0.03, 0), Vector2d(500, 0)), "friction"},   // shear beyond μ fz
+      {zmpWrench(-100, Vector2d(0.03, 0)), "pulls"}};                      // pulling on the ground
+  for (const auto& [w, cause] : cases) {
     stack.program->setWrench(w);
     ASSERT_EQ(solveInstance(*stack.program, *stack.solver, s), Status::infeasible) << s.reason;
     ASSERT_TRUE(s.has_certificate);
     EXPECT_GT(infeasibilityMargin(*stack.program, s.certificate), 0.0);
+    EXPECT_NE(std::string(s.reason).find(cause), std::string::npos) << s.reason;
   }
   // And the next feasible instance is solved normally.
   stack.program->setWrench(zmpWrench(600, Vector2d(0.03, 0)));

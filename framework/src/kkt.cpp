@@ -84,23 +84,18 @@ KktResiduals kktResiduals(const Program& program, const Solution& s, Program::Wo
 }
 
 double infeasibilityMargin(const Program& program, const Vector6d& y) {
-  VectorXd scratch;
-  return infeasibilityMargin(program, y, scratch);
-}
-
-double infeasibilityMargin(const Program& program, const Vector6d& y, VectorXd& c) {
-  c.resize(program.numVariables());
-  c.noalias() = program.wrenchMap().transpose() * y;
   double total = 0;
   for (size_t ci = 0; ci < program.contacts().size(); ++ci) {
     const ContactModel& contact = program.contacts()[ci];
-    const int offset = program.contactOffset(static_cast<int>(ci));
+    const Pose& pose = program.pose(static_cast<int>(ci));
     // Per unit of normal force, the cheapest direction in force j's cone costs
-    // c_z − μ ||c_xy||; a contact's forces share one bound on Σ fz.
+    // c_z − μ ||c_xy||, with c = A_jᵀy = R_jᵀ (y_f + y_m × r_j); a contact's
+    // forces share one bound on Σ fz.
     double cheapest = std::numeric_limits<double>::infinity();
-    for (int j = 0; j < contact.numForces(); ++j) {
-      const Vector3d cj = c.segment<3>(offset + 3 * j);
-      cheapest = std::min(cheapest, cj.z() - contact.friction() * cj.head<2>().norm());
+    for (const Vector3d& point : contact.forcePoints()) {
+      const Vector3d r = pose.toWorld(point) - program.momentPoint();
+      const Vector3d c = pose.rotation.transpose() * (y.head<3>() + y.tail<3>().cross(r));
+      cheapest = std::min(cheapest, c.z() - contact.friction() * c.head<2>().norm());
     }
     if (cheapest >= 0)
       total += cheapest * contact.minNormalForce();
@@ -110,6 +105,32 @@ double infeasibilityMargin(const Program& program, const Vector6d& y, VectorXd& 
       return -std::numeric_limits<double>::infinity();
   }
   return total - y.dot(program.wrenchTarget());
+}
+
+const char* infeasibilityCause(const Program& program, const Vector6d& y) {
+  Vector3d normal = Vector3d::Zero();
+  bool coplanar = true, bounded = false;
+  const Pose& first = program.pose(0);
+  for (size_t c = 0; c < program.contacts().size(); ++c) {
+    const Pose& pose = program.pose(static_cast<int>(c));
+    normal += pose.rotation.col(2);
+    coplanar = coplanar && pose.rotation.col(2).dot(first.rotation.col(2)) > 1 - 1e-9 &&
+               std::abs(first.rotation.col(2).dot(pose.position - first.position)) < 1e-6;
+    const ContactModel& contact = program.contacts()[c];
+    bounded = bounded || contact.minNormalForce() > 0 || std::isfinite(contact.maxNormalForce());
+  }
+  // Test the simplest explanations with certificates of their own.
+  Vector6d pull = Vector6d::Zero();
+  pull.head<3>() = normal.normalized();
+  Vector6d force_only = Vector6d::Zero();
+  force_only.head<3>() = y.head<3>();
+  if (!bounded && infeasibilityMargin(program, pull) > 0)
+    return "the net force pulls away from the contacts (negative normal force)";
+  if (!bounded && force_only.norm() > 0 && infeasibilityMargin(program, force_only) > 0)
+    return "shear beyond friction: the net force lies outside the friction cones";
+  if (bounded) return "no contact forces within the normal-force bounds (min/max_normal_force) produce this wrench";
+  if (coplanar) return "the ZMP lies outside the support polygon: no contact forces produce this moment";
+  return "the wrench lies outside the contacts' wrench cone: no contact forces produce this moment";
 }
 
 }  // namespace forcedist

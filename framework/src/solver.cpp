@@ -1,5 +1,7 @@
 #include "forcedist/solver.hpp"
 
+#include "forcedist/kkt.hpp"
+
 #include <chrono>
 
 namespace forcedist {
@@ -23,6 +25,8 @@ Status solveInstance(const Program& program, Solver& solver, Solution& solution)
   const auto stop = std::chrono::steady_clock::now();
   solution.solve_us = std::chrono::duration<double, std::micro>(stop - start).count();
   computeContactResults(program, solution);
+  if (solution.status == Status::infeasible && solution.has_certificate)
+    solution.reason = infeasibilityCause(program, solution.certificate);
   return solution.status;
 }
 

@@ -134,7 +134,6 @@ class InteriorPointSolver final : public Solver {
   VectorXd jnorm2_s_, jnorm2_z_;  ///< sᵀJs, zᵀJz per cone at the iterate (step lengths)
   VectorXd u_cone_, q_cone_, q_lin_, rhs_x_, rhs_y_;
   Direction d_;
-  VectorXd scratch_;
   Vector6d certificate_ = Vector6d::Zero();
 
   // The best iterate of this attempt (by its largest KKT measure).
@@ -222,7 +221,7 @@ void InteriorPointSolver::setup(const Program& program) {
   }
 
   auto resize = [](VectorXd& v, int size) { v = VectorXd::Zero(size); };
-  for (VectorXd* v : {&x_, &gradient_, &x_original_, &rhs_x_, &scratch_, &prev_x_, &best_x_}) resize(*v, n_);
+  for (VectorXd* v : {&x_, &gradient_, &x_original_, &rhs_x_, &prev_x_, &best_x_}) resize(*v, n_);
   for (VectorXd* v : {&y_, &b_, &rhs_y_, &prev_y_, &best_y_}) resize(*v, m_);
   for (VectorXd* v : {&z_lin_, &s_lin_, &h_, &lambda_lin_, &q_lin_, &prev_z_lin_, &prev_s_lin_,
                       &best_z_lin_, &best_s_lin_})
@@ -567,7 +566,7 @@ bool InteriorPointSolver::certifiesInfeasibility(const Program& program, bool th
   if (!(norm > 0)) return false;
   certificate_ = y_.head<6>() / norm;
   // Positive margin is a proof; the threshold only absorbs rounding.
-  if (infeasibilityMargin(program, certificate_, scratch_) > 1e-12 * F_) return true;
+  if (infeasibilityMargin(program, certificate_) > 1e-12 * F_) return true;
   if (!thorough) return false;
   // y often converges to the boundary of the set of certificates (a shear
   // exactly at μ fz): tilt it slightly towards pushing on the contacts.
@@ -581,7 +580,7 @@ bool InteriorPointSolver::certifiesInfeasibility(const Program& program, bool th
         if (c < 0 || c == i) push.head<3>() += program.pose(i).rotation.col(2);
       if (!(push.norm() > 0)) continue;
       certificate_ = (y_.head<6>() / norm + t * push.normalized()).normalized();
-      if (infeasibilityMargin(program, certificate_, scratch_) > 1e-12 * F_) return true;
+      if (infeasibilityMargin(program, certificate_) > 1e-12 * F_) return true;
     }
   }
   return false;

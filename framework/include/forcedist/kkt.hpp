@@ -36,8 +36,14 @@ void recoverMultipliers(const Program& program, Solution& solution, double force
 /// inf over admissible contact forces f of yᵀA f, minus yᵀw (A, w as in
 /// Program::wrenchMap/wrenchTarget). Positive means y proves the wrench infeasible.
 /// Term constraints are ignored (they only tie auxiliaries, always satisfiable).
+/// Allocates nothing.
 double infeasibilityMargin(const Program& program, const Vector6d& y);
-/// The same without allocation: `scratch` holds Aᵀy (resized once).
-double infeasibilityMargin(const Program& program, const Vector6d& y, VectorXd& scratch);
+
+/// The cause of an infeasibility in words, for a program whose certificate is
+/// y: pulling (the mean contact normal is a certificate), shear beyond
+/// friction (y without its moment part still is one), the normal-force
+/// bounds, or else a moment the contacts cannot produce (for coplanar
+/// contacts: the ZMP outside the support polygon). Static text; no allocation.
+const char* infeasibilityCause(const Program& program, const Vector6d& y);
 
 }  // namespace forcedist
