@@ -292,6 +292,50 @@ TEST_P(SolverBattery, ZmpATenthOfAMillimetreInsideTheEdge) {
   EXPECT_LT(s.contacts[0].point_forces[1].norm(), 1.0);
 }
 
+TEST_P(SolverBattery, AForceExactlyOnItsConeBoundary) {
+  // One point contact: the force is the wrench, here with shear exactly μ fz.
+  Registries registries = test::builtinRegistries();
+  Stack stack = test::stackFromYaml(R"(
+contacts:
+  - {name: hand, type: point, position: [0.3, 0.1, 0.9], rpy: [0.2, -0.1, 0.5], friction: 0.6}
+objectives: [{type: force_norm}]
+solver: {type: )" + GetParam() + "}\n", registries);
+  Solution s = makeSolution(*stack.program);
+  const Pose& pose = stack.program->pose(0);
+  const Vector3d local(0.6 * 80 * std::cos(0.3), 0.6 * 80 * std::sin(0.3), 80);
+  Wrench w;
+  w.force = pose.rotation * local;
+  w.reference_point = pose.position;
+  stack.program->setWrench(w);
+  const Status status = solveInstance(*stack.program, *stack.solver, s);
+  // The feasible set is one point on the boundary (no interior): Ipopt, an
+  // interior method on a relaxed form, may honestly fail here; it must not
+  // claim a wrong answer.
+  if (limitsFor(GetParam()).min_optimal_fraction < 1.0 && !isFeasible(status)) {
+    EXPECT_NE(status, Status::infeasible);
+    return;
+  }
+  ASSERT_EQ(status, Status::optimal) << s.reason;
+  EXPECT_LT((s.contacts[0].force - local).norm(), 1e-6 * local.norm());
+}
+
+TEST_P(SolverBattery, AContactThatMustCarryNoLoad) {
+  // The right foot may carry at most 0 N: everything goes through the left,
+  // whose CoP is then the ZMP, and the right foot's vertices sit at the apex.
+  Registries registries = test::builtinRegistries();
+  Stack stack = test::stackFromYaml(R"(
+contacts:
+  - {name: left, type: polygon, position: [0, 0.1, 0], rectangle: [0.22, 0.12], friction: 0.7, effort_point: [0, 0, 0.08]}
+  - {name: right, type: polygon, position: [0, -0.1, 0], rectangle: [0.22, 0.12], friction: 0.7, effort_point: [0, 0, 0.08], max_normal_force: 0}
+objectives: [{type: ankle_effort}]
+solver: {type: )" + GetParam() + "}\n", registries);
+  Solution s = makeSolution(*stack.program);
+  stack.program->setWrench(zmpWrench(600, Vector2d(0.05, 0.12), Vector2d(30, 0)));
+  ASSERT_EQ(solveInstance(*stack.program, *stack.solver, s), Status::optimal) << s.reason;
+  EXPECT_LT(s.contacts[1].force.norm(), 1e-6 * 600);
+  EXPECT_LT((s.contacts[0].cop - Vector2d(0.05, 0.02)).norm(), 1e-7);
+}
+
 TEST_P(SolverBattery, ZeroWrenchNeedsNoForce) {
   Registries registries = test::builtinRegistries();
   Stack stack = singleFoot(registries, GetParam());
