@@ -1,5 +1,7 @@
 #include "forcedist/program.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -120,6 +122,15 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
   for (const ContactModel& contact : contacts_) poses_.push_back(contact.pose());
   for (size_t c = 0; c < contacts_.size(); ++c) updateWrenchMap(static_cast<int>(c));
   updateTarget();
+}
+
+double Program::forceScale() const {
+  double lever = 0.1;
+  for (const ForceBlock& force : forces_)
+    lever = std::max(lever, (poses_[force.contact].toWorld(force.point) - moment_point_).norm());
+  double scale = std::max({1.0, wrench_target_.head<3>().norm(), wrench_target_.tail<3>().norm() / lever});
+  for (const ContactModel& contact : contacts_) scale = std::max(scale, contact.minNormalForce());
+  return scale;
 }
 
 bool Program::isQuadratic() const {

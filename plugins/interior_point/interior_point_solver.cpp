@@ -59,7 +59,8 @@ struct Residuals {
   }
 };
 
-struct Direction {
+/// A primal-dual point (x, y, s, z) or a step of one.
+struct PrimalDual {
   VectorXd x, y, z_lin, s_lin, z_cone, s_cone;
   void resize(int n, int m, int num_lin, int num_forces) {
     x = VectorXd::Zero(n);
@@ -68,6 +69,16 @@ struct Direction {
     z_cone = s_cone = VectorXd::Zero(3 * num_forces);
   }
 };
+
+/// to = from with primal parts (x, s) times `primal` and dual parts (y, z) times `dual`.
+void rescale(const PrimalDual& from, double primal, double dual, PrimalDual& to) {
+  to.x = primal * from.x;
+  to.s_lin = primal * from.s_lin;
+  to.s_cone = primal * from.s_cone;
+  to.y = dual * from.y;
+  to.z_lin = dual * from.z_lin;
+  to.z_cone = dual * from.z_cone;
+}
 
 /// D f = (μ fz, fx, fy) and Dᵀ v = (v1, v2, μ v0).
 inline Vector3d applyD(const Vector3d& f, double mu) { return Vector3d(mu * f.z(), f.x(), f.y()); }
@@ -89,9 +100,9 @@ class InteriorPointSolver final : public Solver {
   bool evaluate(const Program& program, bool with_hessian);
   void computeResiduals();
   bool assembleAndFactor(bool identity_scaling);
-  void newtonDirection(const Residuals& r, Direction& d, bool identity_scaling);
-  void stationarityOf(const Residuals& r, const Direction& d, VectorXd& out);
-  double maxStep(const Direction& d, double limit) const;
+  void newtonDirection(const Residuals& r, PrimalDual& d, bool identity_scaling);
+  void stationarityOf(const Residuals& r, const PrimalDual& d, VectorXd& out);
+  double maxStep(const PrimalDual& d, double limit) const;
   bool isCentred(double alpha) const;
   double complementarityAfter(double alpha) const;
   void coldStart(const Program& program);
@@ -122,7 +133,7 @@ class InteriorPointSolver final : public Solver {
   VectorXd b_, h_;
 
   // Iterate and its residuals (scaled units).
-  VectorXd x_, y_, z_lin_, s_lin_, z_cone_, s_cone_;
+  PrimalDual it_;
   VectorXd gradient_, x_original_;
   double objective_ = 0;
   Residuals res_;
@@ -133,16 +144,16 @@ class InteriorPointSolver final : public Solver {
   VectorXd lambda_lin_;
   VectorXd jnorm2_s_, jnorm2_z_;  ///< sᵀJs, zᵀJz per cone at the iterate (step lengths)
   VectorXd u_cone_, q_cone_, q_lin_, rhs_x_, rhs_y_;
-  Direction d_;
+  PrimalDual d_;
   Vector6d certificate_ = Vector6d::Zero();
 
   // The best iterate of this attempt (by its largest KKT measure).
   double best_merit_ = 0, best_primal_ = 0;
-  VectorXd best_x_, best_y_, best_z_lin_, best_s_lin_, best_z_cone_, best_s_cone_;
+  PrimalDual best_;
 
   // Warm start: the previous answer in original units.
   bool has_previous_ = false;
-  VectorXd prev_x_, prev_y_, prev_z_lin_, prev_s_lin_, prev_z_cone_, prev_s_cone_;
+  PrimalDual previous_;  ///< in original units
 };
 
 void InteriorPointSolver::setup(const Program& program) {
@@ -221,16 +232,12 @@ void InteriorPointSolver::setup(const Program& program) {
   }
 
   auto resize = [](VectorXd& v, int size) { v = VectorXd::Zero(size); };
-  for (VectorXd* v : {&x_, &gradient_, &x_original_, &rhs_x_, &prev_x_, &best_x_}) resize(*v, n_);
-  for (VectorXd* v : {&y_, &b_, &rhs_y_, &prev_y_, &best_y_}) resize(*v, m_);
-  for (VectorXd* v : {&z_lin_, &s_lin_, &h_, &lambda_lin_, &q_lin_, &prev_z_lin_, &prev_s_lin_,
-                      &best_z_lin_, &best_s_lin_})
-    resize(*v, num_lin_);
-  for (VectorXd* v : {&z_cone_, &s_cone_, &u_cone_, &q_cone_, &prev_z_cone_, &prev_s_cone_,
-                      &best_z_cone_, &best_s_cone_})
-    resize(*v, 3 * num_forces_);
+  for (VectorXd* v : {&gradient_, &x_original_, &rhs_x_}) resize(*v, n_);
+  for (VectorXd* v : {&b_, &rhs_y_}) resize(*v, m_);
+  for (VectorXd* v : {&h_, &lambda_lin_, &q_lin_}) resize(*v, num_lin_);
+  for (VectorXd* v : {&u_cone_, &q_cone_}) resize(*v, 3 * num_forces_);
   res_.resize(n_, m_, num_lin_, num_forces_);
-  d_.resize(n_, m_, num_lin_, num_forces_);
+  for (PrimalDual* v : {&it_, &best_, &previous_, &d_}) v->resize(n_, m_, num_lin_, num_forces_);
   scaling_.resize(num_forces_);
   jnorm2_s_ = VectorXd::Ones(num_forces_);
   jnorm2_z_ = VectorXd::Ones(num_forces_);
@@ -240,7 +247,7 @@ void InteriorPointSolver::setup(const Program& program) {
   for (int i = 0; i < n_; ++i) x_original_[i] = 1.0;
   F_ = 1.0;
   c_ = 1.0;
-  for (int i = 0; i < n_; ++i) x_[i] = 1.0;
+  for (int i = 0; i < n_; ++i) it_.x[i] = 1.0;
   if (!evaluate(program, true)) throw std::runtime_error("the objective cannot be evaluated at a test point");
   hessian_reference_ = 1e-12;
   for (const MatrixXd& H : hessian_)
@@ -249,13 +256,9 @@ void InteriorPointSolver::setup(const Program& program) {
 }
 
 void InteriorPointSolver::setScaling(const Program& program) {
-  double lever = 0.1;
-  for (const ForceBlock& force : program.forces())
-    lever = std::max(lever, (program.pose(force.contact).toWorld(force.point) - program.momentPoint()).norm());
-  const Vector6d& w = program.wrenchTarget();
-  F_ = std::max({1.0, w.head<3>().norm(), w.tail<3>().norm() / lever});
-  for (const ContactModel& contact : program.contacts()) F_ = std::max(F_, contact.minNormalForce());
+  F_ = program.forceScale();
   c_ = 1.0 / (F_ * F_ * hessian_reference_);
+  const Vector6d& w = program.wrenchTarget();
 
   const Matrix6Xd& A = program.wrenchMap();
   for (int bi = 0; bi < kkt_.numBlocks(); ++bi) {
@@ -269,7 +272,7 @@ void InteriorPointSolver::setScaling(const Program& program) {
 
 // φ̃ and ∇φ̃ at x̃ (and the Hessian blocks in original units when asked).
 bool InteriorPointSolver::evaluate(const Program& program, bool with_hessian) {
-  x_original_ = F_ * x_;
+  x_original_ = F_ * it_.x;
   gradient_.setZero();
   objective_ = 0;
   if (phase1_) return true;  // no objective: only the distance to the wrench
@@ -305,36 +308,36 @@ void InteriorPointSolver::computeResiduals() {
   res_.y = -b_;
   for (int bi = 0; bi < kkt_.numBlocks(); ++bi) {
     BlockKkt::Block& b = kkt_.block(bi);
-    for (size_t k = 0; k < b.vars.size(); ++k) b.v[k] = x_[b.vars[k]];
+    for (size_t k = 0; k < b.vars.size(); ++k) b.v[k] = it_.x[b.vars[k]];
     res_.y.noalias() += b.At.transpose() * b.v;
-    b.v.noalias() = b.At * y_;
+    b.v.noalias() = b.At * it_.y;
     for (size_t k = 0; k < b.vars.size(); ++k) res_.x[b.vars[k]] += b.v[k];
   }
-  if (phase1_) res_.y.head<6>() -= y_.head<6>();  // A x − r = b with r = y at the optimum
+  if (phase1_) res_.y.head<6>() -= it_.y.head<6>();  // A x − r = b with r = y at the optimum
   for (int l = 0; l < num_lin_; ++l) {
     const InequalityRow& row = lin_[l];
     const std::vector<int>& vars = kkt_.block(row.block).vars;
     double gx = 0;
     for (size_t k = 0; k < row.positions.size(); ++k) {
       const int i = vars[row.positions[k]];
-      gx += row.coefficients[k] * x_[i];
-      res_.x[i] += row.coefficients[k] * z_lin_[l];
+      gx += row.coefficients[k] * it_.x[i];
+      res_.x[i] += row.coefficients[k] * it_.z_lin[l];
     }
-    res_.lin[l] = gx + s_lin_[l] - h_[l];
+    res_.lin[l] = gx + it_.s_lin[l] - h_[l];
   }
   double gap = 0;
   largest_pair_ = 0;
   for (int l = 0; l < num_lin_; ++l) {
-    gap += s_lin_[l] * z_lin_[l];
-    largest_pair_ = std::max(largest_pair_, std::abs(s_lin_[l] * z_lin_[l]));
+    gap += it_.s_lin[l] * it_.z_lin[l];
+    largest_pair_ = std::max(largest_pair_, std::abs(it_.s_lin[l] * it_.z_lin[l]));
   }
   for (int j = 0; j < num_forces_; ++j) {
-    largest_pair_ = std::max(largest_pair_, std::abs(s_cone_.segment<3>(3 * j).dot(z_cone_.segment<3>(3 * j))));
+    largest_pair_ = std::max(largest_pair_, std::abs(it_.s_cone.segment<3>(3 * j).dot(it_.z_cone.segment<3>(3 * j))));
     const ConeSlot& c = cones_[j];
-    const Vector3d z = z_cone_.segment<3>(3 * j);
+    const Vector3d z = it_.z_cone.segment<3>(3 * j);
     res_.x.segment<3>(c.offset) -= applyDt(z, c.mu);
-    res_.cone.segment<3>(3 * j) = s_cone_.segment<3>(3 * j) - applyD(x_.segment<3>(c.offset), c.mu);
-    gap += s_cone_.segment<3>(3 * j).dot(z);
+    res_.cone.segment<3>(3 * j) = it_.s_cone.segment<3>(3 * j) - applyD(it_.x.segment<3>(c.offset), c.mu);
+    gap += it_.s_cone.segment<3>(3 * j).dot(z);
   }
   mu_ = gap / std::max(1, num_lin_ + num_forces_);
 }
@@ -350,7 +353,7 @@ bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
       sc.W_inv2.setIdentity();
       sc.lambda = Vector3d(1, 0, 0);
     } else {
-      const Vector3d s = s_cone_.segment<3>(3 * j), z = z_cone_.segment<3>(3 * j);
+      const Vector3d s = it_.s_cone.segment<3>(3 * j), z = it_.z_cone.segment<3>(3 * j);
       const double ns = soc::lorentzNorm(s), nz = soc::lorentzNorm(z);
       jnorm2_s_[j] = ns * ns;
       jnorm2_z_[j] = nz * nz;
@@ -358,7 +361,7 @@ bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
     }
   }
   for (int l = 0; l < num_lin_; ++l)
-    lambda_lin_[l] = identity_scaling ? 1.0 : std::sqrt(s_lin_[l] * z_lin_[l]);
+    lambda_lin_[l] = identity_scaling ? 1.0 : std::sqrt(it_.s_lin[l] * it_.z_lin[l]);
 
   for (double reg : {1e-13, 1e-10, 1e-7}) {
     for (int bi = 0; bi < kkt_.numBlocks(); ++bi) kkt_.block(bi).K = hessian_scale * hessian_[bi];
@@ -374,7 +377,7 @@ bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
     }
     for (int l = 0; l < num_lin_; ++l) {
       const InequalityRow& row = lin_[l];
-      const double d = identity_scaling ? 1.0 : z_lin_[l] / s_lin_[l];
+      const double d = identity_scaling ? 1.0 : it_.z_lin[l] / it_.s_lin[l];
       MatrixXd& K = kkt_.block(row.block).K;
       for (size_t a = 0; a < row.positions.size(); ++a)
         for (size_t b = 0; b < row.positions.size(); ++b)
@@ -387,7 +390,7 @@ bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
 
 // Solves the linearised KKT conditions with complementarity right-hand sides
 // −r (see Residuals): eliminate dz and ds per cone, then the block system.
-void InteriorPointSolver::newtonDirection(const Residuals& r, Direction& d, bool identity_scaling) {
+void InteriorPointSolver::newtonDirection(const Residuals& r, PrimalDual& d, bool identity_scaling) {
   rhs_x_ = -r.x;
   rhs_y_ = -r.y;
   for (int j = 0; j < num_forces_; ++j) {
@@ -401,8 +404,8 @@ void InteriorPointSolver::newtonDirection(const Residuals& r, Direction& d, bool
   }
   for (int l = 0; l < num_lin_; ++l) {
     const InequalityRow& row = lin_[l];
-    const double z = identity_scaling ? 1.0 : z_lin_[l];
-    const double s = identity_scaling ? 1.0 : s_lin_[l];
+    const double z = identity_scaling ? 1.0 : it_.z_lin[l];
+    const double s = identity_scaling ? 1.0 : it_.s_lin[l];
     q_lin_[l] = (z / s) * (r.lin[l] - r.c_lin[l] / z);
     const std::vector<int>& vars = kkt_.block(row.block).vars;
     for (size_t k = 0; k < row.positions.size(); ++k)
@@ -411,8 +414,8 @@ void InteriorPointSolver::newtonDirection(const Residuals& r, Direction& d, bool
   kkt_.solve(rhs_x_, rhs_y_, d.x, d.y);
   for (int l = 0; l < num_lin_; ++l) {
     const InequalityRow& row = lin_[l];
-    const double z = identity_scaling ? 1.0 : z_lin_[l];
-    const double s = identity_scaling ? 1.0 : s_lin_[l];
+    const double z = identity_scaling ? 1.0 : it_.z_lin[l];
+    const double s = identity_scaling ? 1.0 : it_.s_lin[l];
     const std::vector<int>& vars = kkt_.block(row.block).vars;
     double gdx = 0;
     for (size_t k = 0; k < row.positions.size(); ++k) gdx += row.coefficients[k] * d.x[vars[row.positions[k]]];
@@ -436,7 +439,7 @@ void InteriorPointSolver::newtonDirection(const Residuals& r, Direction& d, bool
 
 // out = r_x + H̃ dx + Aᵀ dy + G_linᵀ dz_lin: the stationarity row of the
 // Newton system without the cones' −Dᵀ dz.
-void InteriorPointSolver::stationarityOf(const Residuals& r, const Direction& d, VectorXd& out) {
+void InteriorPointSolver::stationarityOf(const Residuals& r, const PrimalDual& d, VectorXd& out) {
   out = r.x;
   const double hessian_scale = phase1_ ? 0.0 : c_ * F_ * F_;
   for (int bi = 0; bi < kkt_.numBlocks(); ++bi) {
@@ -461,40 +464,40 @@ void InteriorPointSolver::stationarityOf(const Residuals& r, const Direction& d,
 
 double InteriorPointSolver::complementarityAfter(double alpha) const {
   double gap = 0;
-  for (int l = 0; l < num_lin_; ++l) gap += (s_lin_[l] + alpha * d_.s_lin[l]) * (z_lin_[l] + alpha * d_.z_lin[l]);
+  for (int l = 0; l < num_lin_; ++l) gap += (it_.s_lin[l] + alpha * d_.s_lin[l]) * (it_.z_lin[l] + alpha * d_.z_lin[l]);
   for (int j = 0; j < num_forces_; ++j)
-    gap += (s_cone_.segment<3>(3 * j) + alpha * d_.s_cone.segment<3>(3 * j))
-               .dot(z_cone_.segment<3>(3 * j) + alpha * d_.z_cone.segment<3>(3 * j));
+    gap += (it_.s_cone.segment<3>(3 * j) + alpha * d_.s_cone.segment<3>(3 * j))
+               .dot(it_.z_cone.segment<3>(3 * j) + alpha * d_.z_cone.segment<3>(3 * j));
   return gap / std::max(1, num_lin_ + num_forces_);
 }
 
 bool InteriorPointSolver::isCentred(double alpha) const {
   const double beta = 1e-3;
   double gap = 0;
-  for (int l = 0; l < num_lin_; ++l) gap += (s_lin_[l] + alpha * d_.s_lin[l]) * (z_lin_[l] + alpha * d_.z_lin[l]);
+  for (int l = 0; l < num_lin_; ++l) gap += (it_.s_lin[l] + alpha * d_.s_lin[l]) * (it_.z_lin[l] + alpha * d_.z_lin[l]);
   for (int j = 0; j < num_forces_; ++j)
-    gap += (s_cone_.segment<3>(3 * j) + alpha * d_.s_cone.segment<3>(3 * j))
-               .dot(z_cone_.segment<3>(3 * j) + alpha * d_.z_cone.segment<3>(3 * j));
+    gap += (it_.s_cone.segment<3>(3 * j) + alpha * d_.s_cone.segment<3>(3 * j))
+               .dot(it_.z_cone.segment<3>(3 * j) + alpha * d_.z_cone.segment<3>(3 * j));
   const double floor = beta * gap / std::max(1, num_lin_ + num_forces_);
   for (int l = 0; l < num_lin_; ++l)
-    if ((s_lin_[l] + alpha * d_.s_lin[l]) * (z_lin_[l] + alpha * d_.z_lin[l]) < floor) return false;
+    if ((it_.s_lin[l] + alpha * d_.s_lin[l]) * (it_.z_lin[l] + alpha * d_.z_lin[l]) < floor) return false;
   for (int j = 0; j < num_forces_; ++j) {
-    const Vector3d s = s_cone_.segment<3>(3 * j) + alpha * d_.s_cone.segment<3>(3 * j);
-    const Vector3d z = z_cone_.segment<3>(3 * j) + alpha * d_.z_cone.segment<3>(3 * j);
+    const Vector3d s = it_.s_cone.segment<3>(3 * j) + alpha * d_.s_cone.segment<3>(3 * j);
+    const Vector3d z = it_.z_cone.segment<3>(3 * j) + alpha * d_.z_cone.segment<3>(3 * j);
     if (soc::scaledMinEigenvalueSquared(s, z) < floor) return false;
   }
   return true;
 }
 
-double InteriorPointSolver::maxStep(const Direction& d, double limit) const {
+double InteriorPointSolver::maxStep(const PrimalDual& d, double limit) const {
   double rate = 1.0 / limit;  // largest 1/α over the constraints: one division at the end
   for (int l = 0; l < num_lin_; ++l) {
-    rate = std::max(rate, -d.s_lin[l] / s_lin_[l]);
-    rate = std::max(rate, -d.z_lin[l] / z_lin_[l]);
+    rate = std::max(rate, -d.s_lin[l] / it_.s_lin[l]);
+    rate = std::max(rate, -d.z_lin[l] / it_.z_lin[l]);
   }
   for (int j = 0; j < num_forces_; ++j) {
-    rate = std::max(rate, soc::boundaryRate(s_cone_.segment<3>(3 * j), jnorm2_s_[j], d.s_cone.segment<3>(3 * j)));
-    rate = std::max(rate, soc::boundaryRate(z_cone_.segment<3>(3 * j), jnorm2_z_[j], d.z_cone.segment<3>(3 * j)));
+    rate = std::max(rate, soc::boundaryRate(it_.s_cone.segment<3>(3 * j), jnorm2_s_[j], d.s_cone.segment<3>(3 * j)));
+    rate = std::max(rate, soc::boundaryRate(it_.z_cone.segment<3>(3 * j), jnorm2_z_[j], d.z_cone.segment<3>(3 * j)));
   }
   return 1.0 / rate;
 }
@@ -502,20 +505,20 @@ double InteriorPointSolver::maxStep(const Direction& d, double limit) const {
 // CVXOPT's start: with W = I, x minimises φ's model plus ½||G x − h||² on A x = b;
 // s and z are then shifted into the cones by a common multiple of e.
 void InteriorPointSolver::coldStart(const Program& program) {
-  x_.setZero();
-  y_.setZero();
-  s_lin_.setZero();
-  z_lin_.setZero();
-  s_cone_.setZero();
-  z_cone_.setZero();
+  it_.x.setZero();
+  it_.y.setZero();
+  it_.s_lin.setZero();
+  it_.z_lin.setZero();
+  it_.s_cone.setZero();
+  it_.z_cone.setZero();
   evaluate(program, !quadratic_);
   computeResiduals();  // r_lin = −h, r_cone = 0, r_y = −b
   res_.c_lin.setZero();
   res_.c_cone.setZero();
   if (!assembleAndFactor(true)) return;
   newtonDirection(res_, d_, true);
-  x_ = d_.x;
-  y_ = d_.y;
+  it_.x = d_.x;
+  it_.y = d_.y;
   double ts = -1e300, tz = -1e300;
   for (int l = 0; l < num_lin_; ++l) {
     ts = std::max(ts, -d_.s_lin[l]);
@@ -528,43 +531,37 @@ void InteriorPointSolver::coldStart(const Program& program) {
   }
   const double shift_s = ts >= -1e-8 ? 1.0 + ts : 0.0;
   const double shift_z = tz >= -1e-8 ? 1.0 + tz : 0.0;
-  s_lin_ = d_.s_lin.array() + shift_s;
-  z_lin_ = d_.z_lin.array() + shift_z;
-  s_cone_ = d_.s_cone;
-  z_cone_ = d_.z_cone;
+  it_.s_lin = d_.s_lin.array() + shift_s;
+  it_.z_lin = d_.z_lin.array() + shift_z;
+  it_.s_cone = d_.s_cone;
+  it_.z_cone = d_.z_cone;
   for (int j = 0; j < num_forces_; ++j) {
-    s_cone_[3 * j] += shift_s;
-    z_cone_[3 * j] += shift_z;
+    it_.s_cone[3 * j] += shift_s;
+    it_.z_cone[3 * j] += shift_z;
   }
 }
 
 void InteriorPointSolver::warmStart() {
   // The previous answer, rescaled to this instance and pushed inside the cones.
-  const double dual = c_ * F_;
-  x_ = prev_x_ / F_;
-  y_ = prev_y_ * dual;
-  s_lin_ = prev_s_lin_ / F_;
-  z_lin_ = prev_z_lin_ * dual;
-  s_cone_ = prev_s_cone_ / F_;
-  z_cone_ = prev_z_cone_ * dual;
+  rescale(previous_, 1.0 / F_, c_ * F_, it_);
   const double margin = o_.warm_margin;
   for (int l = 0; l < num_lin_; ++l) {
-    s_lin_[l] = std::max(s_lin_[l], margin);
-    z_lin_[l] = std::max(z_lin_[l], margin);
+    it_.s_lin[l] = std::max(it_.s_lin[l], margin);
+    it_.z_lin[l] = std::max(it_.z_lin[l], margin);
   }
   for (int j = 0; j < num_forces_; ++j) {
-    Vector3d s = s_cone_.segment<3>(3 * j), z = z_cone_.segment<3>(3 * j);
+    Vector3d s = it_.s_cone.segment<3>(3 * j), z = it_.z_cone.segment<3>(3 * j);
     soc::pushInside(s, margin);
     soc::pushInside(z, margin);
-    s_cone_.segment<3>(3 * j) = s;
-    z_cone_.segment<3>(3 * j) = z;
+    it_.s_cone.segment<3>(3 * j) = s;
+    it_.z_cone.segment<3>(3 * j) = z;
   }
 }
 
 bool InteriorPointSolver::certifiesInfeasibility(const Program& program, bool thorough) {
-  const double norm = y_.head<6>().norm();
+  const double norm = it_.y.head<6>().norm();
   if (!(norm > 0)) return false;
-  certificate_ = y_.head<6>() / norm;
+  certificate_ = it_.y.head<6>() / norm;
   // Positive margin is a proof; the threshold only absorbs rounding.
   if (infeasibilityMargin(program, certificate_) > 1e-12 * F_) return true;
   if (!thorough) return false;
@@ -579,7 +576,7 @@ bool InteriorPointSolver::certifiesInfeasibility(const Program& program, bool th
       for (int i = 0; i < static_cast<int>(program.contacts().size()); ++i)
         if (c < 0 || c == i) push.head<3>() += program.pose(i).rotation.col(2);
       if (!(push.norm() > 0)) continue;
-      certificate_ = (y_.head<6>() / norm + t * push.normalized()).normalized();
+      certificate_ = (it_.y.head<6>() / norm + t * push.normalized()).normalized();
       if (infeasibilityMargin(program, certificate_) > 1e-12 * F_) return true;
     }
   }
@@ -668,43 +665,25 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     // than the average makes the next affine step collapse (α_aff → 0).
     for (int backtrack = 0; backtrack < 8 && !isCentred(alpha); ++backtrack) alpha *= 0.7;
     if (!(alpha > 0)) return finish(Outcome::numerical_error);
-    x_ += alpha * d_.x;
-    y_ += alpha * d_.y;
-    s_lin_ += alpha * d_.s_lin;
-    z_lin_ += alpha * d_.z_lin;
-    s_cone_ += alpha * d_.s_cone;
-    z_cone_ += alpha * d_.z_cone;
+    it_.x += alpha * d_.x;
+    it_.y += alpha * d_.y;
+    it_.s_lin += alpha * d_.s_lin;
+    it_.z_lin += alpha * d_.z_lin;
+    it_.s_cone += alpha * d_.s_cone;
+    it_.z_cone += alpha * d_.z_cone;
   }
 }
 
 void InteriorPointSolver::storeBest(double merit, double primal) {
   best_merit_ = merit;
   best_primal_ = primal;
-  best_x_ = x_;
-  best_y_ = y_;
-  best_z_lin_ = z_lin_;
-  best_s_lin_ = s_lin_;
-  best_z_cone_ = z_cone_;
-  best_s_cone_ = s_cone_;
+  best_ = it_;  // same sizes: a copy, no allocation
 }
 
-void InteriorPointSolver::restoreBest() {
-  x_ = best_x_;
-  y_ = best_y_;
-  z_lin_ = best_z_lin_;
-  s_lin_ = best_s_lin_;
-  z_cone_ = best_z_cone_;
-  s_cone_ = best_s_cone_;
-}
+void InteriorPointSolver::restoreBest() { it_ = best_; }
 
 void InteriorPointSolver::remember() {
-  const double dual = 1.0 / (c_ * F_);
-  prev_x_ = F_ * x_;
-  prev_y_ = dual * y_;
-  prev_s_lin_ = F_ * s_lin_;
-  prev_z_lin_ = dual * z_lin_;
-  prev_s_cone_ = F_ * s_cone_;
-  prev_z_cone_ = dual * z_cone_;
+  rescale(it_, F_, 1.0 / (c_ * F_), previous_);
   has_previous_ = true;
 }
 
@@ -712,13 +691,13 @@ void InteriorPointSolver::writeSolution(const Program& program, Solution& soluti
                                         int iterations) {
   const double dual = 1.0 / (c_ * F_);
   solution.iterations = iterations;
-  solution.x = F_ * x_;
+  solution.x = F_ * it_.x;
   solution.objective = objective_;
-  solution.wrench_dual = dual * y_.head<6>();
-  for (int e = 0; e < num_eq_; ++e) solution.equality_dual[e] = dual * y_[6 + e];
-  solution.inequality_dual = dual * z_lin_;
+  solution.wrench_dual = dual * it_.y.head<6>();
+  for (int e = 0; e < num_eq_; ++e) solution.equality_dual[e] = dual * it_.y[6 + e];
+  solution.inequality_dual = dual * it_.z_lin;
   for (int j = 0; j < num_forces_; ++j)
-    solution.cone_dual.segment<3>(3 * j) = dual * applyDt(z_cone_.segment<3>(3 * j), cones_[j].mu);
+    solution.cone_dual.segment<3>(3 * j) = dual * applyDt(it_.z_cone.segment<3>(3 * j), cones_[j].mu);
   switch (outcome) {
     case Outcome::optimal:
       solution.status = Status::optimal;

@@ -74,24 +74,10 @@ class IpoptSolver final : public Solver {
     return app;
   }
 
-  static double scaleOf(const Program& program) {
-    // Forces are solved in units of F so that Ipopt's absolute tolerances are
-    // relative to the load: from 1 N to 10 kN the scaled problem looks the same.
-    double lever = 0.1;
-    for (const ForceBlock& force : program.forces())
-      lever = std::max(lever, (program.pose(force.contact).toWorld(force.point) -
-                               program.momentPoint()).norm());
-    const Vector6d& w = program.wrenchTarget();
-    double scale = std::max({1.0, w.head<3>().norm(), w.tail<3>().norm() / lever});
-    for (const ContactModel& contact : program.contacts())
-      scale = std::max(scale, contact.minNormalForce());
-    return scale;
-  }
-
   enum class Attempt { warm, cold_adaptive, cold_monotone, cold_norm_form };
 
   void solveOrThrow(const Program& program, Solution& solution) {
-    const double scale = scaleOf(program);
+    const double scale = program.forceScale();  // Ipopt's absolute tolerances become relative
     solution.iterations = 0;
     bool any_converged = false;
     Ipopt::ApplicationReturnStatus last = Ipopt::Internal_Error;

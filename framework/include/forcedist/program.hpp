@@ -87,6 +87,10 @@ class Program {
   const Wrench& wrench() const { return wrench_; }
   /// True when the wrench and every pose are finite and every rotation is valid.
   bool instanceIsValid() const;
+  /// A force scale F (N) of the current instance: max(1, |force|, |moment| /
+  /// lever, largest min_normal_force). Solvers work in units of F so that their
+  /// tolerances mean the same from 1 N to 10 kN.
+  double forceScale() const;
 
   /// The 6 × n wrench map: rows 0–2 net force (world, N), rows 3–5 net moment
   /// (world, N·m) about momentPoint(). Auxiliary columns are zero.
