@@ -737,9 +737,9 @@ void InteriorPointSolver::solve(const Program& program, Solution& solution) noex
     warmStart();
     outcome = iterate(program, iterations, start);
   }
-  // A cold start when there was no previous answer or the warm one failed.
-  if (outcome != Outcome::optimal && outcome != Outcome::infeasible && outcome != Outcome::out_of_time &&
-      outcome != Outcome::stalled) {
+  // A cold start when there was no previous answer or the warm one failed
+  // (a stall too: a start pushed against a boundary can stall where a cold one does not).
+  if (outcome != Outcome::optimal && outcome != Outcome::infeasible && outcome != Outcome::out_of_time) {
     coldStart(program);
     outcome = iterate(program, iterations, start);
   }
