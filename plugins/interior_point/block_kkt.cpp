@@ -76,37 +76,53 @@ bool choleskyInPlace(double* K) {  // column-major, lower triangle
     if (!(d > 0)) return false;
     d = std::sqrt(d);
     K[j + N * j] = d;
+    const double inv = 1.0 / d;
     for (int i = j + 1; i < N; ++i) {
       double v = K[i + N * j];
       for (int k = 0; k < j; ++k) v -= K[i + N * k] * K[j + N * k];
-      K[i + N * j] = v / d;
+      K[i + N * j] = v * inv;
     }
   }
   return true;
 }
 
-// (L Lᵀ)⁻¹ applied to the M columns of Y at once: the inner loops run across
-// columns, independent of each other, so they vectorise; the diagonal is
-// inverted once.
+// (L Lᵀ)⁻¹ applied to the M columns of Y (column-major N × M), the diagonal
+// inverted once. Several columns: row by row, the inner loops across the
+// independent columns. One column: in column form, so that after each
+// unknown the updates of the others are independent and the dependent chain
+// per row is one multiply-add rather than a dot product.
 template <int N, int M>
-void solveWithFactor(const double* L, const double* inv_diag, double* Y) {  // Y column-major N × M
-  for (int i = 0; i < N; ++i) {
-    double t[M];
-    for (int c = 0; c < M; ++c) t[c] = Y[i + N * c];
-    for (int k = 0; k < i; ++k) {
-      const double l = L[i + N * k];
-      for (int c = 0; c < M; ++c) t[c] -= l * Y[k + N * c];
+void solveWithFactor(const double* L, const double* inv_diag, double* Y) {
+  if constexpr (M == 1) {
+    for (int k = 0; k < N; ++k) {
+      const double t = Y[k] * inv_diag[k];
+      Y[k] = t;
+      for (int i = k + 1; i < N; ++i) Y[i] -= L[i + N * k] * t;
     }
-    for (int c = 0; c < M; ++c) Y[i + N * c] = t[c] * inv_diag[i];
-  }
-  for (int i = N - 1; i >= 0; --i) {
-    double t[M];
-    for (int c = 0; c < M; ++c) t[c] = Y[i + N * c];
-    for (int k = i + 1; k < N; ++k) {
-      const double l = L[k + N * i];
-      for (int c = 0; c < M; ++c) t[c] -= l * Y[k + N * c];
+    for (int k = N - 1; k >= 0; --k) {
+      const double t = Y[k] * inv_diag[k];
+      Y[k] = t;
+      for (int i = 0; i < k; ++i) Y[i] -= L[k + N * i] * t;
     }
-    for (int c = 0; c < M; ++c) Y[i + N * c] = t[c] * inv_diag[i];
+  } else {
+    for (int i = 0; i < N; ++i) {
+      double t[M];
+      for (int c = 0; c < M; ++c) t[c] = Y[i + N * c];
+      for (int k = 0; k < i; ++k) {
+        const double l = L[i + N * k];
+        for (int c = 0; c < M; ++c) t[c] -= l * Y[k + N * c];
+      }
+      for (int c = 0; c < M; ++c) Y[i + N * c] = t[c] * inv_diag[i];
+    }
+    for (int i = N - 1; i >= 0; --i) {
+      double t[M];
+      for (int c = 0; c < M; ++c) t[c] = Y[i + N * c];
+      for (int k = i + 1; k < N; ++k) {
+        const double l = L[k + N * i];
+        for (int c = 0; c < M; ++c) t[c] -= l * Y[k + N * c];
+      }
+      for (int c = 0; c < M; ++c) Y[i + N * c] = t[c] * inv_diag[i];
+    }
   }
 }
 
