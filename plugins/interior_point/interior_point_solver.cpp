@@ -93,7 +93,10 @@ class InteriorPointSolver final : public Solver {
   void solve(const Program& program, Solution& solution) noexcept override;
 
  private:
-  enum class Outcome { optimal, infeasible, stalled, max_iterations, out_of_time, numerical_error };
+  enum class Outcome {
+    optimal, infeasible, stalled, max_iterations, out_of_time, numerical_error,
+    looks_infeasible,  ///< the primal residual stopped shrinking: try phase 1 first
+  };
 
   // --- one solve, in scaled units ---
   void setScaling(const Program& program);
@@ -112,6 +115,7 @@ class InteriorPointSolver final : public Solver {
   bool certifiesInfeasibility(const Program& program, bool thorough);
   void writeSolution(const Program& program, Solution& solution, Outcome outcome, int iterations);
   void remember();
+  bool runPhase1(const Program& program, int& iterations, std::chrono::steady_clock::time_point start);
   void storeBest(double merit, double primal);
   void restoreBest();
 
@@ -119,6 +123,8 @@ class InteriorPointSolver final : public Solver {
   int n_ = 0, m_ = 0, num_forces_ = 0, num_lin_ = 0, num_eq_ = 0;
   bool quadratic_ = true;
   bool phase1_ = false;  ///< solving the least-violation problem (certificate search)
+  bool may_bail_ = true;  ///< an attempt may stop early for phase 1 (see iterate)
+  double primal_history_[8] = {};
   double hessian_reference_ = 1.0;  ///< max |∂²φ/∂x_i²|, original units, sets the objective scale
   BlockKkt kkt_;
   std::vector<ConeSlot> cones_;
@@ -625,6 +631,11 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
       const Outcome stalled = finish(Outcome::stalled);
       return stalled == Outcome::stalled && best_primal_ > tol ? Outcome::max_iterations : stalled;
     }
+    // On an infeasible wrench the primal residual stalls while y grows; phase 1
+    // certifies that in a few iterations, where this attempt would run to the end.
+    if (may_bail_ && !phase1_ && k >= 6 && primal > 1e3 * tol && primal > 0.7 * primal_history_[(k - 5) % 8])
+      return finish(Outcome::looks_infeasible);
+    primal_history_[k % 8] = primal;
     if (k >= o_.max_iterations) return finish(Outcome::max_iterations);
     if (o_.time_budget_us > 0 &&
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() >
@@ -713,6 +724,7 @@ void InteriorPointSolver::writeSolution(const Program& program, Solution& soluti
       solution.reason = "interior point: progress stalled short of the tolerance; best feasible iterate returned";
       break;
     case Outcome::max_iterations:
+    case Outcome::looks_infeasible:  // (resolved by solve() before it gets here)
       solution.status = Status::max_iterations;
       solution.reason = "interior point: max_iterations reached; last iterate returned";
       break;
@@ -728,18 +740,43 @@ void InteriorPointSolver::writeSolution(const Program& program, Solution& soluti
   (void)program;
 }
 
+// Phase 1: min ½||A x − b||² over the cones and bounds is always feasible; at
+// its optimum y = A x − b ≠ 0 proves infeasibility (margin = ||y||²).
+bool InteriorPointSolver::runPhase1(const Program& program, int& iterations,
+                                    std::chrono::steady_clock::time_point start) {
+  phase1_ = true;
+  coldStart(program);
+  const Outcome outcome = iterate(program, iterations, start);
+  phase1_ = false;
+  return outcome == Outcome::infeasible;
+}
+
 void InteriorPointSolver::solve(const Program& program, Solution& solution) noexcept {
   const auto start = std::chrono::steady_clock::now();
   setScaling(program);
   int iterations = 0;
+  may_bail_ = true;
   Outcome outcome = Outcome::numerical_error;
+  auto settled = [](Outcome o) {
+    return o == Outcome::optimal || o == Outcome::infeasible || o == Outcome::out_of_time;
+  };
   if (o_.warm_start && has_previous_) {
     warmStart();
     outcome = iterate(program, iterations, start);
   }
   // A cold start when there was no previous answer or the warm one failed
   // (a stall too: a start pushed against a boundary can stall where a cold one does not).
-  if (outcome != Outcome::optimal && outcome != Outcome::infeasible && outcome != Outcome::out_of_time) {
+  if (!settled(outcome)) {
+    coldStart(program);
+    outcome = iterate(program, iterations, start);
+  }
+  if (outcome == Outcome::looks_infeasible) {
+    if (runPhase1(program, iterations, start)) {
+      has_previous_ = false;
+      writeSolution(program, solution, Outcome::infeasible, iterations);
+      return;
+    }
+    may_bail_ = false;  // feasible after all (or phase 1 failed): finish the solve
     coldStart(program);
     outcome = iterate(program, iterations, start);
   }
@@ -749,15 +786,9 @@ void InteriorPointSolver::solve(const Program& program, Solution& solution) noex
     has_previous_ = false;
   writeSolution(program, solution, outcome, iterations);
   if (outcome == Outcome::max_iterations || outcome == Outcome::numerical_error) {
-    // Phase 1: min ½||A x − b||² over the cones and bounds is always feasible;
-    // at its optimum y = A x − b ≠ 0 proves infeasibility (margin = ||y||²).
-    phase1_ = true;
-    coldStart(program);
     int phase1_iterations = 0;
-    const Outcome phase1 = iterate(program, phase1_iterations, start);
-    phase1_ = false;
-    if (phase1 == Outcome::infeasible)
-      writeSolution(program, solution, phase1, iterations + phase1_iterations);
+    if (runPhase1(program, phase1_iterations, start))
+      writeSolution(program, solution, Outcome::infeasible, iterations + phase1_iterations);
   }
 }
 
