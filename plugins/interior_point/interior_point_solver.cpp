@@ -604,7 +604,8 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     restoreBest();
     evaluate(program, false);
     computeResiduals();
-    if (best_merit_ <= o_.certify_tolerance) return Outcome::optimal;
+    // The wrench residual is held to the tight tolerance even then: users read it.
+    if (best_merit_ <= o_.certify_tolerance && best_primal_ <= tol) return Outcome::optimal;
     return outcome;
   };
   for (int k = 0;; ++k) {
