@@ -149,7 +149,7 @@ class InteriorPointSolver final : public Solver {
   std::vector<soc::Scaling> scaling_;
   VectorXd lambda_lin_;
   VectorXd jnorm2_s_, jnorm2_z_;  ///< sᵀJs, zᵀJz per cone at the iterate (step lengths)
-  VectorXd u_cone_, q_cone_, q_lin_, rhs_x_, rhs_y_;
+  VectorXd q_lin_, rhs_x_, rhs_y_;
   PrimalDual d_;
   Vector6d certificate_ = Vector6d::Zero();
 
@@ -241,7 +241,6 @@ void InteriorPointSolver::setup(const Program& program) {
   for (VectorXd* v : {&gradient_, &x_original_, &rhs_x_}) resize(*v, n_);
   for (VectorXd* v : {&b_, &rhs_y_}) resize(*v, m_);
   for (VectorXd* v : {&h_, &lambda_lin_, &q_lin_}) resize(*v, num_lin_);
-  for (VectorXd* v : {&u_cone_, &q_cone_}) resize(*v, 3 * num_forces_);
   res_.resize(n_, m_, num_lin_, num_forces_);
   for (PrimalDual* v : {&it_, &best_, &previous_, &d_}) v->resize(n_, m_, num_lin_, num_forces_);
   scaling_.resize(num_forces_);
@@ -404,8 +403,6 @@ void InteriorPointSolver::newtonDirection(const Residuals& r, PrimalDual& d, boo
     const soc::Scaling& sc = scaling_[j];
     const Vector3d u = soc::divide(sc.lambda, r.c_cone.segment<3>(3 * j));
     const Vector3d q = sc.W_inv2 * (r.cone.segment<3>(3 * j) - sc.W * u);
-    u_cone_.segment<3>(3 * j) = u;
-    q_cone_.segment<3>(3 * j) = q;
     rhs_x_.segment<3>(c.offset) += applyDt(q, c.mu);  // −G_jᵀ q with G_j = −D_j
   }
   for (int l = 0; l < num_lin_; ++l) {
