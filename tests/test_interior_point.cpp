@@ -207,7 +207,9 @@ TEST(InteriorPoint, BudgetsStopTheSolveWithAStatusAndTheNextSolveRecovers) {
     Stack stack = reachingStack(registries, line);
     Solution s = makeSolution(*stack.program);
     stack.program->setWrench(rows[100].wrench);
-    EXPECT_EQ(solveInstance(*stack.program, *stack.solver, s), Status::max_iterations);
+    // Out of budget: the best iterate, `suboptimal` when it is at least feasible.
+    const Status status = solveInstance(*stack.program, *stack.solver, s);
+    EXPECT_TRUE(status == Status::max_iterations || status == Status::suboptimal) << toString(status);
     EXPECT_NE(std::string(s.reason), "");
     EXPECT_TRUE(s.x.allFinite());
     EXPECT_LE(s.iterations, 1);

@@ -23,7 +23,7 @@ namespace forcedist::plugins {
 namespace {
 
 struct Options {
-  double tolerance = 1e-9;
+  double tolerance = 1e-8;
   int max_iterations = 50;
   double time_budget_us = 0;  ///< 0: no budget
   bool warm_start = true;
@@ -589,7 +589,8 @@ bool InteriorPointSolver::certifiesInfeasibility(const Program& program, bool th
 InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program, int& iterations,
                                                            std::chrono::steady_clock::time_point start) {
   const double tol = o_.tolerance;
-  const double b_norm = std::max(1.0, b_.cwiseAbs().maxCoeff());
+  // Solution::wrench_residual's normalisation, max(1, ||w||∞), in scaled units.
+  const double b_norm = std::max(1.0 / F_, b_.cwiseAbs().maxCoeff());
   best_merit_ = std::numeric_limits<double>::infinity();
   int best_k = 0;
   // Leaves the best iterate seen in place, with its residuals.
@@ -602,7 +603,9 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     evaluate(program, false);
     computeResiduals();
     // The wrench residual is held to the tight tolerance even then: users read it.
-    if (best_merit_ <= o_.certify_tolerance && best_primal_ <= tol) return Outcome::optimal;
+    if (best_merit_ <= o_.certify_tolerance && best_primal_ <= 0.1 * tol) return Outcome::optimal;
+    // Out of iterations with a feasible best iterate: an answer, just not a certified one.
+    if (outcome == Outcome::max_iterations && best_primal_ <= 0.1 * tol) return Outcome::stalled;
     return outcome;
   };
   for (int k = 0;; ++k) {
@@ -623,7 +626,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     if (merit < best_merit_) {
       storeBest(merit, primal);
       best_k = k;
-    } else if (k - best_k >= (best_merit_ <= o_.certify_tolerance ? 2 : 20)) {
+    } else if (k - best_k >= (best_merit_ <= o_.certify_tolerance && best_primal_ <= 0.1 * tol ? 2 : 20)) {
       // Rounding has taken over: near the end, the distance of an active
       // cone's slack to the boundary (~μ) is below the digits of its entries.
       const Outcome stalled = finish(Outcome::stalled);
@@ -799,7 +802,7 @@ SolverPlugin interiorPointSolverPlugin() {
       "primal-dual interior point with exact friction cones, per-contact elimination; real-time "
       "(no allocation, bounded iterations)";
   plugin.params = {
-      positiveNumber("tolerance", 1e-9, "relative KKT residuals (as in kkt.hpp) at which iterations stop"),
+      positiveNumber("tolerance", 1e-8, "relative KKT residuals (as in kkt.hpp) at which iterations stop"),
       positiveNumber("certify_tolerance", 1e-7,
                      "largest relative KKT residual reported optimal when rounding stops progress earlier"),
       [] {
