@@ -124,6 +124,7 @@ class InteriorPointSolver final : public Solver {
   bool quadratic_ = true;
   bool phase1_ = false;  ///< solving the least-violation problem (certificate search)
   bool may_bail_ = true;  ///< an attempt may stop early for phase 1 (see iterate)
+  int patience_ = 20;     ///< iterations without a better iterate before an attempt stops
   double primal_history_[8] = {};
   double hessian_reference_ = 1.0;  ///< max |∂²φ/∂x_i²|, original units, sets the objective scale
   BlockKkt kkt_;
@@ -150,6 +151,7 @@ class InteriorPointSolver final : public Solver {
   VectorXd lambda_lin_;
   VectorXd jnorm2_s_, jnorm2_z_;  ///< sᵀJs, zᵀJz per cone at the iterate (step lengths)
   VectorXd q_lin_, rhs_x_, rhs_y_;
+  VectorXd block_scratch_;  ///< as long as the largest block
   PrimalDual d_;
   Vector6d certificate_ = Vector6d::Zero();
 
@@ -242,6 +244,10 @@ void InteriorPointSolver::setup(const Program& program) {
   for (VectorXd* v : {&b_, &rhs_y_}) resize(*v, m_);
   for (VectorXd* v : {&h_, &lambda_lin_, &q_lin_}) resize(*v, num_lin_);
   res_.resize(n_, m_, num_lin_, num_forces_);
+  int largest_block = 1;
+  for (int bi = 0; bi < kkt_.numBlocks(); ++bi)
+    largest_block = std::max(largest_block, static_cast<int>(kkt_.block(bi).vars.size()));
+  block_scratch_ = VectorXd::Zero(largest_block);
   for (PrimalDual* v : {&it_, &best_, &previous_, &d_}) v->resize(n_, m_, num_lin_, num_forces_);
   scaling_.resize(num_forces_);
   jnorm2_s_ = VectorXd::Ones(num_forces_);
@@ -449,14 +455,10 @@ void InteriorPointSolver::stationarityOf(const Residuals& r, const PrimalDual& d
     BlockKkt::Block& b = kkt_.block(bi);
     const int nb = static_cast<int>(b.vars.size());
     for (int k = 0; k < nb; ++k) b.v[k] = d.x[b.vars[k]];
-    // v ← H̃ v + A_bᵀ dy, as plain loops over the (small) block.
-    const MatrixXd& H = hessian_[bi];
-    for (int k = 0; k < nb; ++k) {
-      double t = b.At.row(k).dot(d.y);
-      if (hessian_scale != 0.0)
-        for (int c = 0; c < nb; ++c) t += hessian_scale * H(c, k) * b.v[c];  // H symmetric: read columns
-      out[b.vars[k]] += t;
-    }
+    auto t = block_scratch_.head(nb);  // H̃_b dx_b + A_bᵀ dy
+    t.noalias() = b.At * d.y;
+    if (hessian_scale != 0.0) t.noalias() += hessian_scale * (hessian_[bi] * b.v);
+    for (int k = 0; k < nb; ++k) out[b.vars[k]] += t[k];
   }
   for (int l = 0; l < num_lin_; ++l) {
     const InequalityRow& row = lin_[l];
@@ -626,7 +628,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     if (merit < best_merit_) {
       storeBest(merit, primal);
       best_k = k;
-    } else if (k - best_k >= (best_merit_ <= o_.certify_tolerance && best_primal_ <= 0.1 * tol ? 2 : 20)) {
+    } else if (k - best_k >= (best_merit_ <= o_.certify_tolerance && best_primal_ <= 0.1 * tol ? 2 : patience_)) {
       // Rounding has taken over: near the end, the distance of an active
       // cone's slack to the boundary (~μ) is below the digits of its entries.
       const Outcome stalled = finish(Outcome::stalled);
@@ -763,7 +765,9 @@ void InteriorPointSolver::solve(const Program& program, Solution& solution) noex
   };
   if (o_.warm_start && has_previous_) {
     warmStart();
+    patience_ = 8;  // a warm start that stops improving is abandoned early for a cold one
     outcome = iterate(program, iterations, start);
+    patience_ = 20;
   }
   // A cold start when there was no previous answer or the warm one failed
   // (a stall too: a start pushed against a boundary can stall where a cold one does not).
