@@ -632,7 +632,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
       // Rounding has taken over: near the end, the distance of an active
       // cone's slack to the boundary (~μ) is below the digits of its entries.
       const Outcome stalled = finish(Outcome::stalled);
-      return stalled == Outcome::stalled && best_primal_ > tol ? Outcome::max_iterations : stalled;
+      return stalled == Outcome::stalled && best_primal_ > 0.1 * tol ? Outcome::max_iterations : stalled;
     }
     // On an infeasible wrench the primal residual stalls while y grows; phase 1
     // certifies that in a few iterations, where this attempt would run to the end.
