@@ -113,7 +113,7 @@ class InteriorPointSolver final : public Solver {
   Outcome iterate(const Program& program, int& iterations,
                   std::chrono::steady_clock::time_point start);
   bool certifiesInfeasibility(const Program& program, bool thorough);
-  void writeSolution(const Program& program, Solution& solution, Outcome outcome, int iterations);
+  void writeSolution(Solution& solution, Outcome outcome, int iterations) const;
   void remember();
   bool runPhase1(const Program& program, int& iterations, std::chrono::steady_clock::time_point start);
   void storeBest(double merit, double primal);
@@ -255,7 +255,6 @@ void InteriorPointSolver::setup(const Program& program) {
 
   // The Hessian at a generic point: the cache for quadratic stacks, and the
   // reference that makes the scaled objective O(1).
-  for (int i = 0; i < n_; ++i) x_original_[i] = 1.0;
   F_ = 1.0;
   c_ = 1.0;
   for (int i = 0; i < n_; ++i) it_.x[i] = 1.0;
@@ -339,16 +338,18 @@ void InteriorPointSolver::computeResiduals() {
   double gap = 0;
   largest_pair_ = 0;
   for (int l = 0; l < num_lin_; ++l) {
-    gap += it_.s_lin[l] * it_.z_lin[l];
-    largest_pair_ = std::max(largest_pair_, std::abs(it_.s_lin[l] * it_.z_lin[l]));
+    const double pair = it_.s_lin[l] * it_.z_lin[l];
+    gap += pair;
+    largest_pair_ = std::max(largest_pair_, std::abs(pair));
   }
   for (int j = 0; j < num_forces_; ++j) {
-    largest_pair_ = std::max(largest_pair_, std::abs(it_.s_cone.segment<3>(3 * j).dot(it_.z_cone.segment<3>(3 * j))));
     const ConeSlot& c = cones_[j];
     const Vector3d z = it_.z_cone.segment<3>(3 * j);
+    const double pair = it_.s_cone.segment<3>(3 * j).dot(z);
+    gap += pair;
+    largest_pair_ = std::max(largest_pair_, std::abs(pair));
     res_.x.segment<3>(c.offset) -= applyDt(z, c.mu);
     res_.cone.segment<3>(3 * j) = it_.s_cone.segment<3>(3 * j) - applyD(it_.x.segment<3>(c.offset), c.mu);
-    gap += it_.s_cone.segment<3>(3 * j).dot(z);
   }
   mu_ = gap / std::max(1, num_lin_ + num_forces_);
 }
@@ -478,12 +479,7 @@ double InteriorPointSolver::complementarityAfter(double alpha) const {
 
 bool InteriorPointSolver::isCentred(double alpha) const {
   const double beta = 1e-3;
-  double gap = 0;
-  for (int l = 0; l < num_lin_; ++l) gap += (it_.s_lin[l] + alpha * d_.s_lin[l]) * (it_.z_lin[l] + alpha * d_.z_lin[l]);
-  for (int j = 0; j < num_forces_; ++j)
-    gap += (it_.s_cone.segment<3>(3 * j) + alpha * d_.s_cone.segment<3>(3 * j))
-               .dot(it_.z_cone.segment<3>(3 * j) + alpha * d_.z_cone.segment<3>(3 * j));
-  const double floor = beta * gap / std::max(1, num_lin_ + num_forces_);
+  const double floor = beta * complementarityAfter(alpha);
   for (int l = 0; l < num_lin_; ++l)
     if ((it_.s_lin[l] + alpha * d_.s_lin[l]) * (it_.z_lin[l] + alpha * d_.z_lin[l]) < floor) return false;
   for (int j = 0; j < num_forces_; ++j) {
@@ -572,9 +568,6 @@ bool InteriorPointSolver::certifiesInfeasibility(const Program& program, bool th
   if (!thorough) return false;
   // y often converges to the boundary of the set of certificates (a shear
   // exactly at μ fz): tilt it slightly towards pushing on the contacts.
-  for (const ContactModel& contact : program.contacts()) {
-    (void)contact;
-  }
   for (double t : {1e-8, 1e-6, 1e-4, 1e-2}) {
     for (int c = -1; c < static_cast<int>(program.contacts().size()); ++c) {
       Vector6d push = Vector6d::Zero();
@@ -701,8 +694,7 @@ void InteriorPointSolver::remember() {
   has_previous_ = true;
 }
 
-void InteriorPointSolver::writeSolution(const Program& program, Solution& solution, Outcome outcome,
-                                        int iterations) {
+void InteriorPointSolver::writeSolution(Solution& solution, Outcome outcome, int iterations) const {
   const double dual = 1.0 / (c_ * F_);
   solution.iterations = iterations;
   solution.x = F_ * it_.x;
@@ -740,7 +732,6 @@ void InteriorPointSolver::writeSolution(const Program& program, Solution& soluti
       solution.reason = "interior point: the Newton system could not be factored";
       break;
   }
-  (void)program;
 }
 
 // Phase 1: min ½||A x − b||² over the cones and bounds is always feasible; at
@@ -778,7 +769,7 @@ void InteriorPointSolver::solve(const Program& program, Solution& solution) noex
   if (outcome == Outcome::looks_infeasible) {
     if (runPhase1(program, iterations, start)) {
       has_previous_ = false;
-      writeSolution(program, solution, Outcome::infeasible, iterations);
+      writeSolution(solution, Outcome::infeasible, iterations);
       return;
     }
     may_bail_ = false;  // feasible after all (or phase 1 failed): finish the solve
@@ -789,11 +780,11 @@ void InteriorPointSolver::solve(const Program& program, Solution& solution) noex
     remember();
   else
     has_previous_ = false;
-  writeSolution(program, solution, outcome, iterations);
+  writeSolution(solution, outcome, iterations);
   if (outcome == Outcome::max_iterations || outcome == Outcome::numerical_error) {
     int phase1_iterations = 0;
     if (runPhase1(program, phase1_iterations, start))
-      writeSolution(program, solution, Outcome::infeasible, iterations + phase1_iterations);
+      writeSolution(solution, Outcome::infeasible, iterations + phase1_iterations);
   }
 }
 
