@@ -119,16 +119,16 @@ const char* infeasibilityCause(const Program& program, const Vector6d& y) {
     const ContactModel& contact = program.contacts()[c];
     bounded = bounded || contact.minNormalForce() > 0 || std::isfinite(contact.maxNormalForce());
   }
+  if (bounded) return "no contact forces within the normal-force bounds (min/max_normal_force) produce this wrench";
   // Test the simplest explanations with certificates of their own.
   Vector6d pull = Vector6d::Zero();
   pull.head<3>() = normal.normalized();
+  if (infeasibilityMargin(program, pull) > 0)
+    return "the net force pulls away from the contacts (negative normal force)";
   Vector6d force_only = Vector6d::Zero();
   force_only.head<3>() = y.head<3>();
-  if (!bounded && infeasibilityMargin(program, pull) > 0)
-    return "the net force pulls away from the contacts (negative normal force)";
-  if (!bounded && force_only.norm() > 0 && infeasibilityMargin(program, force_only) > 0)
+  if (force_only.norm() > 0 && infeasibilityMargin(program, force_only) > 0)
     return "shear beyond friction: the net force lies outside the friction cones";
-  if (bounded) return "no contact forces within the normal-force bounds (min/max_normal_force) produce this wrench";
   if (coplanar) return "the ZMP lies outside the support polygon: no contact forces produce this moment";
   return "the wrench lies outside the contacts' wrench cone: no contact forces produce this moment";
 }
