@@ -1,4 +1,4 @@
 # Objective-term plugins. They know only the framework.
 forcedist_layer_library(forcedist_objectives objectives
-  SOURCES ankle_effort.cpp force_norm.cpp
+  SOURCES ankle_effort.cpp cop_margin.cpp force_norm.cpp
   PUBLIC_LINK forcedist_framework)

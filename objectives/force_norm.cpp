@@ -46,6 +46,7 @@ TermPlugin forceNormPlugin() {
 
 void registerBuiltins(Registries& registries) {
   registries.objectives.add(ankleEffortPlugin());
+  registries.objectives.add(copMarginPlugin());
   registries.objectives.add(forceNormPlugin());
 }
 

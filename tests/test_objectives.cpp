@@ -2,6 +2,8 @@
 // derivatives, symmetric PSD Hessians, every output written (NaN pre-fill).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "forcedist/derivative_check.hpp"
@@ -54,9 +56,14 @@ TEST(ObjectiveConformance, EveryTermMatchesFiniteDifferences) {
     Program program(mixedContacts(), {item});
     const ObjectiveTerm& term = *program.terms()[0].term;
     ASSERT_GT(term.localSize(), 0);
+    // Normal forces are drawn positive: a term may be defined only for
+    // pushing contacts (cop_margin's perspective needs a positive load).
+    std::vector<bool> is_normal(program.numVariables(), false);
+    for (const ForceBlock& f : program.forces()) is_normal[f.offset + 2] = true;
+    const std::vector<int>& indices = program.termIndices(0);
     for (int trial = 0; trial < 20; ++trial) {
       VectorXd x(term.localSize());
-      for (int i = 0; i < x.size(); ++i) x[i] = u(rng);
+      for (int i = 0; i < x.size(); ++i) x[i] = is_normal[indices[i]] ? std::abs(u(rng)) : u(rng);
       const DerivativeReport r = checkDerivatives(term, x);
       ASSERT_TRUE(r.evaluated);
       EXPECT_TRUE(r.outputs_written);
@@ -134,5 +141,166 @@ TEST(ObjectiveTerms, UnknownContactNameIsAnError) {
   } catch (const TermBindError& e) {
     EXPECT_EQ(e.field(), "contacts");
     EXPECT_NE(std::string(e.what()).find("unknown contact 'tail'"), std::string::npos);
+  }
+}
+
+namespace {
+
+// The paper's two penalties written out directly (eq. 22, 23), ε added to L.
+double copMarginByHand(double rho0, double rho1, double r0, double r1, double epsilon,
+                       const std::vector<double>& fz, double f_min, double F_max) {
+  double load = epsilon;
+  for (double f : fz) load += f;
+  return rho0 * std::exp(-r0 * f_min) + rho1 * load * std::exp(r1 * (F_max / load - 1.0));
+}
+
+struct MarginFixture {
+  Program program;
+  const ObjectiveTerm& term() const { return *program.terms()[0].term; }
+};
+
+MarginFixture marginProgram(const Params& params) {
+  Registries registries = test::builtinRegistries();
+  const auto& plugin = registries.objectives.get("cop_margin");
+  return {Program(mixedContacts(), {TermItem{"cop_margin", "cop_margin", 1.0, plugin.build(params)}})};
+}
+
+Params marginParams() {
+  Registries registries = test::builtinRegistries();
+  return defaults(registries.objectives.get("cop_margin").params);
+}
+
+// Local layout of the term for one polygon contact: 12 forces, f_min, F_max.
+VectorXd marginPoint(const std::vector<double>& fz, double f_min, double F_max, int contacts = 2) {
+  VectorXd x = VectorXd::Zero(contacts * 14);
+  for (int c = 0; c < contacts; ++c) {
+    for (int j = 0; j < 4; ++j) {
+      x[14 * c + 3 * j] = 0.1 * fz[j];
+      x[14 * c + 3 * j + 1] = -0.05 * fz[j];
+      x[14 * c + 3 * j + 2] = fz[j];
+    }
+    x[14 * c + 12] = f_min;
+    x[14 * c + 13] = F_max;
+  }
+  return x;
+}
+
+}  // namespace
+
+TEST(CopMargin, DeclaresTheAuxiliariesAndConstraintsOfEachPolygon) {
+  MarginFixture f = marginProgram(marginParams());
+  // Default: the two feet (polygons), not the hand or the knee (points).
+  EXPECT_EQ(f.program.termIndices(0).size(), 2u * (12 + 2));
+  EXPECT_EQ(f.program.numVariables(), f.program.numForceVariables() + 4);
+  // Per foot: f_min ≤ fz_j for 4 vertices, F_max ≥ fz_k + fz_k' for 4 edges.
+  int f_min_rows = 0, edge_rows = 0;
+  for (const LinearRow& row : f.program.inequalities()) {
+    if (!row.from_term) continue;
+    if (row.indices.size() == 2) ++f_min_rows;
+    if (row.indices.size() == 3) ++edge_rows;
+  }
+  EXPECT_EQ(f_min_rows, 8);
+  EXPECT_EQ(edge_rows, 8);
+  const auto& names = f.program.variableNames();
+  EXPECT_NE(std::find(names.begin(), names.end(), "cop_margin.left_foot.f_min"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "cop_margin.right_foot.F_max"), names.end());
+}
+
+TEST(CopMargin, ValueIsThePapersTwoPenalties) {
+  Params params = marginParams();
+  params.set("rho0", 5000.0);
+  params.set("rho1", 10.0);
+  params.set("r0", 0.2);
+  params.set("r1", 30.0);
+  MarginFixture f = marginProgram(params);
+  const std::vector<double> fz = {80, 60, 20, 90};
+  const VectorXd x = marginPoint(fz, 15, 160);
+  double value = 0;
+  ASSERT_TRUE(f.term().eval(x, value, nullptr, nullptr));
+  const double one = copMarginByHand(5000, 10, 0.2, 30, 1e-3, fz, 15, 160);
+  EXPECT_NEAR(value, 2 * one, 1e-12 * value);
+}
+
+TEST(CopMargin, NamingOnlyR1GivesThePapersGuidance) {
+  Params params = marginParams();
+  params.set("r1", 60.0);
+  MarginFixture f = marginProgram(params);
+  const std::vector<double> fz = {100, 150, 120, 130};
+  const VectorXd x = marginPoint(fz, 90, 280);
+  double value = 0;
+  ASSERT_TRUE(f.term().eval(x, value, nullptr, nullptr));
+  // r0 = r1 / 150, ρ0 = ρ1 × foot_load = 10 × 500.
+  EXPECT_NEAR(value, 2 * copMarginByHand(5000, 10, 60.0 / 150, 60, 1e-3, fz, 90, 280), 1e-12 * value);
+}
+
+TEST(CopMargin, DerivativesHoldDownToAnUnloadedContact) {
+  MarginFixture f = marginProgram(marginParams());
+  // From a loaded foot to one that carries (almost) nothing: L → 0 with
+  // F_max ≤ L, as at an optimum, and with F_max far above L, as in early iterates.
+  struct Case {
+    double load, f_min_ratio, F_max_ratio, step, tolerance;
+  };
+  for (const Case& c : {Case{400, 0.1, 0.6, 1e-5, 1e-7}, Case{1, 0.2, 0.55, 1e-6, 1e-7},
+                        Case{1e-2, 0.2, 0.9, 1e-8, 1e-5}, Case{1e-6, 0.2, 0.5, 1e-6, 1e-7},
+                        Case{0, 0, 0, 1e-6, 1e-7}, Case{50, -2.0, 3.0, 1e-6, 1e-6}}) {
+    SCOPED_TRACE(c.load);
+    const std::vector<double> fz = {0.3 * c.load, 0.2 * c.load, 0.1 * c.load, 0.4 * c.load};
+    const VectorXd x = marginPoint(fz, c.f_min_ratio * c.load, c.F_max_ratio * c.load);
+    const DerivativeReport r = checkDerivatives(f.term(), x, c.step);
+    ASSERT_TRUE(r.evaluated);
+    EXPECT_TRUE(r.outputs_written);
+    EXPECT_LT(r.gradient_error, c.tolerance);
+    EXPECT_LT(r.hessian_error, c.tolerance);
+    EXPECT_LT(r.asymmetry, 1e-14);
+    EXPECT_GT(r.min_eigenvalue, -1e-12);
+    double value = 0;
+    VectorXd gradient(x.size());
+    MatrixXd hessian(x.size(), x.size());
+    ASSERT_TRUE(f.term().eval(x, value, &gradient, &hessian));
+    EXPECT_TRUE(std::isfinite(value) && gradient.allFinite() && hessian.allFinite());
+  }
+}
+
+TEST(CopMargin, StaysFiniteFarFromTheOptimumAndFailsOnlyOnPulling) {
+  MarginFixture f = marginProgram(marginParams());
+  double value = 0;
+  VectorXd gradient(28);
+  MatrixXd hessian(28, 28);
+  // f_min = −10 kN and F_max = 1000 × L: the exponentials' continuation keeps it finite.
+  VectorXd x = marginPoint({10, 10, 10, 10}, -1e4, 4e4);
+  ASSERT_TRUE(f.term().eval(x, value, &gradient, &hessian));
+  EXPECT_TRUE(std::isfinite(value) && gradient.allFinite() && hessian.allFinite());
+  const DerivativeReport r = checkDerivatives(f.term(), x, 1e-7);
+  EXPECT_LT(r.gradient_error, 1e-6);
+  EXPECT_GT(r.min_eigenvalue, -1e-12);
+  // A contact pulling overall (L + ε ≤ 0) is outside the term's domain.
+  x = marginPoint({-1, -1, -1, -1}, 0, 0);
+  EXPECT_FALSE(f.term().eval(x, value, &gradient, &hessian));
+  x = marginPoint({std::nan(""), 1, 1, 1}, 0, 1);
+  EXPECT_FALSE(f.term().eval(x, value, &gradient, &hessian));
+}
+
+TEST(CopMargin, StartsItsAuxiliariesInsideTheirConstraints) {
+  MarginFixture f = marginProgram(marginParams());
+  VectorXd x = marginPoint({80, 60, 20, 90}, -500, 1e4);
+  f.term().startAuxiliaries(x);
+  for (int c = 0; c < 2; ++c) {
+    EXPECT_LT(x[14 * c + 12], 20.0);
+    EXPECT_GT(x[14 * c + 12], 20.0 - 5.0);
+    EXPECT_GT(x[14 * c + 13], 170.0);  // the largest edge: 80 + 90 (vertices 0 and 3 are adjacent)
+    EXPECT_LT(x[14 * c + 13], 170.0 + 5.0);
+    EXPECT_EQ(x[14 * c + 2], 80.0);  // forces untouched
+  }
+}
+
+TEST(CopMargin, APointContactIsRejectedByName) {
+  Params params = marginParams();
+  params.set("contacts", std::vector<std::string>{"left_foot", "hand"});
+  try {
+    marginProgram(params);
+    FAIL() << "expected TermBindError";
+  } catch (const TermBindError& e) {
+    EXPECT_EQ(e.field(), "contacts");
+    EXPECT_NE(std::string(e.what()).find("'hand' is a point contact"), std::string::npos) << e.what();
   }
 }

@@ -75,6 +75,8 @@ int runSolve(const SolveOptions& opt) {
   int bad_rows = 0;
   std::vector<double> times, iterations;
   double worst_residual = 0;
+  // Smallest CoP margin of each polygon contact over the feasible rows (m).
+  std::vector<double> min_margin(program.contacts().size(), std::numeric_limits<double>::infinity());
   SeriesTrace trace;
   trace.cop.resize(program.contacts().size());
   trace.normal_force.resize(program.contacts().size());
@@ -110,6 +112,9 @@ int runSolve(const SolveOptions& opt) {
       times.push_back(solution.solve_us);
       iterations.push_back(solution.iterations);
       worst_residual = std::max(worst_residual, solution.wrench_residual);
+      for (size_t c = 0; c < program.contacts().size(); ++c)
+        if (std::isfinite(solution.contacts[c].cop_margin))
+          min_margin[c] = std::min(min_margin[c], solution.contacts[c].cop_margin);
     }
     for (size_t c = 0; c < program.contacts().size(); ++c) {
       trace.cop[c].push_back(solved ? solution.contacts[c].cop : Vector2d::Constant(nan));
@@ -136,6 +141,15 @@ int runSolve(const SolveOptions& opt) {
                 "%.0f; worst wrench residual %.1e\n",
                 t.median, t.p99, t.max, it.median, it.max, worst_residual);
   std::cerr << line;
+  std::string margins;
+  for (size_t c = 0; c < program.contacts().size(); ++c)
+    if (std::isfinite(min_margin[c])) {
+      const double mm = 1e3 * min_margin[c];
+      std::snprintf(line, sizeof line, "%s %s %.1f mm", margins.empty() ? "" : ",",
+                    program.contacts()[c].name().c_str(), std::abs(mm) < 0.05 ? 0.0 : mm);
+      margins += line;
+    }
+  if (!margins.empty()) std::cerr << "minimum CoP margin:" << margins << '\n';
   if (!opt.out.empty()) std::cerr << "solutions: " << opt.out << '\n';
   if (!opt.plot.empty()) std::cerr << "plot: " << opt.plot << '\n';
 

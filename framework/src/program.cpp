@@ -208,4 +208,15 @@ bool Program::evalObjective(const VectorXd& x, Workspace& ws, double& value, Vec
   return std::isfinite(value);
 }
 
+void Program::startAuxiliaries(VectorXd& x, Workspace& ws) const {
+  for (size_t k = 0; k < terms_.size(); ++k) {
+    const std::vector<int>& idx = term_indices_[k];
+    VectorXd& xl = ws.local_x[k];
+    for (size_t i = 0; i < idx.size(); ++i) xl[i] = x[idx[i]];
+    terms_[k].term->startAuxiliaries(xl);
+    for (size_t i = 0; i < idx.size(); ++i)
+      if (idx[i] >= num_force_variables_) x[idx[i]] = xl[i];
+  }
+}
+
 }  // namespace forcedist

@@ -51,10 +51,13 @@ void computeContactResults(const Program& program, Solution& s) {
       weighted += f.z() * p.head<2>();
     }
     r.normal_force = r.force.z();
-    if (contact.polygon() && r.normal_force > load_floor)
+    if (contact.polygon() && r.normal_force > load_floor) {
       r.cop = weighted / r.normal_force;
-    else
+      r.cop_margin = contact.polygon()->signedDistance(r.cop);
+    } else {
       r.cop.setConstant(nan);
+      r.cop_margin = nan;
+    }
   }
   const Vector6d& w = program.wrenchTarget();
   const double residual = (program.wrenchMap() * s.x - w).cwiseAbs().maxCoeff();

@@ -59,7 +59,7 @@ class JsonlWriter final : public SolutionWriter {
       const ContactResult& r = s.contacts[c];
       o += (c ? "," : "") + jsonString(contact.name()) + ":{\"force\":" + jsonVector(r.force) +
            ",\"moment\":" + jsonVector(r.moment);
-      if (contact.polygon()) o += ",\"cop\":" + jsonVector(r.cop);
+      if (contact.polygon()) o += ",\"cop\":" + jsonVector(r.cop) + ",\"cop_margin_m\":" + num(r.cop_margin);
       o += ",\"vertex_forces\":[";
       for (size_t j = 0; j < r.point_forces.size(); ++j)
         o += (j ? "," : "") + jsonVector(r.point_forces[j]);
@@ -85,7 +85,7 @@ class CsvWriter final : public SolutionWriter {
     std::string h = "t,line,status,objective,iterations,solve_us,wrench_residual";
     for (const ContactModel& c : program.contacts()) {
       for (const char* f : {"fx", "fy", "fz", "nx", "ny", "nz"}) h += "," + c.name() + "." + f;
-      if (c.polygon()) h += "," + c.name() + ".cop_x," + c.name() + ".cop_y";
+      if (c.polygon()) h += "," + c.name() + ".cop_x," + c.name() + ".cop_y," + c.name() + ".cop_margin_m";
       for (int j = 0; j < c.numForces(); ++j)
         for (const char* f : {"fx", "fy", "fz"})
           h += "," + c.name() + ".p" + std::to_string(j) + "." + f;
@@ -102,7 +102,8 @@ class CsvWriter final : public SolutionWriter {
       const ContactResult& r = s.contacts[c];
       for (int k = 0; k < 3; ++k) o += "," + num(r.force[k]);
       for (int k = 0; k < 3; ++k) o += "," + num(r.moment[k]);
-      if (program_.contacts()[c].polygon()) o += "," + num(r.cop.x()) + "," + num(r.cop.y());
+      if (program_.contacts()[c].polygon())
+        o += "," + num(r.cop.x()) + "," + num(r.cop.y()) + "," + num(r.cop_margin);
       for (const Vector3d& f : r.point_forces)
         for (int k = 0; k < 3; ++k) o += "," + num(f[k]);
     }

@@ -110,6 +110,16 @@ class InteriorPointSolver final : public Solver {
   double complementarityAfter(double alpha) const;
   void coldStart(const Program& program);
   void warmStart();
+  void forcesFromSlacks();
+  struct Measures {
+    double primal = 0, dual = 0, gap = 0;
+    /// The line search's merit: unnormalised (scaled units), so that a step
+    /// into a steep region of φ cannot hide behind a larger gradient.
+    double descent = 0;
+  };
+  Measures measure() const;
+  void takeStep(const PrimalDual& from, double alpha);
+  double lineSearch(const Program& program, double alpha, double descent);
   Outcome iterate(const Program& program, int& iterations,
                   std::chrono::steady_clock::time_point start);
   bool certifiesInfeasibility(const Program& program, bool thorough);
@@ -153,10 +163,12 @@ class InteriorPointSolver final : public Solver {
   VectorXd q_lin_, rhs_x_, rhs_y_;
   VectorXd block_scratch_;  ///< as long as the largest block
   PrimalDual d_;
+  PrimalDual base_;  ///< the iterate a line search steps from
   Vector6d certificate_ = Vector6d::Zero();
 
   // The best iterate of this attempt (by its largest KKT measure).
   double best_merit_ = 0, best_primal_ = 0;
+  double b_norm_ = 1;  ///< Solution::wrench_residual's normalisation, max(1, ||w||∞), scaled units
   PrimalDual best_;
 
   // Warm start: the previous answer in original units.
@@ -248,7 +260,7 @@ void InteriorPointSolver::setup(const Program& program) {
   for (int bi = 0; bi < kkt_.numBlocks(); ++bi)
     largest_block = std::max(largest_block, static_cast<int>(kkt_.block(bi).vars.size()));
   block_scratch_ = VectorXd::Zero(largest_block);
-  for (PrimalDual* v : {&it_, &best_, &previous_, &d_}) v->resize(n_, m_, num_lin_, num_forces_);
+  for (PrimalDual* v : {&it_, &best_, &previous_, &d_, &base_}) v->resize(n_, m_, num_lin_, num_forces_);
   scaling_.resize(num_forces_);
   jnorm2_s_ = VectorXd::Ones(num_forces_);
   jnorm2_z_ = VectorXd::Ones(num_forces_);
@@ -514,6 +526,9 @@ void InteriorPointSolver::coldStart(const Program& program) {
   it_.z_cone.setZero();
   evaluate(program, !quadratic_);
   computeResiduals();  // r_lin = −h, r_cone = 0, r_y = −b
+  // A non-quadratic φ's gradient at 0 says little about φ near the answer
+  // (cop_margin's is all penalty): start from its curvature alone.
+  if (!quadratic_ && !phase1_) res_.x.setZero();
   res_.c_lin.setZero();
   res_.c_cone.setZero();
   if (!assembleAndFactor(true)) return;
@@ -540,6 +555,40 @@ void InteriorPointSolver::coldStart(const Program& program) {
     it_.s_cone[3 * j] += shift_s;
     it_.z_cone[3 * j] += shift_z;
   }
+  if (!quadratic_ && !phase1_) {
+    // Start a non-quadratic φ where it is well behaved: forces inside their
+    // cones, the terms' auxiliaries set from them (cop_margin's f_min, F_max
+    // otherwise start deep in an exponential, where Newton crawls at 1/r per
+    // iteration), and the inequality slacks that these leave.
+    // (The forces of the start are kept, just pushed inside: slacks shifted by
+    // CVXOPT's common multiple of e would carry ~F/μ of extra load each.)
+    for (int j = 0; j < num_forces_; ++j) {
+      Vector3d s = applyD(it_.x.segment<3>(cones_[j].offset), cones_[j].mu);
+      soc::pushInside(s, 1e-2);
+      it_.s_cone.segment<3>(3 * j) = s;
+    }
+    forcesFromSlacks();
+    x_original_ = F_ * it_.x;
+    program.startAuxiliaries(x_original_, workspace_);
+    it_.x = x_original_ / F_;
+    for (int l = 0; l < num_lin_; ++l) {
+      const InequalityRow& row = lin_[l];
+      const std::vector<int>& vars = kkt_.block(row.block).vars;
+      double gx = 0;
+      for (size_t k = 0; k < row.positions.size(); ++k) gx += row.coefficients[k] * it_.x[vars[row.positions[k]]];
+      it_.s_lin[l] = std::max(h_[l] - gx, 1e-3);
+    }
+  }
+}
+
+// x_j = D⁻¹ s_j: every force strictly inside its cone, so r_cone = 0 and stays
+// 0 along Newton steps. A non-quadratic term may then rely on positive
+// normal forces (cop_margin's perspective needs a positive load).
+void InteriorPointSolver::forcesFromSlacks() {
+  for (int j = 0; j < num_forces_; ++j) {
+    const Vector3d s = it_.s_cone.segment<3>(3 * j);
+    it_.x.segment<3>(cones_[j].offset) = Vector3d(s[1], s[2], s[0] / cones_[j].mu);
+  }
 }
 
 void InteriorPointSolver::warmStart() {
@@ -557,6 +606,7 @@ void InteriorPointSolver::warmStart() {
     it_.s_cone.segment<3>(3 * j) = s;
     it_.z_cone.segment<3>(3 * j) = z;
   }
+  if (!quadratic_) forcesFromSlacks();
 }
 
 bool InteriorPointSolver::certifiesInfeasibility(const Program& program, bool thorough) {
@@ -585,7 +635,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
                                                            std::chrono::steady_clock::time_point start) {
   const double tol = o_.tolerance;
   // Solution::wrench_residual's normalisation, max(1, ||w||∞), in scaled units.
-  const double b_norm = std::max(1.0 / F_, b_.cwiseAbs().maxCoeff());
+  b_norm_ = std::max(1.0 / F_, b_.cwiseAbs().maxCoeff());
   best_merit_ = std::numeric_limits<double>::infinity();
   int best_k = 0;
   // Leaves the best iterate seen in place, with its residuals.
@@ -603,17 +653,15 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     if (outcome == Outcome::max_iterations && best_primal_ <= 0.1 * tol) return Outcome::stalled;
     return outcome;
   };
+  bool evaluated = false;  // the line search has left the iterate evaluated
   for (int k = 0;; ++k) {
-    if (!evaluate(program, !quadratic_)) return finish(Outcome::numerical_error);
-    computeResiduals();
-    // The framework's KKT measures (kkt.hpp) in scaled units: relative to the
-    // wrench, to the gradient, and to max(1, |φ|) in original units.
-    const double primal = std::max({res_.y.cwiseAbs().maxCoeff(), num_lin_ ? res_.lin.cwiseAbs().maxCoeff() : 0.0,
-                                    num_forces_ ? res_.cone.cwiseAbs().maxCoeff() : 0.0}) / b_norm;
-    // (Phase 1 minimises ½||A x − b||², whose scale is 1.)
-    const double dual = res_.x.cwiseAbs().maxCoeff() /
-                        std::max(phase1_ ? 1.0 : c_ * F_, gradient_.cwiseAbs().maxCoeff());
-    const double gap = largest_pair_ / std::max(phase1_ ? 1.0 : c_, std::abs(c_ * objective_));
+    if (!evaluated) {
+      if (!evaluate(program, !quadratic_)) return finish(Outcome::numerical_error);
+      computeResiduals();
+    }
+    evaluated = false;
+    const Measures measures = measure();
+    const double primal = measures.primal, dual = measures.dual, gap = measures.gap;
     const double merit = std::max({primal, dual, gap});
     // The wrench residual gets a tenth of the tolerance: it is cheap and users read it.
     if (primal <= 0.1 * tol && dual <= tol && gap <= tol) return Outcome::optimal;
@@ -672,13 +720,56 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     // than the average makes the next affine step collapse (α_aff → 0).
     for (int backtrack = 0; backtrack < 8 && !isCentred(alpha); ++backtrack) alpha *= 0.7;
     if (!(alpha > 0)) return finish(Outcome::numerical_error);
-    it_.x += alpha * d_.x;
-    it_.y += alpha * d_.y;
-    it_.s_lin += alpha * d_.s_lin;
-    it_.z_lin += alpha * d_.z_lin;
-    it_.s_cone += alpha * d_.s_cone;
-    it_.z_cone += alpha * d_.z_cone;
+    if (quadratic_ || phase1_) {
+      takeStep(it_, alpha);
+    } else {
+      // φ is not its quadratic model: backtrack until the KKT residual drops.
+      if (!(lineSearch(program, alpha, measures.descent) > 0)) return finish(Outcome::numerical_error);
+      evaluated = true;
+    }
   }
+}
+
+void InteriorPointSolver::takeStep(const PrimalDual& from, double alpha) {
+  it_.x = from.x + alpha * d_.x;
+  it_.y = from.y + alpha * d_.y;
+  it_.s_lin = from.s_lin + alpha * d_.s_lin;
+  it_.z_lin = from.z_lin + alpha * d_.z_lin;
+  it_.s_cone = from.s_cone + alpha * d_.s_cone;
+  it_.z_cone = from.z_cone + alpha * d_.z_cone;
+}
+
+// The framework's KKT measures (kkt.hpp) in scaled units: relative to the
+// wrench, to the gradient, and to max(1, |φ|) in original units.
+InteriorPointSolver::Measures InteriorPointSolver::measure() const {
+  Measures m;
+  m.primal = std::max({res_.y.cwiseAbs().maxCoeff(), num_lin_ ? res_.lin.cwiseAbs().maxCoeff() : 0.0,
+                       num_forces_ ? res_.cone.cwiseAbs().maxCoeff() : 0.0}) / b_norm_;
+  // (Phase 1 minimises ½||A x − b||², whose scale is 1.)
+  m.dual = res_.x.cwiseAbs().maxCoeff() / std::max(phase1_ ? 1.0 : c_ * F_, gradient_.cwiseAbs().maxCoeff());
+  const double objective_scale = std::max(phase1_ ? 1.0 : c_, std::abs(c_ * objective_));
+  m.gap = largest_pair_ / objective_scale;
+  m.descent = m.primal + res_.x.cwiseAbs().maxCoeff() + mu_;
+  return m;
+}
+
+// Backtracking from α on ψ = primal + dual + average gap (kkt measures):
+// accepts the first α with ψ(α) ≤ (1 − α/100) ψ(0), or one already at the
+// tolerance; after 6 halvings it takes the shortest step anyway (the stall
+// logic takes over from there). Leaves the accepted point evaluated.
+double InteriorPointSolver::lineSearch(const Program& program, double alpha, double descent) {
+  base_ = it_;
+  for (int halving = 0; halving <= 6; ++halving, alpha *= 0.5) {
+    takeStep(base_, alpha);
+    if (!evaluate(program, true)) continue;  // outside a term's domain
+    computeResiduals();
+    const double trial = measure().descent;
+    if (trial <= (1.0 - 0.01 * alpha) * descent || trial <= 0.1 * o_.tolerance || halving == 6) return alpha;
+  }
+  it_ = base_;
+  evaluate(program, true);
+  computeResiduals();
+  return 0;
 }
 
 void InteriorPointSolver::storeBest(double merit, double primal) {

@@ -57,6 +57,12 @@ class ObjectiveTerm {
   /// True when the Hessian does not depend on x (lets solvers cache it).
   virtual bool isQuadratic() const { return false; }
 
+  /// Overwrites the term's auxiliary variables in x_local with values that
+  /// suit the forces in it (e.g. f_min = the smallest vertex force), so that
+  /// a solver can start where the term is well behaved. Default: leaves them.
+  /// Real-time path: no allocation, no throw.
+  virtual void startAuxiliaries(VectorXd& /*x_local*/) const {}
+
  protected:
   virtual void doBind(TermBinder& binder) = 0;
   virtual bool doEval(const VectorXd& x_local, double& value, VectorXd* gradient,

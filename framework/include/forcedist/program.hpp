@@ -112,6 +112,9 @@ class Program {
   /// non-null. Returns false when a term reports a numerical failure.
   bool evalObjective(const VectorXd& x, Workspace& workspace, double& value, VectorXd* gradient,
                      MatrixXd* hessian) const;
+  /// Lets every term set its auxiliary variables in x for the forces in x
+  /// (ObjectiveTerm::startAuxiliaries); forces are left as they are.
+  void startAuxiliaries(VectorXd& x, Workspace& workspace) const;
 
  private:
   void updateWrenchMap(int contact);

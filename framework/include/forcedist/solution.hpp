@@ -24,6 +24,9 @@ struct ContactResult {
   Vector3d force = Vector3d::Zero();   ///< net force, N
   Vector3d moment = Vector3d::Zero();  ///< net moment about the contact origin, N·m
   Vector2d cop = Vector2d::Zero();     ///< centre of pressure, local x, y, m (NaN when unloaded)
+  /// Signed distance from the CoP to the nearest polygon edge, m, positive
+  /// inside (NaN when unloaded or not a polygon).
+  double cop_margin = 0;
   double normal_force = 0;             ///< Σ fz, N
   std::vector<Vector3d> point_forces;  ///< one per force point, in vertex order, N
 };

@@ -5,6 +5,8 @@ namespace forcedist::objectives {
 
 /// Σ_i ||Σ_j (p_ij − a_i) × f_ij||²: squared moment about each contact's effort point (paper eq. 17).
 TermPlugin ankleEffortPlugin();
+/// ρ0 exp(−r0 f_min) + ρ1 L exp(r1 (F_max/L − 1)) per polygon contact (paper eq. 22, 23).
+TermPlugin copMarginPlugin();
 /// Σ ||f||² over the chosen contacts' forces.
 TermPlugin forceNormPlugin();
 void registerBuiltins(Registries& registries);

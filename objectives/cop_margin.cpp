@@ -1,0 +1,184 @@
+// Paper §6: keep each polygon contact's CoP away from its edges with
+//
+//   ρ0 exp(−r0 f_min) + ρ1 ℓ exp(r1 (F_max / ℓ − 1)),   ℓ = L + ε,  L = Σ_j fz_j,
+//
+// where f_min ≤ fz_j (every vertex) and F_max ≥ fz_k + fz_k' (adjacent vertices)
+// are this term's auxiliary variables; at an optimum they are the minimum
+// vertex force and the maximum edge force (eq. 20–23).
+//
+// Two guards keep the term finite and smooth everywhere a solver may look,
+// without moving any optimum:
+// - ℓ = L + ε (ε = `load_epsilon`, 1 mN by default). The perspective ℓ e(F/ℓ)
+//   is undefined at L = 0; with ε it is smooth there, and since F_max ≤ L at
+//   an optimum its value at an unloaded contact is ε ρ1 e^{−r1}.
+//   The term is defined for ℓ > 0 (eval fails below: forces are pulling).
+// - e(t) = exp(t) up to t = 20 and its quadratic Taylor continuation above, so
+//   early iterates (f_min ≪ 0, F_max ≫ L) do not overflow; an optimum has
+//   t ≤ 0 (f_min ≥ 0, F_max ≤ L) and never sees the continuation.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "contact_selection.hpp"
+#include "forcedist/objectives/builtins.hpp"
+
+namespace forcedist::objectives {
+namespace {
+
+constexpr double kContinuation = 20.0;
+
+/// e(t), e'(t) = e''(t) up to the continuation point, then its quadratic continuation.
+struct SafeExp {
+  double value, slope, curvature;
+  explicit SafeExp(double t) {
+    if (t <= kContinuation) {
+      value = slope = curvature = std::exp(t);
+    } else {
+      const double e = std::exp(kContinuation), d = t - kContinuation;
+      value = e * (1 + d + 0.5 * d * d);
+      slope = e * (1 + d);
+      curvature = e;
+    }
+  }
+};
+
+class CopMargin final : public ObjectiveTerm {
+ public:
+  struct Rates {
+    double rho0, rho1, r0, r1, load_epsilon;
+  };
+  CopMargin(Rates rates, std::vector<std::string> names) : k_(rates), names_(std::move(names)) {}
+
+ protected:
+  void doBind(TermBinder& binder) override {
+    const std::vector<int> chosen =
+        selectContacts(binder, names_, [](const ContactModel& c) { return c.polygon() != nullptr; });
+    if (chosen.empty())
+      throw ParamError("contacts", "no polygon contact, so cop_margin has no CoP to keep inside");
+    for (int index : chosen) {
+      const ContactModel& contact = binder.contacts()[index];
+      if (!contact.polygon())
+        throw ParamError("contacts", "contact '" + contact.name() + "' is a " + contact.type() +
+                                         " contact; cop_margin needs a polygon (it has a CoP)");
+      Block b;
+      b.forces = binder.useContactForces(index);
+      b.vertices = contact.numForces();
+      b.f_min = binder.addAuxiliary(contact.name() + ".f_min");
+      b.F_max = binder.addAuxiliary(contact.name() + ".F_max");
+      for (int j = 0; j < b.vertices; ++j) {
+        // f_min − fz_j ≤ 0
+        binder.addLinearConstraint({b.f_min, b.forces + 3 * j + 2}, {1.0, -1.0},
+                                   ConstraintSense::less_equal, 0.0);
+        // fz_j + fz_{j+1} − F_max ≤ 0 (the polygon's vertex order is its adjacency)
+        const int next = (j + 1) % b.vertices;
+        binder.addLinearConstraint({b.forces + 3 * j + 2, b.forces + 3 * next + 2, b.F_max},
+                                   {1.0, 1.0, -1.0}, ConstraintSense::less_equal, 0.0);
+      }
+      blocks_.push_back(b);
+    }
+  }
+
+  // f_min just below the smallest vertex force, F_max just above the largest
+  // edge force: where both penalties are moderate and their constraints slack.
+  void startAuxiliaries(VectorXd& x) const override {
+    for (const Block& b : blocks_) {
+      double low = std::numeric_limits<double>::infinity(), high = -low, load = 0;
+      for (int j = 0; j < b.vertices; ++j) {
+        const double fz = x[b.forces + 3 * j + 2], next = x[b.forces + 3 * ((j + 1) % b.vertices) + 2];
+        low = std::min(low, fz);
+        high = std::max(high, fz + next);
+        load += fz;
+      }
+      const double gap = 0.01 * std::abs(load) + k_.load_epsilon;
+      x[b.f_min] = low - gap;
+      x[b.F_max] = high + gap;
+    }
+  }
+
+  bool doEval(const VectorXd& x, double& value, VectorXd* gradient,
+              MatrixXd* hessian) const override {
+    value = 0;
+    if (gradient) gradient->setZero();
+    if (hessian) hessian->setZero();
+    for (const Block& b : blocks_) {
+      double load = k_.load_epsilon;
+      for (int j = 0; j < b.vertices; ++j) load += x[b.forces + 3 * j + 2];
+      if (!(load > 0)) return false;  // outside the perspective's domain (or NaN)
+
+      // ρ0 e(−r0 f_min)
+      const SafeExp low(-k_.r0 * x[b.f_min]);
+      value += k_.rho0 * low.value;
+      if (gradient) (*gradient)[b.f_min] = -k_.rho0 * k_.r0 * low.slope;
+      if (hessian) (*hessian)(b.f_min, b.f_min) = k_.rho0 * k_.r0 * k_.r0 * low.curvature;
+
+      // ρ1 ℓ e(r1 (u − 1)), u = F_max / ℓ. Its Hessian in (F_max, ℓ) is
+      // ρ1 r1² e'' / ℓ · [1 −u; −u u²]: rank one, PSD, finite as ℓ → ε.
+      const double u = x[b.F_max] / load;
+      const SafeExp high(k_.r1 * (u - 1.0));
+      value += k_.rho1 * load * high.value;
+      if (gradient) {
+        (*gradient)[b.F_max] = k_.rho1 * k_.r1 * high.slope;
+        const double d_load = k_.rho1 * (high.value - k_.r1 * u * high.slope);
+        for (int j = 0; j < b.vertices; ++j) (*gradient)[b.forces + 3 * j + 2] = d_load;
+      }
+      if (hessian) {
+        const double h = k_.rho1 * k_.r1 * k_.r1 * high.curvature / load;
+        (*hessian)(b.F_max, b.F_max) = h;
+        for (int j = 0; j < b.vertices; ++j) {
+          const int zj = b.forces + 3 * j + 2;
+          (*hessian)(b.F_max, zj) = (*hessian)(zj, b.F_max) = -h * u;
+          for (int k = 0; k < b.vertices; ++k) (*hessian)(zj, b.forces + 3 * k + 2) = h * u * u;
+        }
+      }
+    }
+    return std::isfinite(value);
+  }
+
+ private:
+  struct Block {
+    int forces = 0, vertices = 0, f_min = 0, F_max = 0;
+  };
+  Rates k_;
+  std::vector<std::string> names_;
+  std::vector<Block> blocks_;
+};
+
+}  // namespace
+
+TermPlugin copMarginPlugin() {
+  TermPlugin plugin;
+  plugin.name = "cop_margin";
+  plugin.doc =
+      "paper eq. 22 + 23: ρ0 exp(−r0 f_min) + ρ1 L exp(r1 (F_max/L − 1)) per polygon contact, "
+      "keeps CoPs off the edges";
+  ParamSpec rho0 = optionalParam("rho0", ParamType::number, "weight of the minimum-vertex-force penalty "
+                                                            "(default: rho1 × foot_load)");
+  rho0.min = 0;
+  ParamSpec r0 = optionalParam("r0", ParamType::number, "decay rate of that penalty, 1/N (default: r1 / 150)");
+  r0.min = 0;
+  r0.min_exclusive = true;
+  plugin.params = {
+      rho0,
+      nonNegativeNumber("rho1", 10.0, "weight of the maximum-edge-force penalty"),
+      r0,
+      positiveNumber("r1", 30.0, "decay rate of the edge penalty (dimensionless: F_max / L); smaller "
+                                 "pushes CoPs further inside"),
+      positiveNumber("foot_load", 500.0, "typical load of one contact, N (half the robot's weight); sets "
+                                         "the default rho0"),
+      positiveNumber("load_epsilon", 1e-3, "N added to each contact's load L so the term stays smooth "
+                                           "when a contact carries nothing"),
+      contactsParam("every polygon contact"),
+  };
+  plugin.build = [](const Params& params) {
+    CopMargin::Rates k;
+    k.rho1 = params.number("rho1");
+    k.r1 = params.number("r1");
+    k.rho0 = params.has("rho0") ? params.number("rho0") : k.rho1 * params.number("foot_load");
+    k.r0 = params.has("r0") ? params.number("r0") : k.r1 / 150.0;
+    k.load_epsilon = params.number("load_epsilon");
+    return std::make_shared<CopMargin>(k, params.stringList("contacts"));
+  };
+  return plugin;
+}
+
+}  // namespace forcedist::objectives
