@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <type_traits>
 
 namespace forcedist::plugins {
 
@@ -36,6 +37,10 @@ std::vector<std::vector<int>> VariablePartition::groups() {
   return out;
 }
 
+namespace {
+bool hasFixedKernel(int size);
+}  // namespace
+
 void BlockKkt::setup(const std::vector<std::vector<int>>& groups, int n, int m) {
   blocks_.clear();
   block_of_.assign(n, -1);
@@ -49,8 +54,7 @@ void BlockKkt::setup(const std::vector<std::vector<int>>& groups, int n, int m) 
     b.Y = MatrixXd::Zero(nb, m);
     b.v = VectorXd::Zero(nb);
     b.inv_diag = VectorXd::Zero(nb);
-    if (m == 6 && nb == 3) b.kernel = Block::Kernel::point;
-    if (m == 6 && nb == 12) b.kernel = Block::Kernel::quad;
+    b.fixed_size = m == 6 && hasFixedKernel(nb);
     for (int k = 0; k < nb; ++k) {
       block_of_[vars[k]] = static_cast<int>(blocks_.size());
       position_of_[vars[k]] = k;
@@ -64,8 +68,8 @@ void BlockKkt::setup(const std::vector<std::vector<int>>& groups, int n, int m) 
 
 namespace {
 
-// Fixed-size kernels for the common block sizes (a point contact: 3, a
-// four-vertex polygon: 12) with the 6 wrench rows. Plain loops with
+// Fixed-size kernels for the common block sizes (kFixedSizes) with the 6
+// wrench rows. Plain loops with
 // compile-time bounds: the compiler unrolls them, where Eigen's general
 // triangular-solve and GEMM paths cost more in set-up than in arithmetic.
 template <int N>
@@ -126,6 +130,22 @@ void solveWithFactor(const double* L, const double* inv_diag, double* Y) {
   }
 }
 
+// The block sizes with a fixed-size kernel: a point contact (3), a
+// four-vertex polygon (12), and one with cop_margin's two auxiliaries (14).
+constexpr int kFixedSizes[] = {3, 12, 14};
+
+// Calls f(std::integral_constant<int, N>) for the block's size; false when
+// that size has no kernel.
+template <class F>
+bool withFixedSize(const BlockKkt::Block& b, F&& f) {
+  switch (b.vars.size()) {
+    case kFixedSizes[0]: f(std::integral_constant<int, kFixedSizes[0]>{}); return true;
+    case kFixedSizes[1]: f(std::integral_constant<int, kFixedSizes[1]>{}); return true;
+    case kFixedSizes[2]: f(std::integral_constant<int, kFixedSizes[2]>{}); return true;
+    default: return false;
+  }
+}
+
 template <int N, int M>
 bool factorFixed(BlockKkt::Block& b, double primal_reg, MatrixXd& S_storage) {
   double* K = b.K.data();
@@ -150,6 +170,12 @@ void forwardFixed(BlockKkt::Block& b, const VectorXd& rx, VectorXd& g) {
   Eigen::Map<Eigen::Matrix<double, M, 1>>(g.data()) += At.transpose().lazyProduct(Eigen::Map<const Eigen::Matrix<double, N, 1>>(v));
 }
 
+bool hasFixedKernel(int size) {
+  for (int n : kFixedSizes)
+    if (n == size) return true;
+  return false;
+}
+
 template <int N, int M>
 void backwardFixed(BlockKkt::Block& b, const VectorXd& dy, VectorXd& dx) {
   Eigen::Map<const Eigen::Matrix<double, N, M>> Y(b.Y.data());
@@ -163,12 +189,9 @@ void backwardFixed(BlockKkt::Block& b, const VectorXd& dy, VectorXd& dx) {
 bool BlockKkt::factor(double primal_reg, double dual_reg, double soft) {
   S_.setZero();
   for (Block& b : blocks_) {
-    if (b.kernel == Block::Kernel::point) {
-      if (!factorFixed<3, 6>(b, primal_reg, S_)) return false;
-      continue;
-    }
-    if (b.kernel == Block::Kernel::quad) {
-      if (!factorFixed<12, 6>(b, primal_reg, S_)) return false;
+    bool ok = true;
+    if (b.fixed_size && withFixedSize(b, [&](auto n) { ok = factorFixed<n, 6>(b, primal_reg, S_); })) {
+      if (!ok) return false;
       continue;
     }
     b.K.diagonal().array() += primal_reg;
@@ -194,14 +217,7 @@ void BlockKkt::solve(const VectorXd& rx, const VectorXd& ry, VectorXd& dx, Vecto
   // dx_b = K_b⁻¹ (rx_b − A_bᵀ dy) and Σ A_b dx_b = ry give S dy = Σ A_b K_b⁻¹ rx_b − ry.
   g_ = -ry;
   for (Block& b : blocks_) {
-    if (b.kernel == Block::Kernel::point) {
-      forwardFixed<3, 6>(b, rx, g_);
-      continue;
-    }
-    if (b.kernel == Block::Kernel::quad) {
-      forwardFixed<12, 6>(b, rx, g_);
-      continue;
-    }
+    if (b.fixed_size && withFixedSize(b, [&](auto n) { forwardFixed<n, 6>(b, rx, g_); })) continue;
     for (size_t k = 0; k < b.vars.size(); ++k) b.v[k] = rx[b.vars[k]];
     b.K.triangularView<Eigen::Lower>().solveInPlace(b.v);
     b.K.triangularView<Eigen::Lower>().adjoint().solveInPlace(b.v);
@@ -215,14 +231,7 @@ void BlockKkt::solve(const VectorXd& rx, const VectorXd& ry, VectorXd& dx, Vecto
     S_.triangularView<Eigen::Lower>().adjoint().solveInPlace(dy);
   }
   for (Block& b : blocks_) {
-    if (b.kernel == Block::Kernel::point) {
-      backwardFixed<3, 6>(b, dy, dx);
-      continue;
-    }
-    if (b.kernel == Block::Kernel::quad) {
-      backwardFixed<12, 6>(b, dy, dx);
-      continue;
-    }
+    if (b.fixed_size && withFixedSize(b, [&](auto n) { backwardFixed<n, 6>(b, dy, dx); })) continue;
     b.v.noalias() -= b.Y * dy;
     for (size_t k = 0; k < b.vars.size(); ++k) dx[b.vars[k]] = b.v[k];
   }

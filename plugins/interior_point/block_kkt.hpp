@@ -38,9 +38,10 @@ class BlockKkt {
     MatrixXd Y;             ///< K_b⁻¹ A_bᵀ
     VectorXd v;             ///< scratch for one right-hand side
     VectorXd inv_diag;      ///< 1 / diag(L_b) (fixed-size kernels)
-    /// Which kernel factors it: fixed-size for 3 (a point) and 12 (four
-    /// vertices) with the 6 wrench rows, dynamic-size otherwise.
-    enum class Kernel { dynamic, point, quad } kernel = Kernel::dynamic;
+    /// Factored by a fixed-size kernel (sizes 3, 12 and 14 with the 6 wrench
+    /// rows: a point, four vertices, four vertices with cop_margin's
+    /// auxiliaries), else by Eigen's dynamic-size one.
+    bool fixed_size = false;
   };
 
   void setup(const std::vector<std::vector<int>>& groups, int num_variables, int num_rows);

@@ -101,6 +101,7 @@ class InteriorPointSolver final : public Solver {
   // --- one solve, in scaled units ---
   void setScaling(const Program& program);
   bool evaluate(const Program& program, bool with_hessian);
+  void addTermHessian(int k, double w, std::vector<MatrixXd>& target) const;
   void computeResiduals();
   bool assembleAndFactor(bool identity_scaling);
   void newtonDirection(const Residuals& r, PrimalDual& d, bool identity_scaling);
@@ -142,6 +143,7 @@ class InteriorPointSolver final : public Solver {
   std::vector<InequalityRow> lin_;
   std::vector<LinearRow> eq_;      ///< the terms' equality rows (global indices)
   std::vector<MatrixXd> hessian_;  ///< per block, original units, weighted
+  std::vector<MatrixXd> hessian_fixed_;  ///< the quadratic terms' part of hessian_ (constant)
   std::vector<std::vector<int>> term_blocks_, term_positions_;  ///< per term and local index
   Program::Workspace workspace_;
 
@@ -250,6 +252,15 @@ void InteriorPointSolver::setup(const Program& program) {
     const int nb = static_cast<int>(kkt_.block(b).vars.size());
     hessian_.push_back(MatrixXd::Zero(nb, nb));
   }
+  hessian_fixed_ = hessian_;
+  for (size_t k = 0; k < terms.size(); ++k) {
+    if (!terms[k].term->isQuadratic()) continue;
+    double value = 0;
+    workspace_.local_x[k].setOnes();
+    if (!terms[k].term->eval(workspace_.local_x[k], value, &workspace_.local_gradient[k], &workspace_.local_hessian[k]))
+      throw std::runtime_error("objective term '" + terms[k].name + "' failed at a test point");
+    addTermHessian(static_cast<int>(k), terms[k].weight, hessian_fixed_);
+  }
 
   auto resize = [](VectorXd& v, int size) { v = VectorXd::Zero(size); };
   for (VectorXd* v : {&gradient_, &x_original_, &rhs_x_}) resize(*v, n_);
@@ -298,30 +309,36 @@ bool InteriorPointSolver::evaluate(const Program& program, bool with_hessian) {
   gradient_.setZero();
   objective_ = 0;
   if (phase1_) return true;  // no objective: only the distance to the wrench
+  // Quadratic terms' Hessians are constant: hessian_fixed_ holds their sum.
   if (with_hessian)
-    for (MatrixXd& H : hessian_) H.setZero();
+    for (size_t b = 0; b < hessian_.size(); ++b) hessian_[b] = hessian_fixed_[b];
   const auto& terms = program.terms();
   for (size_t k = 0; k < terms.size(); ++k) {
     const std::vector<int>& indices = program.termIndices(static_cast<int>(k));
     VectorXd& xl = workspace_.local_x[k];
     VectorXd& gl = workspace_.local_gradient[k];
-    MatrixXd& Hl = workspace_.local_hessian[k];
+    const bool term_hessian = with_hessian && !terms[k].term->isQuadratic();
     for (size_t a = 0; a < indices.size(); ++a) xl[a] = x_original_[indices[a]];
     double value = 0;
-    if (!terms[k].term->eval(xl, value, &gl, with_hessian ? &Hl : nullptr)) return false;
+    if (!terms[k].term->eval(xl, value, &gl, term_hessian ? &workspace_.local_hessian[k] : nullptr)) return false;
     const double w = terms[k].weight;
     objective_ += w * value;
     for (size_t a = 0; a < indices.size(); ++a) gradient_[indices[a]] += w * gl[a];
-    if (!with_hessian) continue;
-    const std::vector<int>& blocks = term_blocks_[k];
-    const std::vector<int>& positions = term_positions_[k];
-    const int L = static_cast<int>(indices.size());
-    for (int a = 0; a < L; ++a)
-      for (int c = 0; c < L; ++c)
-        if (blocks[a] == blocks[c]) hessian_[blocks[a]](positions[a], positions[c]) += w * Hl(a, c);
+    if (term_hessian) addTermHessian(static_cast<int>(k), w, hessian_);
   }
   gradient_ *= c_ * F_;
   return std::isfinite(objective_) && gradient_.allFinite();
+}
+
+// target_b += w × term k's local Hessian (in the workspace), entry by entry into its blocks.
+void InteriorPointSolver::addTermHessian(int k, double w, std::vector<MatrixXd>& target) const {
+  const std::vector<int>& blocks = term_blocks_[k];
+  const std::vector<int>& positions = term_positions_[k];
+  const MatrixXd& Hl = workspace_.local_hessian[k];
+  const int L = static_cast<int>(blocks.size());
+  for (int a = 0; a < L; ++a)
+    for (int c = 0; c < L; ++c)
+      if (blocks[a] == blocks[c] && Hl(a, c) != 0.0) target[blocks[a]](positions[a], positions[c]) += w * Hl(a, c);
 }
 
 void InteriorPointSolver::computeResiduals() {
@@ -705,7 +722,12 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
       res_.c_cone.segment<3>(3 * j) += rc;
     }
     newtonDirection(res_, d_, false);
-    double alpha = std::min(1.0, o_.step_fraction * maxStep(d_, 1e300));
+    // Close to the end (μ small) a quadratic stack's iterate may go nearer the
+    // boundary: 1 − √μ instead of 0.99 saves about one iteration in four
+    // (measured: 3.65 → 2.59 warm on the reaching motion). With a
+    // non-quadratic φ it costs iterations instead (its Hessian moves), so 0.99 stays.
+    const double fraction = quadratic_ ? std::max(o_.step_fraction, 1.0 - std::sqrt(mu_)) : o_.step_fraction;
+    double alpha = std::min(1.0, fraction * maxStep(d_, 1e300));
     if (complementarityAfter(alpha) > mu_) {
       // The second-order term misled (far from the path it can): a plain centred step.
       for (int l = 0; l < num_lin_; ++l) res_.c_lin[l] = lambda_lin_[l] * lambda_lin_[l] - std::max(sigma, 0.1) * mu_;
@@ -714,11 +736,17 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
         res_.c_cone[3 * j] -= std::max(sigma, 0.1) * mu_;
       }
       newtonDirection(res_, d_, false);
-      alpha = std::min(1.0, o_.step_fraction * maxStep(d_, 1e300));
+      alpha = std::min(1.0, fraction * maxStep(d_, 1e300));
     }
     // Stay in a neighbourhood of the central path: a pair far more complementary
     // than the average makes the next affine step collapse (α_aff → 0).
     for (int backtrack = 0; backtrack < 8 && !isCentred(alpha); ++backtrack) alpha *= 0.7;
+    // Nor, on a quadratic stack, let the gap grow: the second-order term
+    // α² Δsᵀ Δz can outweigh the centred decrease, and such steps can
+    // alternate with shrinking ones forever. (A non-quadratic φ needs the
+    // freedom: its Hessian moves, and the guard there stalls rows.)
+    if (quadratic_)
+      for (int backtrack = 0; backtrack < 8 && complementarityAfter(alpha) > mu_; ++backtrack) alpha *= 0.5;
     if (!(alpha > 0)) return finish(Outcome::numerical_error);
     if (quadratic_ || phase1_) {
       takeStep(it_, alpha);

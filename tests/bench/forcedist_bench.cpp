@@ -1,6 +1,6 @@
 // forcedist_bench: solve-time figures for docs/performance.md.
 //
-//   build/bin/forcedist_bench [--ipopt-stride K] [--rows N]
+//   build/bin/forcedist_bench [--ipopt-stride K] [--rows N] [--only TEXT]
 //
 // For each case it runs the series warm started with `interior_point` and, on
 // every K-th instance of the same series (default 10), with `ipopt`, in this
@@ -143,16 +143,20 @@ void runCase(const std::string& name, Stack& fast, Stack& reference, const std::
 
 int main(int argc, char** argv) {
   int stride = 10, rows = 0;
+  std::string only;  // run only the cases whose name contains this
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--ipopt-stride") && i + 1 < argc) {
       stride = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--rows") && i + 1 < argc) {
       rows = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) {
+      only = argv[++i];
     } else {
       std::fprintf(stderr,
-                   "usage: forcedist_bench [--ipopt-stride K] [--rows N]\n"
+                   "usage: forcedist_bench [--ipopt-stride K] [--rows N] [--only TEXT]\n"
                    "  --ipopt-stride K  solve every K-th instance with ipopt too (0: never; default 10)\n"
-                   "  --rows N          limit every series to N instances\n");
+                   "  --rows N          limit every series to N instances\n"
+                   "  --only TEXT       run only the cases whose name contains TEXT\n");
       return std::strcmp(argv[i], "--help") ? 2 : 0;
     }
   }
@@ -165,7 +169,9 @@ int main(int argc, char** argv) {
 
     std::printf("%-26s %-15s %6s %10s %10s %10s %7s %5s   %s\n", "case", "solver", "rows", "median us", "p99 us",
                 "max us", "iter", "max", "statuses");
-    for (const char* stack : {"double_support", "hands_and_feet"}) {
+    auto wanted = [&](const std::string& name) { return only.empty() || name.find(only) != std::string::npos; };
+    for (const char* stack : {"double_support", "double_support_margin", "hands_and_feet"}) {
+      if (!wanted(std::string("reaching/") + stack)) continue;
       Registries a, b;
       cli::registerAllBuiltins(a);
       cli::registerAllBuiltins(b);
@@ -175,6 +181,7 @@ int main(int argc, char** argv) {
       runCase(std::string("reaching/") + stack, fast, reference, reaching, stride);
     }
     for (int n : {2, 4, 8, 16}) {
+      if (!wanted("sweep/" + std::to_string(n) + " contacts")) continue;
       Registries a, b;
       cli::registerAllBuiltins(a);
       cli::registerAllBuiltins(b);
