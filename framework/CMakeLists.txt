@@ -12,6 +12,7 @@ forcedist_layer_library(forcedist_framework framework
     src/pose.cpp
     src/program.cpp
     src/registry.cpp
+    src/series_summary.cpp
     src/solution.cpp
     src/solution_writer.cpp
     src/solver.cpp

@@ -35,6 +35,7 @@ forcedist_test(test_plugin_loader)
 forcedist_test(test_solver_battery)
 forcedist_test(test_interior_point)
 target_include_directories(test_interior_point PRIVATE ${PROJECT_SOURCE_DIR}/plugins/interior_point)
+forcedist_test(test_cop_margin_motion)
 forcedist_test(test_cli)
 
 # Packaging: install to a scratch prefix, then build examples/plugin out of tree.

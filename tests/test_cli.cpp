@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -77,7 +78,7 @@ TEST(Cli, CsvOutputAndPlot) {
   std::string header;
   std::getline(in, header);
   EXPECT_EQ(header.rfind("t,line,status,objective,iterations,solve_us,wrench_residual,left_foot.fx", 0), 0u);
-  EXPECT_NE(header.find("left_foot.cop_x,left_foot.cop_y"), std::string::npos);
+  EXPECT_NE(header.find("left_foot.cop_x,left_foot.cop_y,left_foot.cop_margin_m"), std::string::npos);
   EXPECT_NE(header.find("right_foot.p3.fz"), std::string::npos);
   std::ifstream plot(svg);
   std::stringstream s;
@@ -90,6 +91,7 @@ TEST(Cli, ExitCodesAndHelp) {
   EXPECT_EQ(run("--help").code, 0);
   EXPECT_EQ(run("solve --help").code, 0);
   EXPECT_EQ(run("check --help").code, 0);
+  EXPECT_EQ(run("compare --help").code, 0);
   EXPECT_EQ(run("frobnicate").code, 2);
   const CliRun broken = run("check " + std::string(FORCEDIST_SOURCE_DIR) + "/tests/data/broken/04_nonconvex_polygon.yaml");
   EXPECT_EQ(broken.code, 2);
@@ -99,7 +101,7 @@ TEST(Cli, ExitCodesAndHelp) {
   EXPECT_NE(ok.out.find("4580 rows, 0 unreadable"), std::string::npos) << ok.out;
   const CliRun plugins = run("plugins");
   EXPECT_EQ(plugins.code, 0);
-  for (const char* name : {"polygon", "point", "ankle_effort", "force_norm", "ipopt", "interior_point", "time_budget_us", "max_iterations"})
+  for (const char* name : {"polygon", "point", "ankle_effort", "cop_margin", "r1", "force_norm", "ipopt", "interior_point", "time_budget_us", "max_iterations"})
     EXPECT_NE(plugins.out.find(name), std::string::npos) << name;
 }
 
@@ -108,4 +110,44 @@ TEST(Cli, ReachingMotionWithTheDoubleSupportStackIsAllOptimal) {
   const CliRun r = run("solve " + kStack + " --quiet --out " + out);
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("4580 rows: 4580 optimal, (interior_point)"), std::string::npos) << r.err;
+}
+
+TEST(Cli, SolveReportsEachCopMarginAndTheSmallest) {
+  const std::string csv = scratch("margin.csv", "t,fx,fy,fz,nx,ny,nz\n0,0,0,588.6,30,-60,0\n");
+  const CliRun r = run("solve " + kStack + " --wrenches " + csv);
+  ASSERT_EQ(r.code, 0) << r.err;
+  // The left foot's CoP and its distance to the nearest edge of its
+  // rectangle, x in [−0.08, 0.14], y in [−0.06, 0.06].
+  const auto cop = r.out.find("\"cop\":[");
+  const auto at = r.out.find("\"cop_margin_m\":");
+  ASSERT_NE(cop, std::string::npos) << r.out;
+  ASSERT_NE(at, std::string::npos) << r.out;
+  size_t used = 0;
+  const double x = std::stod(r.out.substr(cop + 7), &used);
+  const double y = std::stod(r.out.substr(cop + 7 + used + 1));
+  const double margin = std::stod(r.out.substr(at + 15));
+  EXPECT_NEAR(margin, std::min({0.14 - x, x + 0.08, 0.06 - y, y + 0.06}), 1e-9);
+  EXPECT_NE(r.err.find("minimum CoP margin: left_foot"), std::string::npos) << r.err;
+}
+
+TEST(Cli, CompareWritesTheTableAndThePlot) {
+  const std::string dir = std::string(FORCEDIST_BINARY_DIR) + "/test_cli_output/";
+  const std::string margin = std::string(FORCEDIST_SOURCE_DIR) + "/examples/stacks/double_support_margin.yaml";
+  const std::string csv = scratch("compare.csv",
+                                  "t,fx,fy,fz,nx,ny,nz\n0,0,0,588.6,0,-17.6,0\n0.01,5,0,590,10,-40,1\n");
+  const CliRun r = run("compare " + kStack + " " + margin + " --wrenches " + csv + " --labels 'none,r1 = 30' --plot " +
+                       dir + "compare.svg --table " + dir + "compare.md");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("| none | left_foot |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| r1 = 30 | right_foot |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| 2 optimal |"), std::string::npos) << r.out;
+  std::ifstream svg(dir + "compare.svg"), md(dir + "compare.md");
+  std::stringstream s, t;
+  s << svg.rdbuf();
+  t << md.rdbuf();
+  EXPECT_NE(s.str().find("<svg"), std::string::npos);
+  EXPECT_NE(s.str().find("r1 = 30"), std::string::npos);
+  EXPECT_NE(t.str().find("mean CoP margin"), std::string::npos);
+  // A label per config, or none.
+  EXPECT_EQ(run("compare " + kStack + " " + margin + " --labels 'just one'").code, 2);
 }

@@ -4,6 +4,7 @@
 // the next solve.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "forcedist/kkt.hpp"
@@ -26,9 +27,10 @@ struct Problem {
 };
 
 std::unique_ptr<Solver> buildSolver(Registries& registries, const std::string& name, const Program& program,
-                                    double certify_tolerance = 0) {
+                                    double certify_tolerance = 0, int max_iterations = 0) {
   Params params = defaults(registries.solvers.get(name).params);
   if (certify_tolerance > 0) params.set("certify_tolerance", certify_tolerance);
+  if (max_iterations > 0) params.set("max_iterations", max_iterations);
   auto solver = registries.solvers.get(name).build(params);
   solver->setup(program);
   return solver;
@@ -38,9 +40,10 @@ std::unique_ptr<Solver> buildSolver(Registries& registries, const std::string& n
 // poses, μ in [0.2, 1.2], optional normal-force bounds, random term weights;
 // the wrench (1 N to 10 kN in total) comes from random admissible forces so
 // the problem is feasible, and its reference point is random, up to 50 m away.
-Problem randomProblem(std::mt19937& rng, Registries& registries, const std::string& solver) {
+Problem randomProblem(std::mt19937& rng, Registries& registries, const std::string& solver,
+                      bool with_margin = false, int max_contacts = 8) {
   std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
-  const int n = 1 + static_cast<int>(8 * unit(rng)) % 8;
+  const int n = 1 + static_cast<int>(max_contacts * unit(rng)) % max_contacts;
   struct Draft {
     ContactCommon common;
     std::vector<Vector3d> points;
@@ -94,6 +97,21 @@ Problem randomProblem(std::mt19937& rng, Registries& registries, const std::stri
   terms.push_back(term("ankle_effort", 0.1 + unit(rng)));
   // force_norm makes the optimum unique; sometimes it is (almost) absent.
   terms.push_back(term("force_norm", unit(rng) < 0.2 ? 1e-9 : 1e-4 + 1e-2 * unit(rng)));
+  // The CoP-margin penalties around the paper's figure-9 values, scaled to
+  // this problem's load (ρ0 ≈ ρ1 × load per contact, r0 = r1/150 per newton
+  // of a 500 N foot).
+  const bool any_polygon = std::any_of(drafts.begin(), drafts.end(), [](const Draft& d) { return d.polygon.has_value(); });
+  if (with_margin && any_polygon) {
+    const TermPlugin& plugin = registries.objectives.get("cop_margin");
+    Params params = defaults(plugin.params);
+    const double load = total / n;
+    const double r1 = 20 + 80 * unit(rng), rho1 = 1 + 19 * unit(rng);
+    params.set("r1", r1);
+    params.set("rho1", rho1);
+    params.set("r0", r1 / 150 * 500 / load * (0.5 + unit(rng)));
+    params.set("rho0", rho1 * load * (0.5 + unit(rng)));
+    terms.push_back(TermItem{"cop_margin", "cop_margin", 0.1 + unit(rng), plugin.build(params)});
+  }
 
   Problem p;
   p.program = std::make_unique<Program>(contacts, terms);
@@ -171,6 +189,87 @@ Wrench zmpWrench(double fz, const Vector2d& zmp, const Vector2d& shear = Vector2
 }
 
 }  // namespace
+
+// Paper §6 stacks: ankle effort + force norm + cop_margin with random rates
+// and weights on random contacts (1–4: Ipopt, the reference, is slow here). Every answer is feasible, the
+// auxiliaries are the minimum vertex / maximum edge forces, KKT holds, and the
+// objective agrees with Ipopt's (certified at 1e-8).
+TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
+  Registries registries = test::builtinRegistries();
+  std::mt19937 rng(1949);
+  const std::string solver = GetParam();
+  const Limits limits = limitsFor(solver);
+  const int trials = solver == "ipopt" ? 60 : 660;
+  int optimal = 0, compared = 0, with_margin = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    Problem p = randomProblem(rng, registries, solver, true, 4);
+    if (p.program->terms().size() < 3) continue;  // no polygon drawn
+    ++with_margin;
+    Solution s = makeSolution(*p.program);
+    const Status status = solveInstance(*p.program, *p.solver, s);
+    if (status != Status::optimal) {
+      // Never a wrong answer: a stall is reported as such (~3 % of these cold
+      // solves end suboptimal, max_iterations or numerical_error).
+      EXPECT_NE(status, Status::infeasible);
+      continue;
+    }
+    ++optimal;
+    Program::Workspace ws = p.program->makeWorkspace();
+    VectorXd scratch;
+    const KktResiduals kkt = kktResiduals(*p.program, s, ws, scratch);
+    EXPECT_LE(kkt.max(), limits.kkt) << "primal " << kkt.primal << " cone " << kkt.cone << " stationarity "
+                                     << kkt.stationarity << " dual " << kkt.dual_feasibility
+                                     << " complementarity " << kkt.complementarity;
+    // The auxiliaries are what the paper defines (eq. 20, 21), to within the
+    // tolerance: with f_min and F_max set to the smallest vertex force and the
+    // largest edge force (feasible, and never worse), the objective improves
+    // by less than 1e-6 relative. (Where a penalty's slope is negligible an
+    // auxiliary may sit anywhere below or above its bound.)
+    const double load = std::max(1.0, p.program->wrenchTarget().head<3>().norm());
+    const std::vector<std::string>& names = p.program->variableNames();
+    VectorXd exact = s.x;
+    for (size_t c = 0; c < p.program->contacts().size(); ++c) {
+      const ContactModel& contact = p.program->contacts()[c];
+      if (!contact.polygon()) continue;
+      const auto f_min = std::find(names.begin(), names.end(), "cop_margin." + contact.name() + ".f_min");
+      const auto F_max = std::find(names.begin(), names.end(), "cop_margin." + contact.name() + ".F_max");
+      ASSERT_TRUE(f_min != names.end() && F_max != names.end());
+      double low = 1e300, high = -1e300;
+      const int m = contact.numForces(), offset = p.program->contactOffset(static_cast<int>(c));
+      for (int j = 0; j < m; ++j) {
+        low = std::min(low, s.x[offset + 3 * j + 2]);
+        high = std::max(high, s.x[offset + 3 * j + 2] + s.x[offset + 3 * ((j + 1) % m) + 2]);
+      }
+      exact[f_min - names.begin()] = low;
+      exact[F_max - names.begin()] = high;
+    }
+    double exact_objective = 0;
+    ASSERT_TRUE(p.program->evalObjective(exact, ws, exact_objective, nullptr, nullptr));
+    EXPECT_LE(s.objective - exact_objective, 1e-6 * std::max(1.0, std::abs(s.objective)));
+    EXPECT_LE(s.wrench_residual, 1e-9);
+    for (size_t r = 0; r < p.program->inequalities().size(); ++r) {
+      const LinearRow& row = p.program->inequalities()[r];
+      double v = 0;
+      for (size_t i = 0; i < row.indices.size(); ++i) v += row.coefficients[i] * s.x[row.indices[i]];
+      EXPECT_LE(v - row.rhs, 1e-9 * load);
+    }
+    if (solver != "ipopt") {
+      // (Ipopt crawls on some of these exponentials: capped, and skipped when uncertified.)
+      auto reference = buildSolver(registries, "ipopt", *p.program, 1e-8, 300);
+      Solution r = makeSolution(*p.program);
+      if (solveInstance(*p.program, *reference, r) == Status::optimal) {
+        EXPECT_NEAR(s.objective, r.objective, 1e-6 * std::max(1.0, std::abs(r.objective)));
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GE(optimal, 0.95 * with_margin);
+  if (solver != "ipopt") EXPECT_GE(compared, 500);
+  RecordProperty("margin_problems", with_margin);
+  RecordProperty("optimal", optimal);
+  RecordProperty("compared", compared);
+}
 
 TEST_P(SolverBattery, RandomFeasibleProblemsAreOptimalAndAgreeWithIpopt) {
   Registries registries = test::builtinRegistries();

@@ -143,4 +143,74 @@ std::string copPlotSvg(const Program& program, const SeriesTrace& trace, const s
   return svg.str();
 }
 
+std::string comparisonSvg(const std::vector<ComparisonPanel>& panels, const std::string& table,
+                          const std::string& title) {
+  // One extent for every panel, so that the traces compare at a glance.
+  double xmin = 1e9, xmax = -1e9, ymin = 1e9, ymax = -1e9;
+  for (const ComparisonPanel& p : panels)
+    for (size_t c = 0; c < p.program->contacts().size(); ++c) {
+      const ContactModel& contact = p.program->contacts()[c];
+      if (!contact.polygon()) continue;
+      for (const Vector2d& v : contact.polygon()->vertices()) {
+        const Vector3d w = p.program->pose(static_cast<int>(c)).toWorld(Vector3d(v.x(), v.y(), 0));
+        xmin = std::min(xmin, w.x()), xmax = std::max(xmax, w.x());
+        ymin = std::min(ymin, w.y()), ymax = std::max(ymax, w.y());
+      }
+    }
+  const double span = 1.1 * std::max(xmax - xmin, ymax - ymin);
+  const double cx = (xmin + xmax) / 2, cy = (ymin + ymax) / 2;
+
+  std::vector<std::string> lines;
+  for (size_t at = 0; at < table.size();) {
+    const size_t end = table.find('\n', at);
+    const std::string row = table.substr(at, end - at);
+    if (row.rfind("|---", 0) != 0) lines.push_back(row);
+    at = end == std::string::npos ? table.size() : end + 1;
+  }
+
+  const double panel = 260, margin = 60;
+  const double width = margin + panels.size() * (panel + margin);
+  const double table_top = 40 + panel + 60;
+  const double height = table_top + 16.0 * lines.size() + 30;
+  std::ostringstream svg;
+  svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << fmt(std::max(width, 900.0)) << "' height='"
+      << fmt(height) << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n";
+  svg << "<text x='" << fmt(width / 2) << "' y='22' font-size='14' text-anchor='middle'>" << escape(title)
+      << "</text>\n";
+  for (size_t k = 0; k < panels.size(); ++k) {
+    const ComparisonPanel& p = panels[k];
+    // Top view, world x (forward) up and world y (left) to the left.
+    Frame f{margin + k * (panel + margin), 40, panel, panel, cy + span / 2, cy - span / 2,
+            cx - span / 2, cx + span / 2};
+    axes(svg, f, "world y (m)", "world x (m)", "%.2f");
+    svg << "<text x='" << fmt(f.x0 + panel / 2) << "' y='" << fmt(f.y0 - 6)
+        << "' font-size='12' text-anchor='middle'>" << escape(p.title) << "</text>\n";
+    for (size_t c = 0; c < p.program->contacts().size(); ++c) {
+      const ContactModel& contact = p.program->contacts()[c];
+      if (!contact.polygon()) continue;
+      const Pose& pose = p.program->pose(static_cast<int>(c));
+      svg << "<polygon fill='#eee' stroke='black' stroke-width='1.5' points='";
+      for (const Vector2d& v : contact.polygon()->vertices()) {
+        const Vector3d w = pose.toWorld(Vector3d(v.x(), v.y(), 0));
+        svg << fmt(f.px(w.y())) << ',' << fmt(f.py(w.x())) << ' ';
+      }
+      svg << "'/>\n";
+      if (contact.effortPoint()) {
+        const Vector3d a = pose.toWorld(*contact.effortPoint());
+        svg << "<path d='M" << fmt(f.px(a.y()) - 5) << ' ' << fmt(f.py(a.x())) << "h10M" << fmt(f.px(a.y()))
+            << ' ' << fmt(f.py(a.x()) - 5) << "v10' stroke='black'/>\n";
+      }
+      svg << "<path fill='none' stroke='" << kColors[c % 8] << "' stroke-width='1' stroke-opacity='0.7' d='";
+      for (size_t i = 0; i < p.cop_world[c].size(); ++i)
+        svg << (i ? 'L' : 'M') << fmt(f.px(p.cop_world[c][i].y())) << ' ' << fmt(f.py(p.cop_world[c][i].x()));
+      svg << "'/>\n";
+    }
+  }
+  for (size_t i = 0; i < lines.size(); ++i)
+    svg << "<text x='" << fmt(margin) << "' y='" << fmt(table_top + 16.0 * i)
+        << "' font-size='11' font-family='monospace' xml:space='preserve'>" << escape(lines[i]) << "</text>\n";
+  svg << "</svg>\n";
+  return svg.str();
+}
+
 }  // namespace forcedist::cli

@@ -17,4 +17,17 @@ struct SeriesTrace {
 /// like the paper's figures 5, 7, 9) and a panel of normal forces over time.
 std::string copPlotSvg(const Program& program, const SeriesTrace& trace, const std::string& title);
 
+/// One stack's CoP traces in world coordinates, for a side-by-side comparison.
+struct ComparisonPanel {
+  std::string title;
+  const Program* program = nullptr;
+  std::vector<std::vector<Vector3d>> cop_world;  ///< [contact][point], world, m
+};
+
+/// The paper's figure 9: one top view per stack (every polygon in the world,
+/// its effort point and CoP trace), all at the same scale, with `table`
+/// (Markdown) printed underneath.
+std::string comparisonSvg(const std::vector<ComparisonPanel>& panels, const std::string& table,
+                          const std::string& title);
+
 }  // namespace forcedist::cli

@@ -1,4 +1,4 @@
-// The `forcedist` command: solve | check | plugins.
+// The `forcedist` command: solve | compare | check | plugins.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +9,7 @@
 #include <map>
 
 #include "builtins.hpp"
+#include "compare.hpp"
 #include "cop_plot.hpp"
 #include "forcedist/error.hpp"
 #include "forcedist/plugin_loader.hpp"
@@ -237,6 +238,20 @@ int main(int argc, char** argv) {
   solve_cmd->add_option("--plot", solve.plot, "write an SVG of each polygon's CoP trace and the normal forces");
   solve_cmd->add_flag("--quiet", solve.quiet, "do not report each non-optimal row on stderr");
 
+  CompareOptions compare;
+  auto* compare_cmd = app.add_subcommand(
+      "compare", "solve one wrench series with several stacks; print a table of CoP margins and ankle effort "
+                 "(relative to the first stack) and plot the CoPs side by side (paper fig. 9)");
+  compare_cmd->add_option("configs", compare.configs, "stack configs (YAML), the first is the baseline")
+      ->required()
+      ->check(CLI::ExistingFile);
+  compare_cmd->add_option("--labels", compare.labels, "one label per config (default: the file names)")
+      ->delimiter(',');
+  compare_cmd->add_option("--wrenches", compare.wrenches, "wrench series CSV (default: the first config's `wrenches:`)")
+      ->check(CLI::ExistingFile);
+  compare_cmd->add_option("--plot", compare.plot, "write an SVG: one top view of the CoPs per stack, and the table");
+  compare_cmd->add_option("--table", compare.table, "also write the table to this Markdown file");
+
   std::string check_config;
   auto* check_cmd = app.add_subcommand("check", "validate a stack config and print the composed stack");
   check_cmd->add_option("config", check_config, "stack config (YAML)")->required()->check(CLI::ExistingFile);
@@ -253,6 +268,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*solve_cmd) return runSolve(solve);
+    if (*compare_cmd) return runCompare(compare);
     if (*check_cmd) return runCheck(check_config);
     if (*plugins_cmd) return runPlugins(libraries);
   } catch (const forcedist::ConfigError& e) {

@@ -30,7 +30,13 @@ class IpoptSolver final : public Solver {
     optimize_->on_iterate = [this, &program](const double* x_scaled, double barrier, double inf_pr,
                                              double inf_du) {
       // Far from the end the active set is still a guess: not worth a polish.
-      if (barrier <= 1e-3 && certifyIterate(program, x_scaled)) return true;
+      // After each failed polish the next few iterates are skipped (1, 3, 7, …):
+      // a polish costs many Ipopt iterations on larger programs.
+      if (barrier <= 1e-3 && --polish_wait_ < 0) {
+        if (certifyIterate(program, x_scaled)) return true;
+        polish_wait_ = polish_backoff_;
+        polish_backoff_ = 2 * polish_backoff_ + 1;
+      }
       // Converged in Ipopt's own measures: stop before its endgame near the
       // apex can diverge; the caller certifies this iterate with Ipopt's duals.
       return barrier <= 1e-9 && inf_pr <= 1e-12 && inf_du <= 1e-10;
@@ -129,6 +135,7 @@ class IpoptSolver final : public Solver {
   }
 
   Ipopt::ApplicationReturnStatus runOnce(double scale, Attempt attempt) {
+    polish_wait_ = polish_backoff_ = 0;
     const bool warm = attempt == Attempt::warm;
     optimize_->prepare(scale, warm ? &previous_x_ : nullptr, warm ? &previous_lambda_ : nullptr,
                        warm ? &previous_z_ : nullptr);
@@ -263,6 +270,7 @@ class IpoptSolver final : public Solver {
   KktResiduals last_kkt_;
   Solution certified_;
   bool has_certified_ = false;
+  int polish_wait_ = 0, polish_backoff_ = 0;  // iterates to skip before the next polish, and the next skip
   double current_scale_ = 1.0;
   bool has_previous_ = false;
   VectorXd previous_x_, previous_lambda_, previous_z_;
