@@ -154,7 +154,7 @@ TermPlugin copMarginPlugin() {
   ParamSpec rho0 = optionalParam("rho0", ParamType::number, "weight of the minimum-vertex-force penalty "
                                                             "(default: rho1 × foot_load)");
   rho0.min = 0;
-  ParamSpec r0 = optionalParam("r0", ParamType::number, "decay rate of that penalty, 1/N (default: r1 / 150)");
+  ParamSpec r0 = optionalParam("r0", ParamType::number, "decay rate of the minimum-vertex-force penalty, 1/N (default: r1 / 150)");
   r0.min = 0;
   r0.min_exclusive = true;
   plugin.params = {

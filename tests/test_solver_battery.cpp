@@ -209,8 +209,8 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
     Solution s = makeSolution(*p.program);
     const Status status = solveInstance(*p.program, *p.solver, s);
     if (status != Status::optimal) {
-      // Never a wrong answer: a stall is reported as such (~3 % of these cold
-      // solves end suboptimal, max_iterations or numerical_error).
+      // Never a wrong answer: a stall is reported as such (under 1 % of
+      // these cold solves end suboptimal).
       EXPECT_NE(status, Status::infeasible);
       continue;
     }
@@ -264,8 +264,10 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
       }
     }
   }
-  EXPECT_GE(optimal, 0.95 * with_margin);
-  if (solver != "ipopt") EXPECT_GE(compared, 500);
+  EXPECT_GE(optimal, 0.98 * with_margin);
+  if (solver != "ipopt") {
+    EXPECT_GE(compared, 500);
+  }
   RecordProperty("margin_problems", with_margin);
   RecordProperty("optimal", optimal);
   RecordProperty("compared", compared);

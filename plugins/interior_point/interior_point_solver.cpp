@@ -711,7 +711,15 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
       res_.c_cone.segment<3>(3 * j) = soc::product(scaling_[j].lambda, scaling_[j].lambda);
     newtonDirection(res_, d_, false);
     const double alpha_affine = maxStep(d_, 1.0);
-    const double sigma = std::pow(1.0 - alpha_affine, 3);
+    double sigma = std::pow(1.0 - alpha_affine, 3);
+    // A non-quadratic φ's stationarity lags (its Hessian moves under the
+    // step): complementarity racing ahead pins pairs to the boundary with the
+    // multipliers still wrong, and the steps then crawl. Keep the centring
+    // target σμ at least κ ||r_x||∞ (κ = 5e-5, scaled units; measured on the
+    // figure-9 stacks: 2e-5 … 1e-4 all end every reaching row optimal, 0 gave
+    // 20–204 stalls per 4580 rows, 1e-3 doubles the iterations).
+    if (!quadratic_ && !phase1_ && mu_ > 0)
+      sigma = std::max(sigma, std::min(0.5, 5e-5 * res_.x.cwiseAbs().maxCoeff() / mu_));
     // Corrector: centring σμ and Mehrotra's second-order term (W⁻¹Δs_a) ∘ (W Δz_a).
     for (int l = 0; l < num_lin_; ++l)
       res_.c_lin[l] += d_.s_lin[l] * d_.z_lin[l] - sigma * mu_;
