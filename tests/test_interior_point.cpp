@@ -75,8 +75,9 @@ std::string withSolver(const std::string& path, const std::string& solver_line) 
   return yaml;
 }
 
-Stack reachingStack(Registries& registries, const std::string& solver_line) {
-  const std::string path = test::sourcePath("examples/stacks/double_support.yaml");
+Stack reachingStack(Registries& registries, const std::string& solver_line,
+                    const std::string& stack = "double_support") {
+  const std::string path = test::sourcePath("examples/stacks/" + stack + ".yaml");
   return loadStackFromString(withSolver(path, solver_line), path,
                              test::sourcePath("examples/stacks"), registries);
 }
@@ -133,9 +134,14 @@ TEST(SecondOrderCone, JordanDivisionInvertsTheProductAndMaxStepFindsTheBoundary)
   }
 }
 
-TEST(InteriorPoint, TenThousandSolvesAfterSetupAllocateNothing) {
+// Both paths: the quadratic one (ankle effort) and the non-quadratic one
+// (cop_margin: Hessians re-evaluated, line search, auxiliaries started).
+class AllocationFree : public ::testing::TestWithParam<std::string> {};
+INSTANTIATE_TEST_SUITE_P(Stacks, AllocationFree, ::testing::Values("double_support", "double_support_margin"));
+
+TEST_P(AllocationFree, TenThousandSolvesAfterSetupAllocateNothing) {
   Registries registries = test::builtinRegistries();
-  Stack stack = reachingStack(registries, "solver: {type: interior_point}");
+  Stack stack = reachingStack(registries, "solver: {type: interior_point}", GetParam());
   const std::vector<WrenchRow> rows = reachingRows();
   Solution s = makeSolution(*stack.program);
   int optimal = 0;
@@ -157,9 +163,9 @@ TEST(InteriorPoint, TenThousandSolvesAfterSetupAllocateNothing) {
   EXPECT_GT(allocations.load(), 0);
 }
 
-TEST(InteriorPoint, InfeasibleAndInvalidRowsAllocateNothingEither) {
+TEST_P(AllocationFree, InfeasibleAndInvalidRowsAllocateNothingEither) {
   Registries registries = test::builtinRegistries();
-  Stack stack = reachingStack(registries, "solver: {type: interior_point}");
+  Stack stack = reachingStack(registries, "solver: {type: interior_point}", GetParam());
   Solution s = makeSolution(*stack.program);
   Wrench pull;
   pull.force = Vector3d(0, 0, -100);  // pulling: infeasible, goes through phase 1

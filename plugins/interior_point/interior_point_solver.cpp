@@ -144,7 +144,11 @@ class InteriorPointSolver final : public Solver {
   std::vector<LinearRow> eq_;      ///< the terms' equality rows (global indices)
   std::vector<MatrixXd> hessian_;  ///< per block, original units, weighted
   std::vector<MatrixXd> hessian_fixed_;  ///< the quadratic terms' part of hessian_ (constant)
-  std::vector<std::vector<int>> term_blocks_, term_positions_;  ///< per term and local index
+  /// One structural non-zero of a term's Hessian: where it goes in the blocks.
+  struct HessianEntry {
+    int block, row, col, local;  ///< local: index into the term's column-major local Hessian
+  };
+  std::vector<std::vector<HessianEntry>> term_hessian_;  ///< per term
   Program::Workspace workspace_;
 
   // Instance scaling: x = F x̃, φ̃ = c φ.
@@ -202,31 +206,39 @@ void InteriorPointSolver::setup(const Program& program) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.5, 1.5);
   const auto& terms = program.terms();
+  std::vector<std::vector<bool>> pattern(terms.size());  // per term, L × L column-major: an entry seen non-zero
   for (size_t k = 0; k < terms.size(); ++k) {
     const std::vector<int>& indices = program.termIndices(static_cast<int>(k));
     const int L = static_cast<int>(indices.size());
+    pattern[k].assign(static_cast<size_t>(L) * L, false);
     for (int trial = 0; trial < 2; ++trial) {
       VectorXd& xl = workspace_.local_x[k];
       for (int a = 0; a < L; ++a) xl[a] = u(rng);
       double value = 0;
       if (!terms[k].term->eval(xl, value, &workspace_.local_gradient[k], &workspace_.local_hessian[k]))
         throw std::runtime_error("objective term '" + terms[k].name + "' failed at a test point");
+      const MatrixXd& H = workspace_.local_hessian[k];
       for (int a = 0; a < L; ++a)
-        for (int b = a + 1; b < L; ++b)
-          if (workspace_.local_hessian[k](a, b) != 0.0 || workspace_.local_hessian[k](b, a) != 0.0)
-            partition.join(indices[a], indices[b]);
+        for (int b = 0; b < L; ++b)
+          if (H(a, b) != 0.0 || H(b, a) != 0.0) {
+            pattern[k][static_cast<size_t>(b) * L + a] = true;
+            if (a != b) partition.join(indices[a], indices[b]);
+          }
     }
   }
   kkt_.setup(partition.groups(), n_, m_);
 
-  // Where each term's local variables land in the blocks.
-  term_blocks_.assign(terms.size(), {});
-  term_positions_.assign(terms.size(), {});
-  for (size_t k = 0; k < terms.size(); ++k)
-    for (int g : program.termIndices(static_cast<int>(k))) {
-      term_blocks_[k].push_back(kkt_.blockOf(g));
-      term_positions_[k].push_back(kkt_.positionOf(g));
-    }
+  // Where each term's Hessian entries land in the blocks (its structural non-zeros only).
+  term_hessian_.assign(terms.size(), {});
+  for (size_t k = 0; k < terms.size(); ++k) {
+    const std::vector<int>& indices = program.termIndices(static_cast<int>(k));
+    const int L = static_cast<int>(indices.size());
+    for (int b = 0; b < L; ++b)
+      for (int a = 0; a < L; ++a)
+        if (pattern[k][static_cast<size_t>(b) * L + a] && kkt_.blockOf(indices[a]) == kkt_.blockOf(indices[b]))
+          term_hessian_[k].push_back({kkt_.blockOf(indices[a]), kkt_.positionOf(indices[a]),
+                                      kkt_.positionOf(indices[b]), b * L + a});
+  }
 
   cones_.clear();
   for (const ForceBlock& f : program.forces())
@@ -330,15 +342,10 @@ bool InteriorPointSolver::evaluate(const Program& program, bool with_hessian) {
   return std::isfinite(objective_) && gradient_.allFinite();
 }
 
-// target_b += w × term k's local Hessian (in the workspace), entry by entry into its blocks.
+// target_b += w × term k's local Hessian (in the workspace), over its structural non-zeros.
 void InteriorPointSolver::addTermHessian(int k, double w, std::vector<MatrixXd>& target) const {
-  const std::vector<int>& blocks = term_blocks_[k];
-  const std::vector<int>& positions = term_positions_[k];
-  const MatrixXd& Hl = workspace_.local_hessian[k];
-  const int L = static_cast<int>(blocks.size());
-  for (int a = 0; a < L; ++a)
-    for (int c = 0; c < L; ++c)
-      if (blocks[a] == blocks[c] && Hl(a, c) != 0.0) target[blocks[a]](positions[a], positions[c]) += w * Hl(a, c);
+  const double* local = workspace_.local_hessian[k].data();
+  for (const HessianEntry& e : term_hessian_[k]) target[e.block](e.row, e.col) += w * local[e.local];
 }
 
 void InteriorPointSolver::computeResiduals() {
