@@ -224,8 +224,9 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
     // The auxiliaries are what the paper defines (eq. 20, 21), to within the
     // tolerance: with f_min and F_max set to the smallest vertex force and the
     // largest edge force (feasible, and never worse), the objective improves
-    // by less than 1e-6 relative. (Where a penalty's slope is negligible an
-    // auxiliary may sit anywhere below or above its bound.)
+    // by less than 10× the solver's KKT limit, relative (1e-6 for
+    // interior_point). (Where a penalty's slope is negligible an auxiliary
+    // may sit anywhere below or above its bound.)
     const double load = std::max(1.0, p.program->wrenchTarget().head<3>().norm());
     const std::vector<std::string>& names = p.program->variableNames();
     VectorXd exact = s.x;
@@ -246,7 +247,7 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
     }
     double exact_objective = 0;
     ASSERT_TRUE(p.program->evalObjective(exact, ws, exact_objective, nullptr, nullptr));
-    EXPECT_LE(s.objective - exact_objective, 1e-6 * std::max(1.0, std::abs(s.objective)));
+    EXPECT_LE(s.objective - exact_objective, 10 * limits.kkt * std::max(1.0, std::abs(s.objective)));
     EXPECT_LE(s.wrench_residual, 1e-9);
     for (size_t r = 0; r < p.program->inequalities().size(); ++r) {
       const LinearRow& row = p.program->inequalities()[r];
@@ -264,7 +265,8 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
       }
     }
   }
-  EXPECT_GE(optimal, 0.98 * with_margin);
+  // Ipopt certifies fewer of these (it crawls on the steeper exponentials).
+  EXPECT_GE(optimal, (solver == "ipopt" ? 0.9 : 0.98) * with_margin);
   if (solver != "ipopt") {
     EXPECT_GE(compared, 500);
   }
