@@ -181,6 +181,15 @@ Limits limitsFor(const std::string& solver) {
   return {};
 }
 
+// Every inequality row (normal-force bounds, the terms' rows) holds at x, to 1e-9 of the load.
+void expectInequalitiesHold(const Program& program, const VectorXd& x, double load) {
+  for (const LinearRow& row : program.inequalities()) {
+    double v = 0;
+    for (size_t i = 0; i < row.indices.size(); ++i) v += row.coefficients[i] * x[row.indices[i]];
+    EXPECT_LE(v - row.rhs, 1e-9 * load) << row.origin;
+  }
+}
+
 Wrench zmpWrench(double fz, const Vector2d& zmp, const Vector2d& shear = Vector2d::Zero()) {
   Wrench w;
   w.force = Vector3d(shear.x(), shear.y(), fz);
@@ -249,12 +258,7 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
     ASSERT_TRUE(p.program->evalObjective(exact, ws, exact_objective, nullptr, nullptr));
     EXPECT_LE(s.objective - exact_objective, 10 * limits.kkt * std::max(1.0, std::abs(s.objective)));
     EXPECT_LE(s.wrench_residual, 1e-9);
-    for (size_t r = 0; r < p.program->inequalities().size(); ++r) {
-      const LinearRow& row = p.program->inequalities()[r];
-      double v = 0;
-      for (size_t i = 0; i < row.indices.size(); ++i) v += row.coefficients[i] * s.x[row.indices[i]];
-      EXPECT_LE(v - row.rhs, 1e-9 * load);
-    }
+    expectInequalitiesHold(*p.program, s.x, load);
     if (solver != "ipopt") {
       // (Ipopt crawls on some of these exponentials: capped, and skipped when uncertified.)
       auto reference = buildSolver(registries, "ipopt", *p.program, 1e-8, 300);
@@ -307,12 +311,7 @@ TEST_P(SolverBattery, RandomFeasibleProblemsAreOptimalAndAgreeWithIpopt) {
       const Vector3d force = s.x.segment<3>(f.offset);
       EXPECT_LE(force.head<2>().norm() - f.friction * force.z(), 1e-9 * load);
     }
-    for (size_t r = 0; r < p.program->inequalities().size(); ++r) {
-      const LinearRow& row = p.program->inequalities()[r];
-      double v = 0;
-      for (size_t i = 0; i < row.indices.size(); ++i) v += row.coefficients[i] * s.x[row.indices[i]];
-      EXPECT_LE(v - row.rhs, 1e-9 * load);
-    }
+    expectInequalitiesHold(*p.program, s.x, load);
     // An independent solver's optimum (the reference Ipopt plugin).
     if (solver != "ipopt") {
       auto reference = buildSolver(registries, "ipopt", *p.program, 1e-8);
