@@ -689,6 +689,11 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     const double merit = std::max({primal, dual, gap});
     // The wrench residual gets a tenth of the tolerance: it is cheap and users read it.
     if (primal <= 0.1 * tol && dual <= tol && gap <= tol) return Outcome::optimal;
+    // A non-quadratic φ moves its Hessian under every step, and the last
+    // factor 5 down to the tolerance cost 0.85 iterations on the reaching
+    // motion (p99 18 → 14): there, 5 × tolerance is enough. (certify_tolerance,
+    // 10 ×, saved 1.2 but let a battery objective drift 1.1e-6 from Ipopt's.)
+    if (!quadratic_ && !phase1_ && primal <= 0.1 * tol && merit <= 5 * tol) return Outcome::optimal;
     if ((phase1_ || primal > tol) && k > 0 && certifiesInfeasibility(program, phase1_)) return Outcome::infeasible;
     if (merit < best_merit_) {
       storeBest(merit, primal);
