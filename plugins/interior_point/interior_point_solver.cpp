@@ -695,10 +695,15 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     // 10 ×, saved 1.2 but let a battery objective drift 1.1e-6 from Ipopt's.)
     if (!quadratic_ && !phase1_ && primal <= 0.1 * tol && merit <= 5 * tol) return Outcome::optimal;
     if ((phase1_ || primal > tol) && k > 0 && certifiesInfeasibility(program, phase1_)) return Outcome::infeasible;
-    if (merit < best_merit_) {
-      storeBest(merit, primal);
+    // Once the best iterate is certifiable, only a 10 % gain counts as
+    // progress: a crawl there (measured: 35 iterations at −0.4 % each) ends as
+    // optimal anyway, just later.
+    const bool certifiable = best_merit_ <= o_.certify_tolerance && best_primal_ <= 0.1 * tol;
+    const bool progress = merit < (certifiable ? 0.9 : 1.0) * best_merit_;
+    if (merit < best_merit_) storeBest(merit, primal);
+    if (progress) {
       best_k = k;
-    } else if (k - best_k >= (best_merit_ <= o_.certify_tolerance && best_primal_ <= 0.1 * tol ? 2 : patience_)) {
+    } else if (k - best_k >= (certifiable ? 2 : patience_)) {
       // Rounding has taken over: near the end, the distance of an active
       // cone's slack to the boundary (~μ) is below the digits of its entries.
       const Outcome stalled = finish(Outcome::stalled);
