@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <type_traits>
 
 namespace forcedist::plugins {
 
@@ -36,10 +35,6 @@ std::vector<std::vector<int>> VariablePartition::groups() {
   }
   return out;
 }
-
-namespace {
-bool hasFixedKernel(int size);
-}  // namespace
 
 void BlockKkt::setup(const std::vector<std::vector<int>>& groups, int n, int m) {
   blocks_.clear();
@@ -130,22 +125,6 @@ void solveWithFactor(const double* L, const double* inv_diag, double* Y) {
   }
 }
 
-// The block sizes with a fixed-size kernel: a point contact (3), a
-// four-vertex polygon (12), and one with cop_margin's two auxiliaries (14).
-constexpr int kFixedSizes[] = {3, 12, 14};
-
-// Calls f(std::integral_constant<int, N>) for the block's size; false when
-// that size has no kernel.
-template <class F>
-bool withFixedSize(const BlockKkt::Block& b, F&& f) {
-  switch (b.vars.size()) {
-    case kFixedSizes[0]: f(std::integral_constant<int, kFixedSizes[0]>{}); return true;
-    case kFixedSizes[1]: f(std::integral_constant<int, kFixedSizes[1]>{}); return true;
-    case kFixedSizes[2]: f(std::integral_constant<int, kFixedSizes[2]>{}); return true;
-    default: return false;
-  }
-}
-
 template <int N, int M>
 bool factorFixed(BlockKkt::Block& b, double primal_reg, MatrixXd& S_storage) {
   double* K = b.K.data();
@@ -170,12 +149,6 @@ void forwardFixed(BlockKkt::Block& b, const VectorXd& rx, VectorXd& g) {
   Eigen::Map<Eigen::Matrix<double, M, 1>>(g.data()) += At.transpose().lazyProduct(Eigen::Map<const Eigen::Matrix<double, N, 1>>(v));
 }
 
-bool hasFixedKernel(int size) {
-  for (int n : kFixedSizes)
-    if (n == size) return true;
-  return false;
-}
-
 template <int N, int M>
 void backwardFixed(BlockKkt::Block& b, const VectorXd& dy, VectorXd& dx) {
   Eigen::Map<const Eigen::Matrix<double, N, M>> Y(b.Y.data());
@@ -190,7 +163,7 @@ bool BlockKkt::factor(double primal_reg, double dual_reg, double soft) {
   S_.setZero();
   for (Block& b : blocks_) {
     bool ok = true;
-    if (b.fixed_size && withFixedSize(b, [&](auto n) { ok = factorFixed<n, 6>(b, primal_reg, S_); })) {
+    if (b.fixed_size && withFixedSize(static_cast<int>(b.vars.size()), [&](auto n) { ok = factorFixed<n, 6>(b, primal_reg, S_); })) {
       if (!ok) return false;
       continue;
     }
@@ -217,7 +190,7 @@ void BlockKkt::solve(const VectorXd& rx, const VectorXd& ry, VectorXd& dx, Vecto
   // dx_b = K_b⁻¹ (rx_b − A_bᵀ dy) and Σ A_b dx_b = ry give S dy = Σ A_b K_b⁻¹ rx_b − ry.
   g_ = -ry;
   for (Block& b : blocks_) {
-    if (b.fixed_size && withFixedSize(b, [&](auto n) { forwardFixed<n, 6>(b, rx, g_); })) continue;
+    if (b.fixed_size && withFixedSize(static_cast<int>(b.vars.size()), [&](auto n) { forwardFixed<n, 6>(b, rx, g_); })) continue;
     for (size_t k = 0; k < b.vars.size(); ++k) b.v[k] = rx[b.vars[k]];
     b.K.triangularView<Eigen::Lower>().solveInPlace(b.v);
     b.K.triangularView<Eigen::Lower>().adjoint().solveInPlace(b.v);
@@ -231,7 +204,7 @@ void BlockKkt::solve(const VectorXd& rx, const VectorXd& ry, VectorXd& dx, Vecto
     S_.triangularView<Eigen::Lower>().adjoint().solveInPlace(dy);
   }
   for (Block& b : blocks_) {
-    if (b.fixed_size && withFixedSize(b, [&](auto n) { backwardFixed<n, 6>(b, dy, dx); })) continue;
+    if (b.fixed_size && withFixedSize(static_cast<int>(b.vars.size()), [&](auto n) { backwardFixed<n, 6>(b, dy, dx); })) continue;
     b.v.noalias() -= b.Y * dy;
     for (size_t k = 0; k < b.vars.size(); ++k) dx[b.vars[k]] = b.v[k];
   }

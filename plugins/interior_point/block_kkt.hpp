@@ -9,6 +9,7 @@
 // only the small Schur complement S = Σ A_b Y_b couples the blocks, so the
 // cost grows linearly with the number of contacts. Storage is sized once by
 // setup(); factor() and solve() allocate nothing.
+#include <type_traits>
 #include <vector>
 
 #include "forcedist/types.hpp"
@@ -28,6 +29,28 @@ class VariablePartition {
   int find(int a);
   std::vector<int> parent_;
 };
+
+/// The block sizes with fixed-size kernels (with the 6 wrench rows): a point
+/// contact (3), a four-vertex polygon (12), and one with cop_margin's two
+/// auxiliaries (14).
+constexpr int kFixedSizes[] = {3, 12, 14};
+inline bool hasFixedKernel(int size) {
+  for (int n : kFixedSizes)
+    if (n == size) return true;
+  return false;
+}
+
+/// Calls f(std::integral_constant<int, N>) when `size` is one of kFixedSizes;
+/// false otherwise (the caller takes its dynamic-size path).
+template <class F>
+bool withFixedSize(int size, F&& f) {
+  switch (size) {
+    case kFixedSizes[0]: f(std::integral_constant<int, kFixedSizes[0]>{}); return true;
+    case kFixedSizes[1]: f(std::integral_constant<int, kFixedSizes[1]>{}); return true;
+    case kFixedSizes[2]: f(std::integral_constant<int, kFixedSizes[2]>{}); return true;
+    default: return false;
+  }
+}
 
 class BlockKkt {
  public:

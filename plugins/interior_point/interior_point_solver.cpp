@@ -354,10 +354,19 @@ void InteriorPointSolver::computeResiduals() {
   res_.y = -b_;
   for (int bi = 0; bi < kkt_.numBlocks(); ++bi) {
     BlockKkt::Block& b = kkt_.block(bi);
-    for (size_t k = 0; k < b.vars.size(); ++k) b.v[k] = it_.x[b.vars[k]];
-    res_.y.noalias() += b.At.transpose() * b.v;
-    b.v.noalias() = b.At * it_.y;
-    for (size_t k = 0; k < b.vars.size(); ++k) res_.x[b.vars[k]] += b.v[k];
+    const int nb = static_cast<int>(b.vars.size());
+    for (int k = 0; k < nb; ++k) b.v[k] = it_.x[b.vars[k]];
+    // res_y += A_b x_b and v = A_bᵀ y, by fixed-size products where the sizes allow.
+    if (!(m_ == 6 && withFixedSize(nb, [&](auto n) {
+          Eigen::Map<const Eigen::Matrix<double, n, 6>> At(b.At.data());
+          Eigen::Map<Eigen::Matrix<double, n, 1>> v(b.v.data());
+          res_.y.head<6>().noalias() += At.transpose() * v;
+          v.noalias() = At * it_.y.head<6>();
+        }))) {
+      res_.y.noalias() += b.At.transpose() * b.v;
+      b.v.noalias() = b.At * it_.y;
+    }
+    for (int k = 0; k < nb; ++k) res_.x[b.vars[k]] += b.v[k];
   }
   if (phase1_) res_.y.head<6>() -= it_.y.head<6>();  // A x − r = b with r = y at the optimum
   for (int l = 0; l < num_lin_; ++l) {
@@ -493,8 +502,16 @@ void InteriorPointSolver::stationarityOf(const Residuals& r, const PrimalDual& d
     const int nb = static_cast<int>(b.vars.size());
     for (int k = 0; k < nb; ++k) b.v[k] = d.x[b.vars[k]];
     auto t = block_scratch_.head(nb);  // H̃_b dx_b + A_bᵀ dy
-    t.noalias() = b.At * d.y;
-    if (hessian_scale != 0.0) t.noalias() += hessian_scale * (hessian_[bi] * b.v);
+    if (!(m_ == 6 && withFixedSize(nb, [&](auto n) {
+          Eigen::Map<Eigen::Matrix<double, n, 1>> tn(t.data());
+          tn.noalias() = Eigen::Map<const Eigen::Matrix<double, n, 6>>(b.At.data()) * d.y.head<6>();
+          if (hessian_scale != 0.0)
+            tn.noalias() += hessian_scale * (Eigen::Map<const Eigen::Matrix<double, n, n>>(hessian_[bi].data()) *
+                                             Eigen::Map<const Eigen::Matrix<double, n, 1>>(b.v.data()));
+        }))) {
+      t.noalias() = b.At * d.y;
+      if (hessian_scale != 0.0) t.noalias() += hessian_scale * (hessian_[bi] * b.v);
+    }
     for (int k = 0; k < nb; ++k) out[b.vars[k]] += t[k];
   }
   for (int l = 0; l < num_lin_; ++l) {
