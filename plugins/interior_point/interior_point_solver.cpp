@@ -531,7 +531,7 @@ double InteriorPointSolver::complementarityAfter(double alpha) const {
 }
 
 bool InteriorPointSolver::isCentred(double alpha) const {
-  const double beta = 1e-3;
+  const double beta = 1e-3;  // (1e-4 saved 3 % more iterations and cost endgame accuracy)
   const double floor = beta * complementarityAfter(alpha);
   for (int l = 0; l < num_lin_; ++l)
     if ((it_.s_lin[l] + alpha * d_.s_lin[l]) * (it_.z_lin[l] + alpha * d_.z_lin[l]) < floor) return false;
@@ -781,8 +781,13 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
       alpha = std::min(1.0, fraction * maxStep(d_, 1e300));
     }
     // Stay in a neighbourhood of the central path: a pair far more complementary
-    // than the average makes the next affine step collapse (α_aff → 0).
-    for (int backtrack = 0; backtrack < 8 && !isCentred(alpha); ++backtrack) alpha *= 0.7;
+    // than the average makes the next affine step collapse (α_aff → 0). On
+    // quadratic stacks in finer cuts (× 0.9: hands and feet 5.80 → 4.99 warm
+    // iterations, where a hand's cone near its apex cut every step to 0.69
+    // and convergence to 0.3 per iteration); a non-quadratic φ measured
+    // better with × 0.7.
+    const double cut = quadratic_ ? 0.9 : 0.7;
+    for (int backtrack = 0; backtrack < (quadratic_ ? 20 : 8) && !isCentred(alpha); ++backtrack) alpha *= cut;
     // Nor, on a quadratic stack, let the gap grow: the second-order term
     // α² Δsᵀ Δz can outweigh the centred decrease, and such steps can
     // alternate with shrinking ones forever. (A non-quadratic φ needs the
