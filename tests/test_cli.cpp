@@ -150,4 +150,9 @@ TEST(Cli, CompareWritesTheTableAndThePlot) {
   EXPECT_NE(t.str().find("mean CoP margin"), std::string::npos);
   // A label per config, or none.
   EXPECT_EQ(run("compare " + kStack + " " + margin + " --labels 'just one'").code, 2);
+  // Stacks with different contacts: matched by name, the others get no ratio.
+  const std::string hands = std::string(FORCEDIST_SOURCE_DIR) + "/examples/stacks/hands_and_feet.yaml";
+  const CliRun mixed = run("compare " + hands + " " + kStack + " --wrenches " + csv);
+  EXPECT_EQ(mixed.code, 0) << mixed.err;
+  EXPECT_NE(mixed.out.find("| double_support | left_foot |"), std::string::npos) << mixed.out;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <iostream>
 #include <map>
 
@@ -107,13 +108,19 @@ int runCompare(const CompareOptions& opt) {
     for (const auto& [status, count] : run.counts)
       statuses += (statuses.empty() ? "" : ", ") + std::to_string(count) + " " + toString(status);
     const Program& program = *run.stack.program;
+    const Program& baseline = *runs.front().stack.program;
     for (size_t c = 0; c < program.contacts().size(); ++c) {
       if (!program.contacts()[c].polygon()) continue;
       const ContactSummary& s = run.contacts[c];
+      // The baseline's contact of the same name (stacks may differ in their contacts).
+      double baseline_effort = std::numeric_limits<double>::quiet_NaN();
+      for (size_t b = 0; b < baseline.contacts().size(); ++b)
+        if (baseline.contacts()[b].name() == program.contacts()[c].name())
+          baseline_effort = runs.front().contacts[b].mean_effort;
       std::snprintf(line, sizeof line, "| %s | %s | %s | %s | %.1f | %s | %s | %.1f |\n", run.label.c_str(),
                     program.contacts()[c].name().c_str(), millimetres(s.mean_margin).c_str(),
                     millimetres(s.min_margin).c_str(), s.mean_effort,
-                    percentChange(s.mean_effort, runs.front().contacts[c].mean_effort).c_str(), statuses.c_str(),
+                    percentChange(s.mean_effort, baseline_effort).c_str(), statuses.c_str(),
                     run.median_us);
       table += line;
     }
