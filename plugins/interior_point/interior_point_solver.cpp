@@ -104,7 +104,7 @@ class InteriorPointSolver final : public Solver {
   void addTermHessian(int k, double w, std::vector<MatrixXd>& target) const;
   void computeResiduals();
   bool assembleAndFactor(bool identity_scaling);
-  void newtonDirection(const Residuals& r, PrimalDual& d, bool identity_scaling);
+  void newtonDirection(const Residuals& r, PrimalDual& d);
   void stationarityOf(const Residuals& r, const PrimalDual& d, VectorXd& out);
   double maxStep(const PrimalDual& d, double limit) const;
   bool isCentred(double alpha) const;
@@ -164,7 +164,7 @@ class InteriorPointSolver final : public Solver {
   double largest_pair_ = 0;  ///< max over pairs of |sᵀz| (kkt.hpp's complementarity)
   // Scalings and directions.
   std::vector<soc::Scaling> scaling_;
-  VectorXd lambda_lin_;
+  VectorXd lambda_lin_, ratio_lin_, inv_s_lin_, inv_z_lin_;  ///< per row: √(sz), z/s, 1/s, 1/z (assembleAndFactor)
   VectorXd jnorm2_s_, jnorm2_z_;  ///< sᵀJs, zᵀJz per cone at the iterate (step lengths)
   VectorXd q_lin_, rhs_x_, rhs_y_;
   VectorXd block_scratch_;  ///< as long as the largest block
@@ -277,7 +277,7 @@ void InteriorPointSolver::setup(const Program& program) {
   auto resize = [](VectorXd& v, int size) { v = VectorXd::Zero(size); };
   for (VectorXd* v : {&gradient_, &x_original_, &rhs_x_}) resize(*v, n_);
   for (VectorXd* v : {&b_, &rhs_y_}) resize(*v, m_);
-  for (VectorXd* v : {&h_, &lambda_lin_, &q_lin_}) resize(*v, num_lin_);
+  for (VectorXd* v : {&h_, &lambda_lin_, &ratio_lin_, &inv_s_lin_, &inv_z_lin_, &q_lin_}) resize(*v, num_lin_);
   res_.resize(n_, m_, num_lin_, num_forces_);
   int largest_block = 1;
   for (int bi = 0; bi < kkt_.numBlocks(); ++bi)
@@ -417,8 +417,15 @@ bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
       if (!soc::computeScaling(s, z, ns, nz, sc)) return false;
     }
   }
-  for (int l = 0; l < num_lin_; ++l)
-    lambda_lin_[l] = identity_scaling ? 1.0 : std::sqrt(it_.s_lin[l] * it_.z_lin[l]);
+  // Per row, once per iteration: z/s and the reciprocals that the two or
+  // three Newton directions and step lengths of the iteration share.
+  for (int l = 0; l < num_lin_; ++l) {
+    const double s = identity_scaling ? 1.0 : it_.s_lin[l], z = identity_scaling ? 1.0 : it_.z_lin[l];
+    lambda_lin_[l] = identity_scaling ? 1.0 : std::sqrt(s * z);
+    inv_s_lin_[l] = 1.0 / s;
+    inv_z_lin_[l] = 1.0 / z;
+    ratio_lin_[l] = z * inv_s_lin_[l];
+  }
 
   for (double reg : {1e-13, 1e-10, 1e-7}) {
     for (int bi = 0; bi < kkt_.numBlocks(); ++bi) kkt_.block(bi).K = hessian_scale * hessian_[bi];
@@ -434,7 +441,7 @@ bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
     }
     for (int l = 0; l < num_lin_; ++l) {
       const InequalityRow& row = lin_[l];
-      const double d = identity_scaling ? 1.0 : it_.z_lin[l] / it_.s_lin[l];
+      const double d = ratio_lin_[l];
       MatrixXd& K = kkt_.block(row.block).K;
       for (size_t a = 0; a < row.positions.size(); ++a)
         for (size_t b = 0; b < row.positions.size(); ++b)
@@ -447,7 +454,8 @@ bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
 
 // Solves the linearised KKT conditions with complementarity right-hand sides
 // −r (see Residuals): eliminate dz and ds per cone, then the block system.
-void InteriorPointSolver::newtonDirection(const Residuals& r, PrimalDual& d, bool identity_scaling) {
+// Uses the scalings of the last assembleAndFactor (identity at the cold start).
+void InteriorPointSolver::newtonDirection(const Residuals& r, PrimalDual& d) {
   rhs_x_ = -r.x;
   rhs_y_ = -r.y;
   for (int j = 0; j < num_forces_; ++j) {
@@ -459,9 +467,7 @@ void InteriorPointSolver::newtonDirection(const Residuals& r, PrimalDual& d, boo
   }
   for (int l = 0; l < num_lin_; ++l) {
     const InequalityRow& row = lin_[l];
-    const double z = identity_scaling ? 1.0 : it_.z_lin[l];
-    const double s = identity_scaling ? 1.0 : it_.s_lin[l];
-    q_lin_[l] = (z / s) * (r.lin[l] - r.c_lin[l] / z);
+    q_lin_[l] = ratio_lin_[l] * (r.lin[l] - r.c_lin[l] * inv_z_lin_[l]);
     const std::vector<int>& vars = kkt_.block(row.block).vars;
     for (size_t k = 0; k < row.positions.size(); ++k)
       rhs_x_[vars[row.positions[k]]] -= row.coefficients[k] * q_lin_[l];
@@ -469,12 +475,10 @@ void InteriorPointSolver::newtonDirection(const Residuals& r, PrimalDual& d, boo
   kkt_.solve(rhs_x_, rhs_y_, d.x, d.y);
   for (int l = 0; l < num_lin_; ++l) {
     const InequalityRow& row = lin_[l];
-    const double z = identity_scaling ? 1.0 : it_.z_lin[l];
-    const double s = identity_scaling ? 1.0 : it_.s_lin[l];
     const std::vector<int>& vars = kkt_.block(row.block).vars;
     double gdx = 0;
     for (size_t k = 0; k < row.positions.size(); ++k) gdx += row.coefficients[k] * d.x[vars[row.positions[k]]];
-    d.z_lin[l] = (z / s) * gdx + q_lin_[l];
+    d.z_lin[l] = ratio_lin_[l] * gdx + q_lin_[l];
     d.s_lin[l] = -r.lin[l] - gdx;
   }
   // ds and dz come from the two linear equations, not from the eliminated
@@ -546,8 +550,8 @@ bool InteriorPointSolver::isCentred(double alpha) const {
 double InteriorPointSolver::maxStep(const PrimalDual& d, double limit) const {
   double rate = 1.0 / limit;  // largest 1/α over the constraints: one division at the end
   for (int l = 0; l < num_lin_; ++l) {
-    rate = std::max(rate, -d.s_lin[l] / it_.s_lin[l]);
-    rate = std::max(rate, -d.z_lin[l] / it_.z_lin[l]);
+    rate = std::max(rate, -d.s_lin[l] * inv_s_lin_[l]);
+    rate = std::max(rate, -d.z_lin[l] * inv_z_lin_[l]);
   }
   for (int j = 0; j < num_forces_; ++j) {
     rate = std::max(rate, soc::boundaryRate(it_.s_cone.segment<3>(3 * j), jnorm2_s_[j], d.s_cone.segment<3>(3 * j)));
@@ -573,7 +577,7 @@ void InteriorPointSolver::coldStart(const Program& program) {
   res_.c_lin.setZero();
   res_.c_cone.setZero();
   if (!assembleAndFactor(true)) return;
-  newtonDirection(res_, d_, true);
+  newtonDirection(res_, d_);
   it_.x = d_.x;
   it_.y = d_.y;
   double ts = -1e300, tz = -1e300;
@@ -743,7 +747,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     for (int l = 0; l < num_lin_; ++l) res_.c_lin[l] = lambda_lin_[l] * lambda_lin_[l];
     for (int j = 0; j < num_forces_; ++j)
       res_.c_cone.segment<3>(3 * j) = soc::product(scaling_[j].lambda, scaling_[j].lambda);
-    newtonDirection(res_, d_, false);
+    newtonDirection(res_, d_);
     const double alpha_affine = maxStep(d_, 1.0);
     double sigma = std::pow(1.0 - alpha_affine, 3);
     // A non-quadratic φ's stationarity lags (its Hessian moves under the
@@ -763,7 +767,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
       rc[0] -= sigma * mu_;
       res_.c_cone.segment<3>(3 * j) += rc;
     }
-    newtonDirection(res_, d_, false);
+    newtonDirection(res_, d_);
     // Close to the end (μ small) a quadratic stack's iterate may go nearer the
     // boundary: 1 − √μ instead of 0.99 saves about one iteration in four
     // (measured: 3.65 → 2.59 warm on the reaching motion). With a
@@ -777,7 +781,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
         res_.c_cone.segment<3>(3 * j) = soc::product(scaling_[j].lambda, scaling_[j].lambda);
         res_.c_cone[3 * j] -= std::max(sigma, 0.1) * mu_;
       }
-      newtonDirection(res_, d_, false);
+      newtonDirection(res_, d_);
       alpha = std::min(1.0, fraction * maxStep(d_, 1e300));
     }
     // Stay in a neighbourhood of the central path: a pair far more complementary
