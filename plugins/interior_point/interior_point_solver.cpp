@@ -754,7 +754,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     // step): complementarity racing ahead pins pairs to the boundary with the
     // multipliers still wrong, and the steps then crawl. Keep the centring
     // target σμ at least κ ||r_x||∞ (κ = 5e-5, scaled units; measured on the
-    // figure-9 stacks: 2e-5 … 1e-4 all end every reaching row optimal, 0 gave
+    // figure-9 stacks: 2e-5 … 1e-4 all ended every reaching row optimal, 0 gave
     // 20–204 stalls per 4580 rows, 1e-3 doubles the iterations).
     if (!quadratic_ && !phase1_ && mu_ > 0)
       sigma = std::max(sigma, std::min(0.5, 5e-5 * res_.x.cwiseAbs().maxCoeff() / mu_));
