@@ -80,6 +80,18 @@ void rescale(const PrimalDual& from, double primal, double dual, PrimalDual& to)
   to.z_cone = dual * from.z_cone;
 }
 
+/// g_l · v for row l of G, with v indexed globally (vars: the row's block's variables).
+inline double rowTimes(const InequalityRow& row, const std::vector<int>& vars, const VectorXd& v) {
+  double sum = 0;
+  for (size_t k = 0; k < row.positions.size(); ++k) sum += row.coefficients[k] * v[vars[row.positions[k]]];
+  return sum;
+}
+
+/// out += scale · g_lᵀ (row l of G scattered into the global vector out).
+inline void addRowTimes(const InequalityRow& row, const std::vector<int>& vars, double scale, VectorXd& out) {
+  for (size_t k = 0; k < row.positions.size(); ++k) out[vars[row.positions[k]]] += row.coefficients[k] * scale;
+}
+
 /// D f = (μ fz, fx, fy) and Dᵀ v = (v1, v2, μ v0).
 inline Vector3d applyD(const Vector3d& f, double mu) { return Vector3d(mu * f.z(), f.x(), f.y()); }
 inline Vector3d applyDt(const Vector3d& v, double mu) { return Vector3d(v[1], v[2], mu * v[0]); }
@@ -372,13 +384,8 @@ void InteriorPointSolver::computeResiduals() {
   for (int l = 0; l < num_lin_; ++l) {
     const InequalityRow& row = lin_[l];
     const std::vector<int>& vars = kkt_.block(row.block).vars;
-    double gx = 0;
-    for (size_t k = 0; k < row.positions.size(); ++k) {
-      const int i = vars[row.positions[k]];
-      gx += row.coefficients[k] * it_.x[i];
-      res_.x[i] += row.coefficients[k] * it_.z_lin[l];
-    }
-    res_.lin[l] = gx + it_.s_lin[l] - h_[l];
+    addRowTimes(row, vars, it_.z_lin[l], res_.x);
+    res_.lin[l] = rowTimes(row, vars, it_.x) + it_.s_lin[l] - h_[l];
   }
   double gap = 0;
   largest_pair_ = 0;
@@ -468,16 +475,12 @@ void InteriorPointSolver::newtonDirection(const Residuals& r, PrimalDual& d) {
   for (int l = 0; l < num_lin_; ++l) {
     const InequalityRow& row = lin_[l];
     q_lin_[l] = ratio_lin_[l] * (r.lin[l] - r.c_lin[l] * inv_z_lin_[l]);
-    const std::vector<int>& vars = kkt_.block(row.block).vars;
-    for (size_t k = 0; k < row.positions.size(); ++k)
-      rhs_x_[vars[row.positions[k]]] -= row.coefficients[k] * q_lin_[l];
+    addRowTimes(row, kkt_.block(row.block).vars, -q_lin_[l], rhs_x_);
   }
   kkt_.solve(rhs_x_, rhs_y_, d.x, d.y);
   for (int l = 0; l < num_lin_; ++l) {
     const InequalityRow& row = lin_[l];
-    const std::vector<int>& vars = kkt_.block(row.block).vars;
-    double gdx = 0;
-    for (size_t k = 0; k < row.positions.size(); ++k) gdx += row.coefficients[k] * d.x[vars[row.positions[k]]];
+    const double gdx = rowTimes(row, kkt_.block(row.block).vars, d.x);
     d.z_lin[l] = ratio_lin_[l] * gdx + q_lin_[l];
     d.s_lin[l] = -r.lin[l] - gdx;
   }
@@ -518,11 +521,7 @@ void InteriorPointSolver::stationarityOf(const Residuals& r, const PrimalDual& d
     }
     for (int k = 0; k < nb; ++k) out[b.vars[k]] += t[k];
   }
-  for (int l = 0; l < num_lin_; ++l) {
-    const InequalityRow& row = lin_[l];
-    const std::vector<int>& vars = kkt_.block(row.block).vars;
-    for (size_t k = 0; k < row.positions.size(); ++k) out[vars[row.positions[k]]] += row.coefficients[k] * d.z_lin[l];
-  }
+  for (int l = 0; l < num_lin_; ++l) addRowTimes(lin_[l], kkt_.block(lin_[l].block).vars, d.z_lin[l], out);
 }
 
 double InteriorPointSolver::complementarityAfter(double alpha) const {
@@ -616,13 +615,8 @@ void InteriorPointSolver::coldStart(const Program& program) {
     x_original_ = F_ * it_.x;
     program.startAuxiliaries(x_original_, workspace_);
     it_.x = x_original_ / F_;
-    for (int l = 0; l < num_lin_; ++l) {
-      const InequalityRow& row = lin_[l];
-      const std::vector<int>& vars = kkt_.block(row.block).vars;
-      double gx = 0;
-      for (size_t k = 0; k < row.positions.size(); ++k) gx += row.coefficients[k] * it_.x[vars[row.positions[k]]];
-      it_.s_lin[l] = std::max(h_[l] - gx, 1e-3);
-    }
+    for (int l = 0; l < num_lin_; ++l)
+      it_.s_lin[l] = std::max(h_[l] - rowTimes(lin_[l], kkt_.block(lin_[l].block).vars, it_.x), 1e-3);
   }
 }
 
@@ -832,7 +826,7 @@ InteriorPointSolver::Measures InteriorPointSolver::measure() const {
   return m;
 }
 
-// Backtracking from α on ψ = primal + dual + average gap (kkt measures):
+// Backtracking from α on ψ = Measures::descent (primal residual + ||r_x||∞ + μ):
 // accepts the first α with ψ(α) ≤ (1 − α/100) ψ(0), or one already at the
 // tolerance; after 6 halvings it takes the shortest step anyway (the stall
 // logic takes over from there). Leaves the accepted point evaluated.
