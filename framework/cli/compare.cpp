@@ -25,13 +25,6 @@ std::string stem(const std::string& path) {
   return dot == std::string::npos ? name : name.substr(0, dot);
 }
 
-std::string millimetres(double metres) {
-  if (!std::isfinite(metres)) return "–";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", std::abs(metres) < 5e-5 ? 0.0 : 1e3 * metres);
-  return buf;
-}
-
 std::string percentChange(double value, double baseline) {
   if (!std::isfinite(value) || !std::isfinite(baseline) || baseline <= 0) return "–";
   char buf[32];
@@ -50,6 +43,13 @@ struct Run {
 };
 
 }  // namespace
+
+std::string millimetres(double metres) {
+  if (!std::isfinite(metres)) return "–";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", std::abs(metres) < 5e-5 ? 0.0 : 1e3 * metres);
+  return buf;
+}
 
 int runCompare(const CompareOptions& opt) {
   if (!opt.labels.empty() && opt.labels.size() != opt.configs.size())

@@ -17,4 +17,7 @@ struct CompareOptions {
 /// Prints the Markdown table on stdout; returns the exit code.
 int runCompare(const CompareOptions& options);
 
+/// A CoP margin in mm, "%.1f" (rounding noise under 0.05 mm shown as 0.0; "–" when not finite).
+std::string millimetres(double metres);
+
 }  // namespace forcedist::cli

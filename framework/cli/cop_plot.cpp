@@ -57,6 +57,36 @@ void axes(std::ostringstream& svg, const Frame& f, const std::string& xlabel,
       << fmt(f.y0 + f.h / 2) << ")'>" << escape(ylabel) << "</text>\n";
 }
 
+// The plots put the plane's x up and its y to the left, as seen from above:
+// a point (x, y) goes to (px(y), py(x)).
+
+void drawOutline(std::ostringstream& svg, const Frame& f, const std::vector<Vector2d>& points) {
+  svg << "<polygon fill='#eee' stroke='black' stroke-width='1.5' points='";
+  for (const Vector2d& p : points) svg << fmt(f.px(p.y())) << ',' << fmt(f.py(p.x())) << ' ';
+  svg << "'/>\n";
+}
+
+void drawCross(std::ostringstream& svg, const Frame& f, const Vector2d& p) {
+  svg << "<path d='M" << fmt(f.px(p.y()) - 5) << ' ' << fmt(f.py(p.x())) << "h10M" << fmt(f.px(p.y())) << ' '
+      << fmt(f.py(p.x()) - 5) << "v10' stroke='black'/>\n";
+}
+
+/// A CoP trace; the pen lifts at points that are not finite (no CoP that row).
+template <class Points>
+void drawTrace(std::ostringstream& svg, const Frame& f, const Points& points, const char* colour) {
+  svg << "<path fill='none' stroke='" << colour << "' stroke-width='1' stroke-opacity='0.7' d='";
+  bool pen_down = false;
+  for (const auto& p : points) {
+    if (!p.allFinite()) {
+      pen_down = false;
+      continue;
+    }
+    svg << (pen_down ? 'L' : 'M') << fmt(f.px(p.y())) << ' ' << fmt(f.py(p.x()));
+    pen_down = true;
+  }
+  svg << "'/>\n";
+}
+
 }  // namespace
 
 std::string copPlotSvg(const Program& program, const SeriesTrace& trace, const std::string& title) {
@@ -93,25 +123,9 @@ std::string copPlotSvg(const Program& program, const SeriesTrace& trace, const s
     axes(svg, f, "local y (m)", "local x (m)", "%.2f");
     svg << "<text x='" << fmt(f.x0 + panel / 2) << "' y='" << fmt(f.y0 - 6)
         << "' font-size='12' text-anchor='middle'>" << escape(contact.name()) << "</text>\n";
-    svg << "<polygon fill='#eee' stroke='black' stroke-width='1.5' points='";
-    for (const Vector2d& v : vertices) svg << fmt(f.px(v.y())) << ',' << fmt(f.py(v.x())) << ' ';
-    svg << "'/>\n";
-    if (contact.effortPoint()) {
-      const Vector3d& a = *contact.effortPoint();
-      svg << "<path d='M" << fmt(f.px(a.y()) - 5) << ' ' << fmt(f.py(a.x())) << "h10M"
-          << fmt(f.px(a.y())) << ' ' << fmt(f.py(a.x()) - 5) << "v10' stroke='black'/>\n";
-    }
-    svg << "<path fill='none' stroke='" << kColors[k % 8] << "' stroke-width='1' stroke-opacity='0.7' d='";
-    bool pen_down = false;
-    for (const Vector2d& p : trace.cop[c]) {
-      if (!p.allFinite()) {
-        pen_down = false;
-        continue;
-      }
-      svg << (pen_down ? 'L' : 'M') << fmt(f.px(p.y())) << ' ' << fmt(f.py(p.x()));
-      pen_down = true;
-    }
-    svg << "'/>\n";
+    drawOutline(svg, f, vertices);
+    if (contact.effortPoint()) drawCross(svg, f, contact.effortPoint()->head<2>());
+    drawTrace(svg, f, trace.cop[c], kColors[k % 8]);
   }
 
   // Normal force of every contact over time.
@@ -189,21 +203,12 @@ std::string comparisonSvg(const std::vector<ComparisonPanel>& panels, const std:
       const ContactModel& contact = p.program->contacts()[c];
       if (!contact.polygon()) continue;
       const Pose& pose = p.program->pose(static_cast<int>(c));
-      svg << "<polygon fill='#eee' stroke='black' stroke-width='1.5' points='";
-      for (const Vector2d& v : contact.polygon()->vertices()) {
-        const Vector3d w = pose.toWorld(Vector3d(v.x(), v.y(), 0));
-        svg << fmt(f.px(w.y())) << ',' << fmt(f.py(w.x())) << ' ';
-      }
-      svg << "'/>\n";
-      if (contact.effortPoint()) {
-        const Vector3d a = pose.toWorld(*contact.effortPoint());
-        svg << "<path d='M" << fmt(f.px(a.y()) - 5) << ' ' << fmt(f.py(a.x())) << "h10M" << fmt(f.px(a.y()))
-            << ' ' << fmt(f.py(a.x()) - 5) << "v10' stroke='black'/>\n";
-      }
-      svg << "<path fill='none' stroke='" << kColors[c % 8] << "' stroke-width='1' stroke-opacity='0.7' d='";
-      for (size_t i = 0; i < p.cop_world[c].size(); ++i)
-        svg << (i ? 'L' : 'M') << fmt(f.px(p.cop_world[c][i].y())) << ' ' << fmt(f.py(p.cop_world[c][i].x()));
-      svg << "'/>\n";
+      std::vector<Vector2d> outline;
+      for (const Vector2d& v : contact.polygon()->vertices())
+        outline.push_back(pose.toWorld(Vector3d(v.x(), v.y(), 0)).head<2>());
+      drawOutline(svg, f, outline);
+      if (contact.effortPoint()) drawCross(svg, f, pose.toWorld(*contact.effortPoint()).head<2>());
+      drawTrace(svg, f, p.cop_world[c], kColors[c % 8]);
     }
   }
   for (size_t i = 0; i < lines.size(); ++i)

@@ -144,12 +144,8 @@ int runSolve(const SolveOptions& opt) {
   std::cerr << line;
   std::string margins;
   for (size_t c = 0; c < program.contacts().size(); ++c)
-    if (std::isfinite(min_margin[c])) {
-      const double mm = 1e3 * min_margin[c];
-      std::snprintf(line, sizeof line, "%s %s %.1f mm", margins.empty() ? "" : ",",
-                    program.contacts()[c].name().c_str(), std::abs(mm) < 0.05 ? 0.0 : mm);
-      margins += line;
-    }
+    if (std::isfinite(min_margin[c]))
+      margins += (margins.empty() ? " " : ", ") + program.contacts()[c].name() + " " + millimetres(min_margin[c]) + " mm";
   if (!margins.empty()) std::cerr << "minimum CoP margin:" << margins << '\n';
   if (!opt.out.empty()) std::cerr << "solutions: " << opt.out << '\n';
   if (!opt.plot.empty()) std::cerr << "plot: " << opt.plot << '\n';
