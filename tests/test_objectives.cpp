@@ -206,29 +206,34 @@ TEST(CopMargin, DeclaresTheAuxiliariesAndConstraintsOfEachPolygon) {
   EXPECT_NE(std::find(names.begin(), names.end(), "cop_margin.right_foot.F_max"), names.end());
 }
 
+namespace {
+
+// The term's value with `params` at the same point on both feet (NaN if eval fails).
+double marginValue(const Params& params, const std::vector<double>& fz, double f_min, double F_max) {
+  MarginFixture f = marginProgram(params);
+  double value = 0;
+  if (!f.term().eval(marginPoint(fz, f_min, F_max), value, nullptr, nullptr)) return std::nan("");
+  return value;
+}
+
+}  // namespace
+
 TEST(CopMargin, ValueIsThePapersTwoPenalties) {
   Params params = marginParams();
   params.set("rho0", 5000.0);
   params.set("rho1", 10.0);
   params.set("r0", 0.2);
   params.set("r1", 30.0);
-  MarginFixture f = marginProgram(params);
   const std::vector<double> fz = {80, 60, 20, 90};
-  const VectorXd x = marginPoint(fz, 15, 160);
-  double value = 0;
-  ASSERT_TRUE(f.term().eval(x, value, nullptr, nullptr));
-  const double one = copMarginByHand(5000, 10, 0.2, 30, 1e-3, fz, 15, 160);
-  EXPECT_NEAR(value, 2 * one, 1e-12 * value);
+  const double value = marginValue(params, fz, 15, 160);
+  EXPECT_NEAR(value, 2 * copMarginByHand(5000, 10, 0.2, 30, 1e-3, fz, 15, 160), 1e-12 * value);
 }
 
 TEST(CopMargin, NamingOnlyR1GivesThePapersGuidance) {
   Params params = marginParams();
   params.set("r1", 60.0);
-  MarginFixture f = marginProgram(params);
   const std::vector<double> fz = {100, 150, 120, 130};
-  const VectorXd x = marginPoint(fz, 90, 280);
-  double value = 0;
-  ASSERT_TRUE(f.term().eval(x, value, nullptr, nullptr));
+  const double value = marginValue(params, fz, 90, 280);
   // r0 = r1 / 150, ρ0 = ρ1 × foot_load = 10 × 500.
   EXPECT_NEAR(value, 2 * copMarginByHand(5000, 10, 60.0 / 150, 60, 1e-3, fz, 90, 280), 1e-12 * value);
 }
