@@ -6,16 +6,27 @@ namespace forcedist {
 
 ContactModel::ContactModel(std::string type, ContactCommon common,
                            std::vector<Vector3d> force_points,
-                           std::optional<ConvexPolygon> polygon)
+                           std::optional<ConvexPolygon> polygon, ContactExtras extras)
     : type_(std::move(type)),
       common_(std::move(common)),
       points_(std::move(force_points)),
-      polygon_(std::move(polygon)) {
+      polygon_(std::move(polygon)),
+      extras_(std::move(extras)) {
   if (points_.empty()) throw std::invalid_argument("a contact needs at least one force point");
   if (!(common_.friction > 0)) throw std::invalid_argument("friction must be positive");
   if (common_.min_normal_force < 0) throw std::invalid_argument("min_normal_force must be ≥ 0");
   if (!(common_.max_normal_force >= common_.min_normal_force))
     throw std::invalid_argument("max_normal_force must be ≥ min_normal_force");
+  const int n = numVariables();
+  auto local = [n](int i) { return i >= 0 && i < n; };
+  for (const ContactExtras::Bilinear& b : extras_.bilinear)
+    if (!local(b.a) || !local(b.b)) throw std::invalid_argument("a bilinear moment uses an undeclared variable");
+  for (const ContactExtras::Row& row : extras_.rows) {
+    if (row.indices.size() != row.coefficients.size())
+      throw std::invalid_argument("contact row '" + row.what + "': indices and coefficients differ in size");
+    for (int i : row.indices)
+      if (!local(i)) throw std::invalid_argument("contact row '" + row.what + "' uses an undeclared variable");
+  }
 }
 
 }  // namespace forcedist

@@ -39,13 +39,13 @@ KktResiduals kktResiduals(const Program& program, const Solution& s, Program::Wo
   }
   const double gradient_norm = r.cwiseAbs().maxCoeff();
 
-  double primal = (program.wrenchMap() * x - w).cwiseAbs().maxCoeff();
+  double primal = (program.wrenchOf(x) - w).cwiseAbs().maxCoeff();
   double complementarity = 0;
   double dual = 0;
   double dual_norm = std::max(s.cone_dual.size() ? s.cone_dual.cwiseAbs().maxCoeff() : 0.0,
                               s.wrench_dual.cwiseAbs().maxCoeff());
 
-  r.noalias() += program.wrenchMap().transpose() * s.wrench_dual;
+  program.addWrenchJacobianTransposed(x, s.wrench_dual, r);
   const auto& eqs = program.equalities();
   for (size_t k = 0; k < eqs.size(); ++k) {
     primal = std::max(primal, std::abs(rowValue(eqs[k], x) - eqs[k].rhs));

@@ -15,7 +15,7 @@ int TermBinder::useContactForces(int contact_index) {
   if (contact_index < 0 || contact_index >= static_cast<int>(contacts().size()))
     throw std::out_of_range("contact index " + std::to_string(contact_index) + " out of range");
   const int offset = local_size_;
-  local_size_ += 3 * contacts()[contact_index].numForces();
+  local_size_ += contacts()[contact_index].numVariables();
   onContactForces(contact_index, offset);
   return offset;
 }

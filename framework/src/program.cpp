@@ -29,7 +29,7 @@ class ProgramBinder final : public TermBinder {
 
  protected:
   void onContactForces(int contact, int) override {
-    const int size = 3 * contacts_[contact].numForces();
+    const int size = contacts_[contact].numVariables();
     for (int k = 0; k < size; ++k) local_to_global.push_back(offsets_[contact] + k);
   }
   void onAuxiliary(const std::string& name, int) override {
@@ -70,8 +70,34 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
         variable_names_.push_back(contact.name() + "[" + std::to_string(j) + "]." + axis);
       num_force_variables_ += 3;
     }
+    for (const ContactExtras::Variable& extra : contact.extras().variables) {
+      variable_names_.push_back(contact.name() + "." + extra.name);
+      ++num_force_variables_;
+    }
   }
   contact_offsets_.push_back(num_force_variables_);  // sentinel: start of auxiliaries
+  is_length_.assign(num_force_variables_, false);
+  start_values_.assign(num_force_variables_, 0.0);
+  for (size_t c = 0; c < contacts_.size(); ++c) {
+    const ContactModel& contact = contacts_[c];
+    const int first = contact_offsets_[c] + 3 * contact.numForces();
+    for (size_t k = 0; k < contact.extras().variables.size(); ++k) {
+      is_length_[first + k] = contact.extras().variables[k].is_length;
+      start_values_[first + k] = contact.extras().variables[k].start;
+    }
+    for (const ContactExtras::Row& local : contact.extras().rows) {
+      LinearRow row;
+      for (int i : local.indices) row.indices.push_back(contact_offsets_[c] + i);
+      row.coefficients = local.coefficients;
+      row.rhs = local.rhs;
+      row.origin = contact.name() + "." + local.what;
+      inequalities_.push_back(std::move(row));
+    }
+    // Three world moment rows per local bilinear product; coefficients set by updateWrenchMap.
+    for (const ContactExtras::Bilinear& b : contact.extras().bilinear)
+      for (int k = 0; k < 3; ++k)
+        bilinear_.push_back(BilinearEntry{3 + k, contact_offsets_[c] + b.a, contact_offsets_[c] + b.b, 0.0});
+  }
 
   // Normal-force bounds are linear rows on Σ fz of the contact.
   for (size_t c = 0; c < contacts_.size(); ++c) {
@@ -109,6 +135,8 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
       throw TermBindError(static_cast<int>(&item - terms_.data()), "", e.what());
     }
     num_variables_ = binder.nextVariable();
+    is_length_.resize(num_variables_, false);
+    start_values_.resize(num_variables_, 0.0);
     term_indices_.push_back(binder.local_to_global);
     for (auto& name : binder.auxiliary_names) variable_names_.push_back(name);
     for (auto& row : binder.equalities) equalities_.push_back(std::move(row));
@@ -131,6 +159,33 @@ double Program::forceScale() const {
   double scale = std::max({1.0, wrench_target_.head<3>().norm(), wrench_target_.tail<3>().norm() / lever});
   for (const ContactModel& contact : contacts_) scale = std::max(scale, contact.minNormalForce());
   return scale;
+}
+
+bool Program::isConvex() const {
+  if (!bilinear_.empty()) return false;
+  for (const TermItem& item : terms_)
+    if (!item.term->isConvex()) return false;
+  return true;
+}
+
+bool Program::hasContactExtras() const {
+  for (const ContactModel& contact : contacts_)
+    if (!contact.extras().variables.empty()) return true;
+  return false;
+}
+
+Vector6d Program::wrenchOf(const VectorXd& x) const {
+  Vector6d w = wrench_map_ * x;
+  for (const BilinearEntry& e : bilinear_) w[e.row] += e.coefficient * x[e.i] * x[e.j];
+  return w;
+}
+
+void Program::addWrenchJacobianTransposed(const VectorXd& x, const Vector6d& y, VectorXd& out) const {
+  out.noalias() += wrench_map_.transpose() * y;
+  for (const BilinearEntry& e : bilinear_) {
+    out[e.i] += y[e.row] * e.coefficient * x[e.j];
+    out[e.j] += y[e.row] * e.coefficient * x[e.i];
+  }
 }
 
 bool Program::isQuadratic() const {
@@ -164,6 +219,17 @@ void Program::updateWrenchMap(int c) {
     const Vector3d lever = pose.toWorld(contact.forcePoints()[j]) - moment_point_;
     wrench_map_.block<3, 3>(0, col) = pose.rotation;
     wrench_map_.block<3, 3>(3, col) = skew(lever) * pose.rotation;
+  }
+  // Extras: a linear moment column each, and bilinear moments rotated to the world.
+  const int first = contact_offsets_[c] + 3 * contact.numForces();
+  const auto& extras = contact.extras();
+  for (size_t k = 0; k < extras.variables.size(); ++k)
+    wrench_map_.block<3, 1>(3, first + static_cast<int>(k)) = pose.rotation * extras.variables[k].moment_axis;
+  int entry = 0;
+  for (int d = 0; d < c; ++d) entry += 3 * static_cast<int>(contacts_[d].extras().bilinear.size());
+  for (const ContactExtras::Bilinear& b : extras.bilinear) {
+    const Vector3d world = pose.rotation * b.moment_axis;
+    for (int k = 0; k < 3; ++k) bilinear_[entry++].coefficient = world[k];
   }
 }
 

@@ -38,21 +38,14 @@ void computeContactResults(const Program& program, Solution& s) {
   for (size_t c = 0; c < program.contacts().size(); ++c) {
     const ContactModel& contact = program.contacts()[c];
     ContactResult& r = s.contacts[c];
-    r.force.setZero();
-    r.moment.setZero();
-    Vector2d weighted = Vector2d::Zero();
     const int offset = program.contactOffset(static_cast<int>(c));
-    for (int j = 0; j < contact.numForces(); ++j) {
-      const Vector3d f = s.x.segment<3>(offset + 3 * j);
-      const Vector3d& p = contact.forcePoints()[j];
-      r.point_forces[j] = f;
-      r.force += f;
-      r.moment += p.cross(f);
-      weighted += f.z() * p.head<2>();
-    }
+    const auto v = s.x.segment(offset, contact.numVariables());
+    for (int j = 0; j < contact.numForces(); ++j) r.point_forces[j] = v.segment<3>(3 * j);
+    contact.localWrench(v, r.force, r.moment);
     r.normal_force = r.force.z();
     if (contact.polygon() && r.normal_force > load_floor) {
-      r.cop = weighted / r.normal_force;
+      // The point of the sole plane about which the moment is normal (= Σ fz p_j / Σ fz).
+      r.cop = Vector2d(-r.moment.y(), r.moment.x()) / r.normal_force;
       r.cop_margin = contact.polygon()->signedDistance(r.cop);
     } else {
       r.cop.setConstant(nan);
@@ -60,7 +53,7 @@ void computeContactResults(const Program& program, Solution& s) {
     }
   }
   const Vector6d& w = program.wrenchTarget();
-  const double residual = (program.wrenchMap() * s.x - w).cwiseAbs().maxCoeff();
+  const double residual = (program.wrenchOf(s.x) - w).cwiseAbs().maxCoeff();
   s.wrench_residual = residual / std::max(1.0, w.cwiseAbs().maxCoeff());
 }
 

@@ -19,14 +19,42 @@ struct ContactCommon {
   std::optional<Vector3d> effort_point;       ///< m, local frame (e.g. the ankle centre)
 };
 
-/// Immutable description of one contact in the Contact Vertices form: a set of
-/// force points in the local frame, each with one 3D force in the local frame
-/// and its own exact friction cone. Contact plugins only decide the points
-/// (and, for area contacts, the polygon).
+/// Variables a contact adds after its forces (the Foot CoPs form's CoP and
+/// normal moment, paper eq. 4), and how they enter the contact's local moment:
+///   moment = Σ_j p_j × f_j + Σ_k axis_k v_k + Σ_b axis_b v_a v_c
+/// with v the contact's local variables [forces | extras]. The bilinear part
+/// makes wrench balance non-linear (paper eq. 6): only NLP solvers take it.
+struct ContactExtras {
+  struct Variable {
+    std::string name;
+    Vector3d moment_axis = Vector3d::Zero();  ///< linear moment per unit of this variable
+    bool is_length = false;  ///< metres (a position), not a force or moment: solvers do not scale it
+    double start = 0;        ///< a cold-start value inside the contact's constraints
+  };
+  struct Bilinear {
+    int a = 0, b = 0;         ///< local variable indices
+    Vector3d moment_axis;     ///< moment per unit of v_a · v_b, local frame
+  };
+  /// Σ coefficients · v[indices] ≤ rhs over local variables (e.g. CoP inside the polygon).
+  struct Row {
+    std::vector<int> indices;
+    std::vector<double> coefficients;
+    double rhs = 0;
+    std::string what;  ///< for messages: "<contact>.<what>"
+  };
+  std::vector<Variable> variables;
+  std::vector<Bilinear> bilinear;
+  std::vector<Row> rows;
+};
+
+/// Immutable description of one contact: a set of force points in the local
+/// frame, each with one 3D force in the local frame and its own exact friction
+/// cone, plus optional extra variables (ContactExtras). Contact plugins only
+/// decide the points, the extras and, for area contacts, the polygon.
 class ContactModel {
  public:
   ContactModel(std::string type, ContactCommon common, std::vector<Vector3d> force_points,
-               std::optional<ConvexPolygon> polygon = std::nullopt);
+               std::optional<ConvexPolygon> polygon = std::nullopt, ContactExtras extras = {});
 
   const std::string& type() const { return type_; }
   const std::string& name() const { return common_.name; }
@@ -40,12 +68,31 @@ class ContactModel {
   const std::vector<Vector3d>& forcePoints() const { return points_; }
   /// The support polygon, or nullptr for a point-like contact.
   const ConvexPolygon* polygon() const { return polygon_ ? &*polygon_ : nullptr; }
+  const ContactExtras& extras() const { return extras_; }
+  /// Local variables: 3 per force point, then the extras.
+  int numVariables() const { return 3 * numForces() + static_cast<int>(extras_.variables.size()); }
+  /// Net force and moment about the origin of local variables v (local frame).
+  template <class Vec>
+  void localWrench(const Vec& v, Vector3d& force, Vector3d& moment) const {
+    force.setZero();
+    moment.setZero();
+    for (int j = 0; j < numForces(); ++j) {
+      const Vector3d f(v[3 * j], v[3 * j + 1], v[3 * j + 2]);
+      force += f;
+      moment += points_[j].cross(f);
+    }
+    const int first = 3 * numForces();
+    for (size_t k = 0; k < extras_.variables.size(); ++k)
+      moment += extras_.variables[k].moment_axis * v[first + static_cast<int>(k)];
+    for (const ContactExtras::Bilinear& b : extras_.bilinear) moment += b.moment_axis * (v[b.a] * v[b.b]);
+  }
 
  private:
   std::string type_;
   ContactCommon common_;
   std::vector<Vector3d> points_;
   std::optional<ConvexPolygon> polygon_;
+  ContactExtras extras_;
 };
 
 }  // namespace forcedist

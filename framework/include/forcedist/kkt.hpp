@@ -1,6 +1,8 @@
 #pragma once
 // Independent certificates for a Solution of the convex program (Program.hpp):
 //   ∇φ(x) + Aᵀy + Eᵀν + Gᵀz − Σ_j P_jᵀ s_j = 0,  z ≥ 0,  s_j ∈ K_j*,
+// (for a program with bilinear wrench rows, A is their Jacobian at x: the
+// first-order conditions of a local optimum),
 //   A x = w, E x = e, G x ≤ h, x_j ∈ K_j,  zᵀ(h − Gx) = 0,  s_jᵀ x_j = 0,
 // with K_j = {||(fx, fy)|| ≤ μ fz} and its dual K_j* = {μ ||(sx, sy)|| ≤ sz}.
 #include "forcedist/program.hpp"

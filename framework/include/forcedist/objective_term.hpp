@@ -18,7 +18,8 @@ class TermBinder {
   virtual const std::vector<ContactModel>& contacts() const = 0;
   /// Index of the contact named `name`, or -1.
   int findContact(const std::string& name) const;
-  /// Adds contact `index`'s forces (3 per force point, local frame, N) to x_local.
+  /// Adds contact `index`'s variables to x_local: its forces (3 per force point,
+  /// local frame, N), then its extras (ContactModel::numVariables()).
   int useContactForces(int contact_index);
   /// Adds one auxiliary variable of this term (e.g. a minimum vertex force).
   int addAuxiliary(const std::string& name);
@@ -38,7 +39,8 @@ class TermBinder {
   int local_size_ = 0;
 };
 
-/// One term of the objective: smooth and convex in its local variables.
+/// One term of the objective: smooth, and convex in its local variables unless
+/// it says otherwise (isConvex(); e.g. ankle effort over a surface contact's CoP).
 /// The framework multiplies it by the stack's weight; the term never sees the weight.
 class ObjectiveTerm {
  public:
@@ -56,6 +58,8 @@ class ObjectiveTerm {
 
   /// True when the Hessian does not depend on x (lets solvers cache it).
   virtual bool isQuadratic() const { return false; }
+  /// False when the term's Hessian can be indefinite (only NLP solvers take it).
+  virtual bool isConvex() const { return true; }
 
   /// Overwrites the term's auxiliary variables in x_local with values that
   /// suit the forces in it (e.g. f_min = the smallest vertex force), so that

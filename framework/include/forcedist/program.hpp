@@ -6,9 +6,12 @@
 //               E x = e, G x ≤ h         (normal-force bounds, term constraints)
 //               f_j ∈ K_j                (one exact friction cone per force)
 //
-// x = [forces of contact 0 | contact 1 | … | auxiliaries of the terms]; each
-// force is 3 numbers in its own contact's frame (N). Per instance only numbers
-// change (wrench, poses); sizes and sparsity never do.
+// x = [variables of contact 0 | contact 1 | … | auxiliaries of the terms]; a
+// contact's variables are its forces, 3 numbers each in its own frame (N),
+// then its extras (a surface contact's CoP and normal moment). Contacts with
+// bilinear moments (ContactExtras) make the wrench rows w(x) = A x + B(x)
+// quadratic; then the program is not convex. Per instance only numbers change
+// (wrench, poses); sizes and sparsity never do.
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -45,6 +48,13 @@ struct LinearRow {
   bool from_term = false;  ///< declared by an objective term (not a contact bound)
 };
 
+/// One bilinear product in the wrench rows: w[row] += coefficient · x[i] · x[j].
+struct BilinearEntry {
+  int row = 0;
+  int i = 0, j = 0;
+  double coefficient = 0;
+};
+
 /// A term's bind() failed; carries which term and, when known, which of its fields.
 class TermBindError : public std::invalid_argument {
  public:
@@ -65,6 +75,7 @@ class Program {
 
   // --- structure (fixed after construction) ---
   int numVariables() const { return num_variables_; }
+  /// Variables of the contacts (forces and extras), before the terms' auxiliaries.
   int numForceVariables() const { return num_force_variables_; }
   int numForces() const { return static_cast<int>(forces_.size()); }
   const std::vector<ContactModel>& contacts() const { return contacts_; }
@@ -77,6 +88,14 @@ class Program {
   const std::vector<LinearRow>& inequalities() const { return inequalities_; }
   const std::vector<std::string>& variableNames() const { return variable_names_; }
   bool isQuadratic() const;
+  /// False when a contact's moment is bilinear or a term is not convex.
+  bool isConvex() const;
+  /// True when some contact adds extra variables (see ContactExtras).
+  bool hasContactExtras() const;
+  /// True for variables in metres (positions): solvers must not scale them like forces.
+  bool isLengthVariable(int i) const { return is_length_[i]; }
+  /// Cold-start value of a contact extra (0 for everything else).
+  double startValue(int i) const { return start_values_[i]; }
 
   // --- numbers of the current instance ---
   /// Sets the desired wrench (NaN/Inf allowed here; solve reports invalid_input).
@@ -97,6 +116,12 @@ class Program {
   const Matrix6Xd& wrenchMap() const { return wrench_map_; }
   /// Right-hand side of A x = w: the desired force and its moment about momentPoint().
   const Vector6d& wrenchTarget() const { return wrench_target_; }
+  /// The bilinear part B(x) of the wrench rows (empty for Contact Vertices programs).
+  const std::vector<BilinearEntry>& bilinearWrench() const { return bilinear_; }
+  /// w(x) = A x + B(x): the net wrench of x (force, moment about momentPoint()).
+  Vector6d wrenchOf(const VectorXd& x) const;
+  /// out += J(x)ᵀ y with J the Jacobian of wrenchOf at x.
+  void addWrenchJacobianTransposed(const VectorXd& x, const Vector6d& y, VectorXd& out) const;
   /// The point moments are balanced about internally: the centroid of the
   /// contact origins, so that A stays well conditioned whatever the user's
   /// reference point is.
@@ -127,6 +152,9 @@ class Program {
   std::vector<ForceBlock> forces_;
   std::vector<LinearRow> equalities_, inequalities_;
   std::vector<std::string> variable_names_;
+  std::vector<bool> is_length_;
+  std::vector<double> start_values_;
+  std::vector<BilinearEntry> bilinear_;
   int num_variables_ = 0;
   int num_force_variables_ = 0;
 
