@@ -15,6 +15,7 @@ ContactPlugin pointPlugin() {
 void registerBuiltins(Registries& registries) {
   registries.contacts.add(polygonPlugin());
   registries.contacts.add(pointPlugin());
+  registries.contacts.add(surfacePlugin());
 }
 
 }  // namespace forcedist::contacts

@@ -4,12 +4,16 @@
 namespace forcedist::objectives {
 namespace {
 
-// Q_i maps contact i's stacked local forces to the moment about its effort
-// point, so the term is Σ ||Q_i f_i||² with constant Hessian 2 Q_iᵀQ_i.
+// Contact Vertices (polygon, point): Q_i maps contact i's stacked local forces
+// to the moment about its effort point a, so the term is Σ ||Q_i f_i||² with
+// constant Hessian 2 Q_iᵀQ_i (paper eq. 17).
+// Foot CoPs (surface): τ = (c − a) × f + n_z ẑ with the CoP c a variable
+// (paper eq. 11): bilinear, so ||τ||² is not convex.
 class AnkleEffort final : public ObjectiveTerm {
  public:
   explicit AnkleEffort(std::vector<std::string> names) : names_(std::move(names)) {}
-  bool isQuadratic() const override { return true; }
+  bool isQuadratic() const override { return surfaces_.empty(); }
+  bool isConvex() const override { return surfaces_.empty(); }
 
  protected:
   void doBind(TermBinder& binder) override {
@@ -21,6 +25,13 @@ class AnkleEffort final : public ObjectiveTerm {
       const ContactModel& contact = binder.contacts()[index];
       if (!contact.effortPoint())
         throw ParamError("contacts", "contact '" + contact.name() + "' has no effort_point");
+      if (contact.type() == "surface") {
+        surfaces_.push_back(SurfaceBlock{binder.useContactForces(index), *contact.effortPoint()});
+        continue;
+      }
+      if (!contact.extras().variables.empty())
+        throw ParamError("contacts", "contact '" + contact.name() + "' is a " + contact.type() +
+                                         " contact with extra variables; ankle_effort knows polygon, point and surface");
       Block block;
       block.offset = binder.useContactForces(index);
       block.Q.resize(3, 3 * contact.numForces());
@@ -43,6 +54,31 @@ class AnkleEffort final : public ObjectiveTerm {
       if (gradient) gradient->segment(b.offset, n).noalias() = 2.0 * b.Q.transpose() * moment;
       if (hessian) hessian->block(b.offset, b.offset, n, n) = b.hessian;
     }
+    for (const SurfaceBlock& b : surfaces_) {
+      const auto v = x.segment<6>(b.offset);
+      const Vector3d f = v.head<3>();
+      const Vector3d d(v[3] - b.effort_point.x(), v[4] - b.effort_point.y(), -b.effort_point.z());
+      const Vector3d tau = d.cross(f) + Vector3d(0, 0, v[5]);
+      value += tau.squaredNorm();
+      if (!gradient && !hessian) continue;
+      // J = ∂τ/∂[f, cop_x, cop_y, n_z] = [skew(d) | x̂ × f | ŷ × f | ẑ]
+      Eigen::Matrix<double, 3, 6> J;
+      J.leftCols<3>() = skew(d);
+      J.col(3) = Vector3d::UnitX().cross(f);
+      J.col(4) = Vector3d::UnitY().cross(f);
+      J.col(5) = Vector3d::UnitZ();
+      if (gradient) gradient->segment<6>(b.offset).noalias() = 2.0 * J.transpose() * tau;
+      if (hessian) {
+        // 2 JᵀJ + 2 Σ_k τ_k ∇²τ_k; ∂²τ/∂c_x∂f = skew(x̂), so the f–c_x block is −2 x̂ × τ.
+        Eigen::Matrix<double, 6, 6> H = 2.0 * J.transpose() * J;
+        const Vector3d hx = -2.0 * Vector3d::UnitX().cross(tau), hy = -2.0 * Vector3d::UnitY().cross(tau);
+        H.block<3, 1>(0, 3) += hx;
+        H.block<1, 3>(3, 0) += hx.transpose();
+        H.block<3, 1>(0, 4) += hy;
+        H.block<1, 3>(4, 0) += hy.transpose();
+        hessian->block<6, 6>(b.offset, b.offset) = H;
+      }
+    }
     return true;
   }
 
@@ -52,8 +88,13 @@ class AnkleEffort final : public ObjectiveTerm {
     Eigen::Matrix<double, 3, Eigen::Dynamic> Q;
     MatrixXd hessian;
   };
+  struct SurfaceBlock {
+    int offset = 0;
+    Vector3d effort_point;
+  };
   std::vector<std::string> names_;
   std::vector<Block> blocks_;
+  std::vector<SurfaceBlock> surfaces_;
 };
 
 }  // namespace
@@ -61,7 +102,7 @@ class AnkleEffort final : public ObjectiveTerm {
 TermPlugin ankleEffortPlugin() {
   TermPlugin plugin;
   plugin.name = "ankle_effort";
-  plugin.doc = "squared moment of each contact's forces about its effort_point (paper eq. 17), N²m²";
+  plugin.doc = "squared moment of each contact's wrench about its effort_point (paper eq. 17; eq. 11 for surface contacts), N²m²";
   plugin.params = {contactsParam("every contact with an effort_point")};
   plugin.build = [](const Params& params) {
     return std::make_shared<AnkleEffort>(params.stringList("contacts"));

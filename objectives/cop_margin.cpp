@@ -42,6 +42,9 @@ struct SafeExp {
   }
 };
 
+// The margins are written over vertex forces: polygon contacts (not surface ones).
+bool hasVertexForces(const ContactModel& c) { return c.polygon() && c.extras().variables.empty(); }
+
 class CopMargin final : public ObjectiveTerm {
  public:
   struct Rates {
@@ -52,14 +55,14 @@ class CopMargin final : public ObjectiveTerm {
  protected:
   void doBind(TermBinder& binder) override {
     const std::vector<int> chosen =
-        selectContacts(binder, names_, [](const ContactModel& c) { return c.polygon() != nullptr; });
+        selectContacts(binder, names_, hasVertexForces);
     if (chosen.empty())
       throw ParamError("contacts", "no polygon contact, so cop_margin has no CoP to keep inside");
     for (int index : chosen) {
       const ContactModel& contact = binder.contacts()[index];
-      if (!contact.polygon())
+      if (!hasVertexForces(contact))
         throw ParamError("contacts", "contact '" + contact.name() + "' is a " + contact.type() +
-                                         " contact; cop_margin needs a polygon (it has a CoP)");
+                                         " contact; cop_margin needs a polygon contact (forces at its vertices)");
       Block b;
       b.forces = binder.useContactForces(index);
       b.vertices = contact.numForces();

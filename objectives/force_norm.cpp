@@ -11,24 +11,33 @@ class ForceNorm final : public ObjectiveTerm {
 
  protected:
   void doBind(TermBinder& binder) override {
-    for (int index : selectContacts(binder, names_, [](const ContactModel&) { return true; }))
-      binder.useContactForces(index);
+    for (int index : selectContacts(binder, names_, [](const ContactModel&) { return true; })) {
+      const ContactModel& contact = binder.contacts()[index];
+      const int offset = binder.useContactForces(index);
+      for (int k = 0; k < 3 * contact.numForces(); ++k) forces_.push_back(offset + k);
+      for (size_t k = 0; k < contact.extras().variables.size(); ++k) others_.push_back(offset + 3 * contact.numForces() + static_cast<int>(k));
+    }
   }
 
   bool doEval(const VectorXd& x, double& value, VectorXd* gradient,
               MatrixXd* hessian) const override {
-    // Every local variable is a force component: the term is ||x||².
-    value = x.squaredNorm();
-    if (gradient) *gradient = 2.0 * x;
+    // Σ of the force components squared; a contact's extras (CoP, normal moment) are not forces.
+    value = 0;
+    for (int i : forces_) value += x[i] * x[i];
+    if (gradient) {
+      *gradient = 2.0 * x;
+      for (int i : others_) (*gradient)[i] = 0;
+    }
     if (hessian) {
       hessian->setZero();
-      hessian->diagonal().setConstant(2.0);
+      for (int i : forces_) (*hessian)(i, i) = 2.0;
     }
     return true;
   }
 
  private:
   std::vector<std::string> names_;
+  std::vector<int> forces_, others_;  // local indices
 };
 
 }  // namespace

@@ -100,6 +100,9 @@ class InteriorPointSolver final : public Solver {
  public:
   explicit InteriorPointSolver(Options options) : o_(options) {}
 
+  std::string whyNotApplicable(const Program& program) const override {
+    return program.isConvex() && !program.hasContactExtras() ? std::string() : kNotConvex;
+  }
   void setup(const Program& program) override;
   void resetWarmStart() override { has_previous_ = false; }
   void solve(const Program& program, Solution& solution) noexcept override;
@@ -191,10 +194,16 @@ class InteriorPointSolver final : public Solver {
 
   // Warm start: the previous answer in original units.
   bool has_previous_ = false;
+  static constexpr const char* kNotConvex =
+      "interior_point solves convex programs of polygon and point contacts; surface contacts (Foot CoPs) "
+      "make the wrench balance bilinear: use ipopt";
+  bool applicable_ = true;
   PrimalDual previous_;  ///< in original units
 };
 
 void InteriorPointSolver::setup(const Program& program) {
+  applicable_ = whyNotApplicable(program).empty();
+  if (!applicable_) return;  // solve() answers not_applicable
   n_ = program.numVariables();
   num_forces_ = program.numForces();
   eq_ = program.equalities();
@@ -910,6 +919,14 @@ bool InteriorPointSolver::runPhase1(const Program& program, int& iterations,
 }
 
 void InteriorPointSolver::solve(const Program& program, Solution& solution) noexcept {
+  if (!applicable_) {
+    solution.status = Status::not_applicable;
+    solution.reason = kNotConvex;
+    solution.iterations = 0;
+    solution.objective = 0;
+    solution.x.setZero();
+    return;
+  }
   const auto start = std::chrono::steady_clock::now();
   setScaling(program);
   int iterations = 0;

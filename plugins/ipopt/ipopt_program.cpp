@@ -23,6 +23,17 @@ IpoptProgram::IpoptProgram(const Program& program, Mode mode)
     if (optimize) eq_rows_.push_back(&row);
   for (const LinearRow& row : program.inequalities())
     if (optimize || !row.from_term) ineq_rows_.push_back(&row);
+  for (int i = 0; i < program.numVariables(); ++i) is_length_.push_back(program.isLengthVariable(i));
+  // A row is in metres when its variables are (a CoP inside its polygon); mixed rows would have no scale.
+  auto rowInMetres = [&](const LinearRow& row) {
+    bool metres = !row.indices.empty() && is_length_[row.indices.front()];
+    for (int i : row.indices)
+      if (is_length_[i] != metres)
+        throw std::invalid_argument("row '" + row.origin + "' mixes positions with forces; Ipopt cannot scale it");
+    return metres;
+  };
+  for (const LinearRow* row : eq_rows_) eq_length_.push_back(rowInMetres(*row));
+  for (const LinearRow* row : ineq_rows_) ineq_length_.push_back(rowInMetres(*row));
   num_eq_ = static_cast<int>(eq_rows_.size());
   num_ineq_ = static_cast<int>(ineq_rows_.size());
   num_cones_ = program.numForces();
@@ -50,6 +61,9 @@ IpoptProgram::IpoptProgram(const Program& program, Mode mode)
   for (const ForceBlock& force : program.forces())
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c <= r; ++c) addEntry(force.offset + r, force.offset + c);
+  if (optimize)
+    for (const BilinearEntry& e : program.bilinearWrench()) addEntry(e.i, e.j);
+  wrench_jacobian_ = Matrix6Xd::Zero(6, program.numVariables());
 
   x = VectorXd::Zero(n_);
   lambda = VectorXd::Zero(numConstraints());
@@ -63,10 +77,13 @@ void IpoptProgram::prepare(double scale, const VectorXd* warm_x, const VectorXd*
                            const VectorXd* warm_z) {
   scale_ = scale;
   if (warm_x) {
-    start_x_ = warm_x->head(n_) / scale;
+    start_x_ = warm_x->head(n_);
+    for (int i = 0; i < n_; ++i) start_x_[i] /= variableScale(i);
   } else {
-    // Cold start: every force vertical and equal, carrying the net normal load.
+    // Cold start: every force vertical and equal, carrying the net normal load;
+    // contact extras where the contact model says (a CoP at the polygon's centroid).
     start_x_ = VectorXd::Zero(n_);
+    for (int i = 0; i < n_; ++i) start_x_[i] = program_.startValue(i) / variableScale(i);
     const double share = 1.0 / std::max(1, program_.numForces());
     for (const ForceBlock& force : program_.forces()) start_x_[force.offset + 2] = share;
   }
@@ -99,10 +116,11 @@ bool IpoptProgram::get_bounds_info(Index n, Number* x_l, Number* x_u, Index, Num
     for (const ForceBlock& force : program_.forces()) x_l[force.offset + 2] = 0.0;
   const Vector6d& w = program_.wrenchTarget();
   for (int r = 0; r < num_wrench_; ++r) g_l[wrenchRow() + r] = g_u[wrenchRow() + r] = w[r] / scale_;
-  for (int k = 0; k < num_eq_; ++k) g_l[equalityRow() + k] = g_u[equalityRow() + k] = eq_rows_[k]->rhs / scale_;
+  for (int k = 0; k < num_eq_; ++k)
+    g_l[equalityRow() + k] = g_u[equalityRow() + k] = eq_rows_[k]->rhs / equalityScale(k);
   for (int k = 0; k < num_ineq_; ++k) {
     g_l[inequalityRow() + k] = -kInfinity;
-    g_u[inequalityRow() + k] = ineq_rows_[k]->rhs / scale_;
+    g_u[inequalityRow() + k] = ineq_rows_[k]->rhs / inequalityScale(k);
   }
   for (int j = 0; j < num_cones_; ++j) {
     g_l[coneRow() + j] = 0.0;
@@ -140,15 +158,20 @@ bool IpoptProgram::evalObjective(const Number* xs, double* value, double* gradie
     if (hessian) *hessian = A.transpose() * A;
     return true;
   }
-  // φ̃(x̃) = φ(F x̃) / F²: ∇φ̃ = ∇φ / F and ∇²φ̃ = ∇²φ.
-  for (int i = 0; i < n_; ++i) x_full_[i] = scale_ * xs[i];
+  // φ̃(x̃) = φ(S x̃) / F² with S = diag(variableScale): ∇φ̃ = S ∇φ / F² and
+  // ∇²φ̃ = S ∇²φ S / F² (= ∇φ / F and ∇²φ when every variable is a force).
+  unscale(xs);
   double phi = 0;
   if (!program_.evalObjective(x_full_, workspace_, phi, gradient ? &gradient_full_ : nullptr, hessian))
     return false;
   if (value) *value = phi / (scale_ * scale_);
   if (gradient)
-    for (int i = 0; i < n_; ++i) gradient[i] = gradient_full_[i] / scale_;
+    for (int i = 0; i < n_; ++i) gradient[i] = variableScale(i) * gradient_full_[i] / (scale_ * scale_);
   return true;
+}
+
+void IpoptProgram::unscale(const Number* xs) {
+  for (int i = 0; i < n_; ++i) x_full_[i] = variableScale(i) * xs[i];
 }
 
 bool IpoptProgram::eval_f(Index, const Number* xs, bool, Number& f) {
@@ -160,10 +183,9 @@ bool IpoptProgram::eval_grad_f(Index, const Number* xs, bool, Number* grad) {
 }
 
 bool IpoptProgram::eval_g(Index, const Number* xs, bool, Index, Number* g) {
-  const Eigen::Map<const VectorXd> xv(xs, n_);
   if (num_wrench_) {
-    const Vector6d aw = program_.wrenchMap().leftCols(program_.numForceVariables()) *
-                        xv.head(program_.numForceVariables());
+    unscale(xs);
+    const Vector6d aw = program_.wrenchOf(x_full_) / scale_;
     for (int r = 0; r < 6; ++r) g[wrenchRow() + r] = aw[r];
   }
   auto row_value = [&](const LinearRow& row) {
@@ -197,8 +219,17 @@ bool IpoptProgram::eval_jac_g(Index, const Number* xs, bool, Index, Index, Index
       for (int a = 0; a < 3; ++a) rows[k] = coneRow() + j, cols[k++] = program_.forces()[j].offset + a;
     return true;
   }
-  for (int r = 0; r < num_wrench_; ++r)
-    for (int c = 0; c < nf; ++c) values[k++] = program_.wrenchMap()(r, c);
+  if (num_wrench_) {
+    // J of w(x)/F in x̃: (A + ∂B/∂x) S / F.
+    unscale(xs);
+    wrench_jacobian_ = program_.wrenchMap();
+    for (const BilinearEntry& e : program_.bilinearWrench()) {
+      wrench_jacobian_(e.row, e.i) += e.coefficient * x_full_[e.j];
+      wrench_jacobian_(e.row, e.j) += e.coefficient * x_full_[e.i];
+    }
+    for (int r = 0; r < num_wrench_; ++r)
+      for (int c = 0; c < nf; ++c) values[k++] = wrench_jacobian_(r, c) * variableScale(c) / scale_;
+  }
   for (int e = 0; e < num_eq_; ++e)
     for (double a : eq_rows_[e]->coefficients) values[k++] = a;
   for (int e = 0; e < num_ineq_; ++e)
@@ -222,7 +253,14 @@ bool IpoptProgram::eval_h(Index, const Number* xs, bool, Number obj_factor, Inde
   for (Index k = 0; k < nele; ++k) values[k] = 0.0;
   MatrixXd& H = hessian_full_;
   if (!evalObjective(xs, nullptr, nullptr, &H)) return false;
-  for (Index k = 0; k < nele; ++k) values[k] = obj_factor * H(hess_rows_[k], hess_cols_[k]);
+  for (Index k = 0; k < nele; ++k) {
+    const int r = hess_rows_[k], c = hess_cols_[k];
+    values[k] = obj_factor * H(r, c) * variableScale(r) * variableScale(c) / (scale_ * scale_);
+  }
+  if (num_wrench_)  // λ_r ∂²(w_r / F)/∂x̃_i∂x̃_j for w_r ∋ coefficient · x_i x_j
+    for (const BilinearEntry& e : program_.bilinearWrench())
+      values[hessianIndex(e.i, e.j)] += lambda_in[wrenchRow() + e.row] * e.coefficient * (e.i == e.j ? 2.0 : 1.0) *
+                                        variableScale(e.i) * variableScale(e.j) / scale_;
   for (int j = 0; j < num_cones_; ++j) {
     const ForceBlock& force = program_.forces()[j];
     const int o = force.offset;

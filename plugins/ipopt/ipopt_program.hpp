@@ -1,5 +1,8 @@
 #pragma once
-// The assembled Program as an Ipopt TNLP, in scaled variables x̃ = x / F.
+// The assembled Program as an Ipopt TNLP, in scaled variables x̃ = x / F
+// (positions, e.g. a surface contact's CoP, stay in metres: x̃ = x). Rows are
+// scaled like their variables; the wrench rows are w(x) / F, bilinear for
+// surface contacts (then the objective's Hessian gains Σ λ_r ∇²w_r).
 //
 // Friction cones are written, by default, as the concave function
 //     g(f) = μ fz − (fx² + fy²) / (μ fz) ≥ 0,  with the bound fz ≥ 0,
@@ -55,6 +58,12 @@ class IpoptProgram final : public Ipopt::TNLP {
   Ipopt::SolverReturn status = Ipopt::INTERNAL_ERROR;
   VectorXd x, lambda, z_lower;
 
+  /// x = variableScale(i) · x̃: F for forces, moments and auxiliaries, 1 for positions.
+  double variableScale(int i) const { return is_length_[i] ? 1.0 : scale_; }
+  /// Row k of the linear rows (equalities, then inequalities) is scaled by 1 / rowScale(k).
+  double equalityScale(int k) const { return eq_length_[k] ? 1.0 : scale_; }
+  double inequalityScale(int k) const { return ineq_length_[k] ? 1.0 : scale_; }
+
   int numConstraints() const { return num_wrench_ + num_eq_ + num_ineq_ + num_cones_; }
   int wrenchRow() const { return 0; }
   int equalityRow() const { return num_wrench_; }
@@ -103,6 +112,7 @@ class IpoptProgram final : public Ipopt::TNLP {
   int n_ = 0;  // variables handed to Ipopt (all, or forces only)
   int num_wrench_ = 6, num_eq_ = 0, num_ineq_ = 0, num_cones_ = 0;
   std::vector<const LinearRow*> eq_rows_, ineq_rows_;
+  std::vector<bool> is_length_, eq_length_, ineq_length_;  // rows in metres keep their scale
   double scale_ = 1;
   VectorXd start_x_, start_lambda_, start_z_;
   bool has_warm_multipliers_ = false;
@@ -113,8 +123,10 @@ class IpoptProgram final : public Ipopt::TNLP {
   std::vector<int> hess_rows_, hess_cols_;
   std::vector<std::vector<int>> hess_lookup_;  // [row][col] → index or -1 (n is small)
   Program::Workspace workspace_;
+  void unscale(const Ipopt::Number* xs);  // x_full_ = physical x
   VectorXd x_full_, gradient_full_;
   MatrixXd hessian_full_;
+  Matrix6Xd wrench_jacobian_;
 };
 
 }  // namespace forcedist::plugins

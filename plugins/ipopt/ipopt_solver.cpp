@@ -25,6 +25,7 @@ class IpoptSolver final : public Solver {
   explicit IpoptSolver(IpoptOptions options) : options_(options) {}
 
   void setup(const Program& program) override {
+    convex_ = program.isConvex();
     optimize_ = new IpoptProgram(program, IpoptProgram::Mode::optimize);
     certified_ = makeSolution(program);
     optimize_->on_iterate = [this, &program](const double* x_scaled, double barrier, double inf_pr,
@@ -32,7 +33,7 @@ class IpoptSolver final : public Solver {
       // Far from the end the active set is still a guess: not worth a polish.
       // After each failed polish the next few iterates are skipped (1, 3, 7, …):
       // a polish costs many Ipopt iterations on larger programs.
-      if (barrier <= 1e-3 && --polish_wait_ < 0) {
+      if (convex_ && barrier <= 1e-3 && --polish_wait_ < 0) {
         if (certifyIterate(program, x_scaled)) return true;
         polish_wait_ = polish_backoff_;
         polish_backoff_ = 2 * polish_backoff_ + 1;
@@ -85,6 +86,7 @@ class IpoptSolver final : public Solver {
   void solveOrThrow(const Program& program, Solution& solution) {
     const double scale = program.forceScale();  // Ipopt's absolute tolerances become relative
     solution.iterations = 0;
+    if (!convex_) return solveNonConvex(program, scale, solution);
     bool any_converged = false;
     Ipopt::ApplicationReturnStatus last = Ipopt::Internal_Error;
     Status last_status = Status::numerical_error;  // certify() of the last attempt's iterate
@@ -131,6 +133,51 @@ class IpoptSolver final : public Solver {
       solution.reason = last == Ipopt::Infeasible_Problem_Detected
                             ? "Ipopt reported infeasibility but no certificate could be verified"
                             : "Ipopt failed to find a certified answer";
+    }
+  }
+
+  /// A non-convex program (surface contacts, paper §3): Ipopt finds a local
+  /// optimum at best, and there is no certificate of infeasibility. The answer
+  /// is checked against the first-order conditions (kktResiduals with the
+  /// wrench rows' Jacobian at x) and reported `suboptimal`: feasible, a KKT
+  /// point when `reason` says so, never proven global.
+  void solveNonConvex(const Program& program, double scale, Solution& solution) {
+    bool feasible = false;
+    Ipopt::ApplicationReturnStatus last = Ipopt::Internal_Error;
+    for (Attempt attempt : {Attempt::warm, Attempt::cold_adaptive, Attempt::cold_monotone}) {
+      if (attempt == Attempt::warm && !(options_.warm_start && has_previous_)) continue;
+      current_scale_ = scale;
+      last = runOnce(scale, attempt);
+      solution.iterations += iterationCount();
+      const IpoptProgram& p = *optimize_;
+      for (int i = 0; i < program.numVariables(); ++i) solution.x[i] = p.variableScale(i) * p.x[i];
+      if (!solution.x.allFinite() ||
+          !program.evalObjective(solution.x, workspace_, solution.objective, nullptr, nullptr))
+        continue;
+      fillDuals(program, p, scale, solution);
+      last_kkt_ = kktResiduals(program, solution, workspace_, scratch_);
+      feasible = std::max(last_kkt_.primal, last_kkt_.cone) <= options_.certify_tolerance;
+      if (feasible && last_kkt_.max() <= options_.certify_tolerance) {
+        solution.status = Status::suboptimal;
+        solution.reason = "a local optimum: the KKT conditions hold, but surface contacts make the program "
+                          "non-convex, so it is not proven global";
+        remember(p, solution.x);
+        return;
+      }
+      if (feasible) break;  // a feasible point Ipopt could not make stationary: keep it
+    }
+    has_previous_ = false;
+    if (feasible) {
+      solution.status = Status::suboptimal;
+      solution.reason = "feasible, but not a KKT point (Ipopt did not converge on this non-convex program)";
+    } else if (last == Ipopt::Maximum_Iterations_Exceeded) {
+      solution.status = Status::max_iterations;
+      solution.reason = "Ipopt reached max_iterations without a feasible point";
+    } else {
+      solution.status = Status::numerical_error;
+      solution.reason = last == Ipopt::Infeasible_Problem_Detected
+                            ? "Ipopt found no feasible point (not proven: the program is non-convex, so no certificate)"
+                            : "Ipopt failed on this non-convex program";
     }
   }
 
@@ -237,8 +284,11 @@ class IpoptSolver final : public Solver {
     // (constraints are linear in x or, for cones, homogeneous of degree 1).
     const VectorXd& lambda = p.lambda;
     s.wrench_dual = scale * lambda.segment<6>(p.wrenchRow());
-    s.equality_dual = scale * lambda.segment(p.equalityRow(), s.equality_dual.size());
-    s.inequality_dual = scale * lambda.segment(p.inequalityRow(), s.inequality_dual.size());
+    // A row scaled by 1/r has multiplier F² λ̃ / r (r = F for force rows, 1 for rows in metres).
+    for (Eigen::Index k = 0; k < s.equality_dual.size(); ++k)
+      s.equality_dual[k] = scale * scale / p.equalityScale(static_cast<int>(k)) * lambda[p.equalityRow() + k];
+    for (Eigen::Index k = 0; k < s.inequality_dual.size(); ++k)
+      s.inequality_dual[k] = scale * scale / p.inequalityScale(static_cast<int>(k)) * lambda[p.inequalityRow() + k];
     for (int j = 0; j < program.numForces(); ++j) {
       const ForceBlock& force = program.forces()[j];
       const Vector3d dg = p.coneGradient(force, p.x.segment<3>(force.offset));
@@ -270,6 +320,7 @@ class IpoptSolver final : public Solver {
   KktResiduals last_kkt_;
   Solution certified_;
   bool has_certified_ = false;
+  bool convex_ = true;
   int polish_wait_ = 0, polish_backoff_ = 0;  // iterates to skip before the next polish, and the next skip
   double current_scale_ = 1.0;
   bool has_previous_ = false;

@@ -7,6 +7,8 @@ namespace forcedist::contacts {
 ContactPlugin polygonPlugin();
 /// A single force at the contact origin (a hand on a table, a knee).
 ContactPlugin pointPlugin();
+/// The Foot CoPs form (paper §3): a variable CoP, one force and a normal moment.
+ContactPlugin surfacePlugin();
 /// Registers every built-in contact model.
 void registerBuiltins(Registries& registries);
 
