@@ -64,6 +64,7 @@ IpoptProgram::IpoptProgram(const Program& program, Mode mode)
   if (optimize)
     for (const BilinearEntry& e : program.bilinearWrench()) addEntry(e.i, e.j);
   wrench_jacobian_ = Matrix6Xd::Zero(6, program.numVariables());
+  x_ratio_ = VectorXd::Zero(program.numForceVariables());
 
   x = VectorXd::Zero(n_);
   lambda = VectorXd::Zero(numConstraints());
@@ -166,7 +167,7 @@ bool IpoptProgram::evalObjective(const Number* xs, double* value, double* gradie
     return false;
   if (value) *value = phi / (scale_ * scale_);
   if (gradient)
-    for (int i = 0; i < n_; ++i) gradient[i] = variableScale(i) * gradient_full_[i] / (scale_ * scale_);
+    for (int i = 0; i < n_; ++i) gradient[i] = gradient_full_[i] / scale_ * (variableScale(i) / scale_);
   return true;
 }
 
@@ -184,8 +185,15 @@ bool IpoptProgram::eval_grad_f(Index, const Number* xs, bool, Number* grad) {
 
 bool IpoptProgram::eval_g(Index, const Number* xs, bool, Index, Number* g) {
   if (num_wrench_) {
-    unscale(xs);
-    const Vector6d aw = program_.wrenchOf(x_full_) / scale_;
+    // w(x)/F = A (S/F) x̃ + B(S x̃)/F; S/F is exactly 1 on forces, so convex programs see A x̃.
+    const int nf = program_.numForceVariables();
+    for (int i = 0; i < nf; ++i) x_ratio_[i] = xs[i] * (variableScale(i) / scale_);
+    Vector6d aw = program_.wrenchMap().leftCols(nf) * x_ratio_;
+    if (!program_.bilinearWrench().empty()) {
+      unscale(xs);
+      for (const BilinearEntry& e : program_.bilinearWrench())
+        aw[e.row] += e.coefficient * x_full_[e.i] * x_full_[e.j] / scale_;
+    }
     for (int r = 0; r < 6; ++r) g[wrenchRow() + r] = aw[r];
   }
   auto row_value = [&](const LinearRow& row) {
@@ -228,7 +236,7 @@ bool IpoptProgram::eval_jac_g(Index, const Number* xs, bool, Index, Index, Index
       wrench_jacobian_(e.row, e.j) += e.coefficient * x_full_[e.i];
     }
     for (int r = 0; r < num_wrench_; ++r)
-      for (int c = 0; c < nf; ++c) values[k++] = wrench_jacobian_(r, c) * variableScale(c) / scale_;
+      for (int c = 0; c < nf; ++c) values[k++] = wrench_jacobian_(r, c) * (variableScale(c) / scale_);
   }
   for (int e = 0; e < num_eq_; ++e)
     for (double a : eq_rows_[e]->coefficients) values[k++] = a;
@@ -255,7 +263,7 @@ bool IpoptProgram::eval_h(Index, const Number* xs, bool, Number obj_factor, Inde
   if (!evalObjective(xs, nullptr, nullptr, &H)) return false;
   for (Index k = 0; k < nele; ++k) {
     const int r = hess_rows_[k], c = hess_cols_[k];
-    values[k] = obj_factor * H(r, c) * variableScale(r) * variableScale(c) / (scale_ * scale_);
+    values[k] = obj_factor * H(r, c) * ((variableScale(r) / scale_) * (variableScale(c) / scale_));
   }
   if (num_wrench_)  // λ_r ∂²(w_r / F)/∂x̃_i∂x̃_j for w_r ∋ coefficient · x_i x_j
     for (const BilinearEntry& e : program_.bilinearWrench())

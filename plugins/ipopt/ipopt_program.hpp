@@ -124,7 +124,7 @@ class IpoptProgram final : public Ipopt::TNLP {
   std::vector<std::vector<int>> hess_lookup_;  // [row][col] → index or -1 (n is small)
   Program::Workspace workspace_;
   void unscale(const Ipopt::Number* xs);  // x_full_ = physical x
-  VectorXd x_full_, gradient_full_;
+  VectorXd x_full_, gradient_full_, x_ratio_;
   MatrixXd hessian_full_;
   Matrix6Xd wrench_jacobian_;
 };
