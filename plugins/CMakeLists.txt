@@ -1,2 +1,3 @@
 add_subdirectory(ipopt)
 add_subdirectory(interior_point)
+add_subdirectory(analytic)

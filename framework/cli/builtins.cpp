@@ -2,6 +2,7 @@
 
 #include "forcedist/contacts/builtins.hpp"
 #include "forcedist/objectives/builtins.hpp"
+#include "forcedist/plugins/analytic_solver.hpp"
 #include "forcedist/plugins/interior_point_solver.hpp"
 #include "forcedist/plugins/ipopt_solver.hpp"
 
@@ -12,6 +13,7 @@ void registerAllBuiltins(Registries& registries) {
   objectives::registerBuiltins(registries);
   registries.solvers.add(plugins::interiorPointSolverPlugin());
   registries.solvers.add(plugins::ipoptSolverPlugin());
+  registries.solvers.add(plugins::analyticSolverPlugin());
 }
 
 }  // namespace forcedist::cli
