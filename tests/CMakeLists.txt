@@ -36,6 +36,8 @@ forcedist_test(test_solver_battery)
 forcedist_test(test_interior_point)
 target_include_directories(test_interior_point PRIVATE ${PROJECT_SOURCE_DIR}/plugins/interior_point)
 forcedist_test(test_cop_margin_motion)
+forcedist_test(test_surface)
+forcedist_test(test_analytic)
 forcedist_test(test_cli)
 
 # Packaging: install to a scratch prefix, then build examples/plugin out of tree.

@@ -14,12 +14,6 @@ using namespace forcedist;
 
 namespace {
 
-Params defaults(const std::vector<ParamSpec>& specs) {
-  Params params;
-  for (const ParamSpec& spec : specs) params.set(spec.name, spec.default_value);
-  return params;
-}
-
 struct Problem {
   std::unique_ptr<Program> program;
   std::unique_ptr<Solver> solver;
@@ -28,7 +22,7 @@ struct Problem {
 
 std::unique_ptr<Solver> buildSolver(Registries& registries, const std::string& name, const Program& program,
                                     double certify_tolerance = 0, int max_iterations = 0) {
-  Params params = defaults(registries.solvers.get(name).params);
+  Params params = test::defaultParams(registries.solvers.get(name).params);
   if (certify_tolerance > 0) params.set("certify_tolerance", certify_tolerance);
   if (max_iterations > 0) params.set("max_iterations", max_iterations);
   auto solver = registries.solvers.get(name).build(params);
@@ -91,7 +85,7 @@ Problem randomProblem(std::mt19937& rng, Registries& registries, const std::stri
     contacts.emplace_back(d.polygon ? "polygon" : "point", d.common, d.points, d.polygon);
   auto term = [&](const std::string& type, double weight) {
     const TermPlugin& plugin = registries.objectives.get(type);
-    return TermItem{type, type, weight, plugin.build(defaults(plugin.params))};
+    return TermItem{type, type, weight, plugin.build(test::defaultParams(plugin.params))};
   };
   std::vector<TermItem> terms;
   terms.push_back(term("ankle_effort", 0.1 + unit(rng)));
@@ -103,7 +97,7 @@ Problem randomProblem(std::mt19937& rng, Registries& registries, const std::stri
   const bool any_polygon = std::any_of(drafts.begin(), drafts.end(), [](const Draft& d) { return d.polygon.has_value(); });
   if (with_margin && any_polygon) {
     const TermPlugin& plugin = registries.objectives.get("cop_margin");
-    Params params = defaults(plugin.params);
+    Params params = test::defaultParams(plugin.params);
     const double load = total / n;
     const double r1 = 20 + 80 * unit(rng), rho1 = 1 + 19 * unit(rng);
     params.set("r1", r1);
@@ -500,8 +494,20 @@ solver: {type: )" + GetParam() + "}\n", registries);
   EXPECT_LT((world - Vector3d(0, 0, 588.6)).norm(), 1e-6);
 }
 
-INSTANTIATE_TEST_SUITE_P(EverySolver, SolverBattery, ::testing::ValuesIn([] {
-                           Registries registries = test::builtinRegistries();
-                           return registries.solvers.names();
-                         }()),
+// Every solver that takes Contact Vertices programs (by its own whyNotApplicable
+// on the double-support stack); `analytic` takes only surface contacts and has
+// its own suite.
+std::vector<std::string> generalSolvers() {
+  Registries registries = test::builtinRegistries();
+  const Stack stack = loadStack(test::sourcePath("examples/stacks/double_support.yaml"), registries);
+  std::vector<std::string> names;
+  for (const std::string& name : registries.solvers.names()) {
+    const auto& plugin = registries.solvers.get(name);
+    if (plugin.build(test::defaultParams(plugin.params))->whyNotApplicable(*stack.program).empty())
+      names.push_back(name);
+  }
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(EverySolver, SolverBattery, ::testing::ValuesIn(generalSolvers()),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });

@@ -18,6 +18,13 @@ inline Stack stackFromYaml(const std::string& yaml, Registries& registries) {
   return loadStackFromString(yaml, "test.yaml", FORCEDIST_SOURCE_DIR, registries);
 }
 
+/// Every parameter at its declared default (a plugin built as a config would build it).
+inline Params defaultParams(const std::vector<ParamSpec>& specs) {
+  Params params;
+  for (const ParamSpec& spec : specs) params.set(spec.name, spec.default_value);
+  return params;
+}
+
 inline std::string sourcePath(const std::string& relative) {
   return std::string(FORCEDIST_SOURCE_DIR) + "/" + relative;
 }

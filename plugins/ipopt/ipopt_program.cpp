@@ -97,6 +97,12 @@ void IpoptProgram::prepare(double scale, const VectorXd* warm_x, const VectorXd*
   }
 }
 
+double IpoptProgram::startObjective() {
+  double value = 0;
+  if (!evalObjective(start_x_.data(), &value, nullptr, nullptr)) return std::nan("");
+  return value * scale_ * scale_;
+}
+
 bool IpoptProgram::get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_hess,
                                 IndexStyleEnum& style) {
   n = n_;

@@ -49,6 +49,9 @@ class IpoptProgram final : public Ipopt::TNLP {
   void prepare(double scale, const VectorXd* warm_x, const VectorXd* warm_lambda,
                const VectorXd* warm_z);
 
+  /// φ at the starting point set by prepare() (physical units; NaN on failure).
+  double startObjective();
+
   /// Called with each iterate of the main (not restoration) phase with Ipopt's
   /// barrier parameter and its primal and dual infeasibility; returning true
   /// stops Ipopt there (finalize_solution then reports that iterate).

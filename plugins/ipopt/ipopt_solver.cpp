@@ -40,7 +40,9 @@ class IpoptSolver final : public Solver {
       }
       // Converged in Ipopt's own measures: stop before its endgame near the
       // apex can diverge; the caller certifies this iterate with Ipopt's duals.
-      return barrier <= 1e-9 && inf_pr <= 1e-12 && inf_du <= 1e-10;
+      // (Non-convex programs run to Ipopt's own convergence: the checks there
+      // are on its final iterate.)
+      return convex_ && barrier <= 1e-9 && inf_pr <= 1e-12 && inf_du <= 1e-10;
     };
     feasibility_ = new IpoptProgram(program, IpoptProgram::Mode::feasibility);
     app_ = makeApplication(options_.tolerance, options_.max_iterations);
@@ -144,10 +146,17 @@ class IpoptSolver final : public Solver {
   void solveNonConvex(const Program& program, double scale, Solution& solution) {
     bool feasible = false;
     Ipopt::ApplicationReturnStatus last = Ipopt::Internal_Error;
-    for (Attempt attempt : {Attempt::warm, Attempt::cold_adaptive, Attempt::cold_monotone}) {
+    // Ipopt sees φ / F², tiny when ankle effort nearly vanishes; its absolute
+    // tolerances then mean little. Scale the objective to order one with the
+    // previous answer's value (or the start's), and when an answer still misses
+    // the KKT tolerance refine it once from itself with its own value.
+    double reference = has_previous_ ? previous_objective_ : -1;
+    bool refined = false;
+    for (Attempt attempt : {Attempt::warm, Attempt::cold_adaptive, Attempt::warm, Attempt::cold_monotone}) {
       if (attempt == Attempt::warm && !(options_.warm_start && has_previous_)) continue;
+      if (attempt == Attempt::cold_adaptive) reference = -1;
       current_scale_ = scale;
-      last = runOnce(scale, attempt);
+      last = runOnce(scale, attempt, reference);
       solution.iterations += iterationCount();
       const IpoptProgram& p = *optimize_;
       for (int i = 0; i < program.numVariables(); ++i) solution.x[i] = p.variableScale(i) * p.x[i];
@@ -162,9 +171,16 @@ class IpoptSolver final : public Solver {
         solution.reason = "a local optimum: the KKT conditions hold, but surface contacts make the program "
                           "non-convex, so it is not proven global";
         remember(p, solution.x);
+        previous_objective_ = solution.objective;
         return;
       }
-      if (feasible) break;  // a feasible point Ipopt could not make stationary: keep it
+      if (feasible && !refined) {  // the next warm attempt starts here, scaled by this value
+        refined = true;
+        remember(p, solution.x);
+        reference = previous_objective_ = solution.objective;
+      } else if (attempt == Attempt::warm) {
+        has_previous_ = false;
+      }
     }
     has_previous_ = false;
     if (feasible) {
@@ -181,12 +197,19 @@ class IpoptSolver final : public Solver {
     }
   }
 
-  Ipopt::ApplicationReturnStatus runOnce(double scale, Attempt attempt) {
+  /// `objective_reference` (non-convex programs only): Ipopt's objective is
+  /// divided by it (≤ 0: by φ at the starting point) instead of F² alone.
+  Ipopt::ApplicationReturnStatus runOnce(double scale, Attempt attempt, double objective_reference = 0) {
     polish_wait_ = polish_backoff_ = 0;
     const bool warm = attempt == Attempt::warm;
     optimize_->prepare(scale, warm ? &previous_x_ : nullptr, warm ? &previous_lambda_ : nullptr,
                        warm ? &previous_z_ : nullptr);
     auto& o = *app_->Options();
+    if (!convex_) {
+      double reference = objective_reference;
+      if (reference <= 0) reference = optimize_->startObjective();
+      o.SetNumericValue("obj_scaling_factor", scale * scale / std::max(1.0, reference));
+    }
     o.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
     o.SetStringValue("mu_strategy", attempt == Attempt::cold_monotone ? "monotone" : "adaptive");
     optimize_->cone_form = attempt == Attempt::cold_norm_form ? IpoptProgram::ConeForm::norm
@@ -321,6 +344,7 @@ class IpoptSolver final : public Solver {
   Solution certified_;
   bool has_certified_ = false;
   bool convex_ = true;
+  double previous_objective_ = 1;
   int polish_wait_ = 0, polish_backoff_ = 0;  // iterates to skip before the next polish, and the next skip
   double current_scale_ = 1.0;
   bool has_previous_ = false;

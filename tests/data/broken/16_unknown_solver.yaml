@@ -1,4 +1,4 @@
-# expect: solver.type: unknown solver 'knitro'; available: interior_point, ipopt
+# expect: solver.type: unknown solver 'knitro'; available: analytic, interior_point, ipopt
 contacts:
   - {name: hand, type: point, position: [0, 0, 1], friction: 0.5}
 objectives:
