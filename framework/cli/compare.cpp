@@ -145,8 +145,7 @@ int runCompare(const CompareOptions& opt) {
 
   for (const Run& run : runs)
     for (const auto& [status, count] : run.counts)
-      if (status == Status::numerical_error || status == Status::max_iterations || status == Status::not_applicable)
-        return 1;
+      if (status == Status::numerical_error || status == Status::max_iterations) return 1;
   return 0;
 }
 

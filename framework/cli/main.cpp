@@ -83,6 +83,8 @@ int runSolve(const SolveOptions& opt) {
   trace.normal_force.resize(program.contacts().size());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   ProgressBar progress(rows.size());
+  std::map<std::string, int> messages;  // status and reason → rows
+  constexpr int kMessagesPerReason = 3;
 
   for (size_t i = 0; i < rows.size(); ++i) {
     const WrenchRow& row = rows[i];
@@ -103,10 +105,13 @@ int runSolve(const SolveOptions& opt) {
     const Status status = solveInstance(program, *stack.solver, solution);
     ++counts[status];
     writer->write(row.t, row.line, solution);
-    if (status != Status::optimal && !opt.quiet)
-      std::cerr << series_path << ":line " << row.line << ": t=" << row.t << ": " << toString(status)
-                << (solution.reason && *solution.reason ? std::string(": ") + solution.reason : "")
-                << '\n';
+    if (status != Status::optimal && !opt.quiet) {
+      // The first few rows of each status and reason in full; the rest counted at the end.
+      const std::string what =
+          std::string(toString(status)) + (solution.reason && *solution.reason ? std::string(": ") + solution.reason : "");
+      if (++messages[what] <= kMessagesPerReason)
+        std::cerr << series_path << ":line " << row.line << ": t=" << row.t << ": " << what << '\n';
+    }
     if (status == Status::invalid_input) ++bad_rows;
     const bool solved = isFeasible(status);
     if (solved) {
@@ -131,6 +136,9 @@ int runSolve(const SolveOptions& opt) {
   }
 
   // Summary on stderr, so that stdout stays the solution stream.
+  for (const auto& [what, count] : messages)
+    if (count > kMessagesPerReason)
+      std::cerr << series_path << ": " << count - kMessagesPerReason << " more rows: " << what << '\n';
   std::cerr << rows.size() << " rows:";
   for (const auto& [status, count] : counts) std::cerr << ' ' << count << ' ' << toString(status) << ',';
   std::cerr << " (" << stack.solver_type << ")\n";
@@ -151,10 +159,9 @@ int runSolve(const SolveOptions& opt) {
   if (!opt.plot.empty()) std::cerr << "plot: " << opt.plot << '\n';
 
   for (const auto& [status, count] : counts)
-    if (status == Status::numerical_error || status == Status::max_iterations ||
-        status == Status::not_applicable)
-      return kExitInternal;
-  if (bad_rows > 0 || counts.count(Status::infeasible)) return kExitBadInput;
+    if (status == Status::numerical_error || status == Status::max_iterations) return kExitInternal;
+  // Rows outside what the stack answers: bad input, infeasible, or beyond the solver's assumptions.
+  if (bad_rows > 0 || counts.count(Status::infeasible) || counts.count(Status::not_applicable)) return kExitBadInput;
   return kExitOk;
 }
 
