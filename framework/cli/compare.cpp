@@ -1,5 +1,6 @@
 #include "compare.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -39,8 +40,76 @@ struct Run {
   std::vector<ContactSummary> contacts;
   double total_effort = 0;
   std::map<Status, int> counts;
-  double median_us = 0;
+  std::vector<double> times, iterations;  // of the answered (feasible) rows
+  std::vector<std::vector<Vector3d>> cop_rows;  // [row][contact], world; NaN where unanswered or unloaded
+  std::vector<double> effort_rows;              // total ankle effort per row; NaN where unanswered
 };
+
+Vector3d nanPoint() { return Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()); }
+
+// The paper's observation (§3.5, fig. 8): optima lie near the lines through the
+// ankles perpendicular to the line between them. Distance of `cop` (world, in
+// the horizontal plane) from contact c's line; NaN unless two contacts with effort points.
+double perpendicularDistance(const Program& program, int c, const Vector3d& cop) {
+  if (program.contacts().size() != 2 || !program.contacts()[0].effortPoint() || !program.contacts()[1].effortPoint())
+    return std::numeric_limits<double>::quiet_NaN();
+  const Vector2d a0 = program.pose(0).toWorld(*program.contacts()[0].effortPoint()).head<2>();
+  const Vector2d a1 = program.pose(1).toWorld(*program.contacts()[1].effortPoint()).head<2>();
+  const Vector2d axis = (a0 - a1).normalized();
+  return std::abs((cop.head<2>() - (c == 0 ? a0 : a1)).dot(axis));
+}
+
+double mean(const std::vector<double>& v) {
+  double total = 0;
+  for (double x : v) total += x;
+  return v.empty() ? std::numeric_limits<double>::quiet_NaN() : total / static_cast<double>(v.size());
+}
+
+// Table 1 of the paper, generalised: size of each stack's program, solve times
+// and iterations over the answered rows, ankle effort, and where its CoPs are
+// relative to the first stack's and to the perpendicular lines.
+std::string formulationTable(const std::vector<Run>& runs) {
+  std::string table = "| stack | solver | variables | constraints | answered rows | mean solve (µs) | worst solve (µs) | "
+                      "mean iterations | mean ankle effort, rows every stack answered (N²m²) | CoP distance to " + runs.front().label +
+                      ", mean / max (mm) | CoP distance to the perpendicular lines, mean (mm) |\n"
+                      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  const Run& first = runs.front();
+  std::vector<bool> common(first.effort_rows.size(), true);
+  for (const Run& run : runs)
+    for (size_t row = 0; row < common.size(); ++row) common[row] = common[row] && std::isfinite(run.effort_rows[row]);
+  char line[768];
+  for (const Run& run : runs) {
+    const Program& program = *run.stack.program;
+    // 6 wrench rows, every linear row, one per friction cone.
+    const size_t constraints = 6 + program.equalities().size() + program.inequalities().size() + program.forces().size();
+    std::vector<double> to_first, to_lines;
+    for (size_t row = 0; row < run.cop_rows.size(); ++row)
+      for (size_t c = 0; c < program.contacts().size(); ++c) {
+        const Vector3d& cop = run.cop_rows[row][c];
+        if (!cop.allFinite()) continue;
+        const double d = perpendicularDistance(program, static_cast<int>(c), cop);
+        if (std::isfinite(d)) to_lines.push_back(d);
+        // the first stack's contact of the same name, on the same row
+        for (size_t b = 0; b < first.stack.program->contacts().size(); ++b)
+          if (first.stack.program->contacts()[b].name() == program.contacts()[c].name() &&
+              first.cop_rows[row][b].allFinite())
+            to_first.push_back((first.cop_rows[row][b] - cop).norm());
+      }
+    std::vector<double> efforts;
+    for (size_t row = 0; row < common.size(); ++row)
+      if (common[row]) efforts.push_back(run.effort_rows[row]);
+    const TimingStats t = timingStats(run.times);
+    const double max_to_first = to_first.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                                 : *std::max_element(to_first.begin(), to_first.end());
+    std::snprintf(line, sizeof line, "| %s | %s | %d | %zu | %zu of %zu | %.2f | %.1f | %.1f | %.1f | %s / %s | %s |\n",
+                  run.label.c_str(), run.stack.solver_type.c_str(), program.numVariables(), constraints,
+                  run.times.size(), run.cop_rows.size(), mean(run.times), t.max, mean(run.iterations),
+                  mean(efforts), millimetres(mean(to_first)).c_str(), millimetres(max_to_first).c_str(),
+                  millimetres(mean(to_lines)).c_str());
+    table += line;
+  }
+  return table;
+}
 
 }  // namespace
 
@@ -71,11 +140,12 @@ int runCompare(const CompareOptions& opt) {
     Program& program = *run.stack.program;
     Solution solution = makeSolution(program);
     SeriesSummary summary(program);
-    std::vector<double> times;
     run.panel.title = run.label;
     run.panel.program = &program;
     run.panel.cop_world.resize(program.contacts().size());
     for (const WrenchRow& row : rows) {
+      run.cop_rows.emplace_back(program.contacts().size(), nanPoint());
+      run.effort_rows.push_back(std::numeric_limits<double>::quiet_NaN());
       if (!row.error.empty()) {
         ++run.counts[Status::invalid_input];
         continue;
@@ -85,16 +155,22 @@ int runCompare(const CompareOptions& opt) {
       ++run.counts[status];
       summary.add(solution);
       if (!isFeasible(status)) continue;
-      times.push_back(solution.solve_us);
+      run.times.push_back(solution.solve_us);
+      run.iterations.push_back(solution.iterations);
+      double effort = 0;
+      for (size_t c = 0; c < program.contacts().size(); ++c)
+        if (program.contacts()[c].effortPoint()) effort += ankleEffort(program.contacts()[c], solution.contacts[c]);
+      run.effort_rows.back() = effort;
       for (size_t c = 0; c < program.contacts().size(); ++c) {
         const Vector2d& cop = solution.contacts[c].cop;
-        if (cop.allFinite())
-          run.panel.cop_world[c].push_back(program.pose(static_cast<int>(c)).toWorld(Vector3d(cop.x(), cop.y(), 0)));
+        if (!cop.allFinite()) continue;
+        const Vector3d world = program.pose(static_cast<int>(c)).toWorld(Vector3d(cop.x(), cop.y(), 0));
+        run.panel.cop_world[c].push_back(world);
+        run.cop_rows.back()[c] = world;
       }
     }
     run.contacts = summary.contacts();
     run.total_effort = summary.meanTotalEffort();
-    run.median_us = timingStats(times).median;
     runs.push_back(std::move(run));
   }
 
@@ -121,13 +197,14 @@ int runCompare(const CompareOptions& opt) {
                     program.contacts()[c].name().c_str(), millimetres(s.mean_margin).c_str(),
                     millimetres(s.min_margin).c_str(), s.mean_effort,
                     percentChange(s.mean_effort, baseline_effort).c_str(), statuses.c_str(),
-                    run.median_us);
+                    timingStats(run.times).median);
       table += line;
     }
     std::snprintf(line, sizeof line, "| %s | all | | | %.1f | %s | | |\n", run.label.c_str(), run.total_effort,
                   percentChange(run.total_effort, runs.front().total_effort).c_str());
     table += line;
   }
+  table += "\n" + formulationTable(runs);
   std::cout << table;
   if (!opt.table.empty()) {
     std::ofstream out(opt.table);
