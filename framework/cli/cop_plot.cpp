@@ -183,7 +183,14 @@ std::string comparisonSvg(const std::vector<ComparisonPanel>& panels, const std:
   }
 
   const double panel = 260, margin = 60;
-  const double width = margin + panels.size() * (panel + margin);
+  // Wide enough for the panels and for the longest table line (11 px monospace: ~6.7 px per character).
+  size_t longest = 0;
+  for (const std::string& line : lines) {
+    size_t characters = 0;
+    for (unsigned char ch : line) characters += (ch & 0xC0) != 0x80;  // UTF-8 lead bytes
+    longest = std::max(longest, characters);
+  }
+  const double width = std::max(margin + panels.size() * (panel + margin), 2 * margin + 6.7 * longest);
   const double table_top = 40 + panel + 60;
   const double height = table_top + 16.0 * lines.size() + 30;
   std::ostringstream svg;

@@ -8,7 +8,12 @@
 // ratio of the medians on the instances both solved. Cases: the reaching
 // motion with the double-support and the hands-and-feet stacks, and a sweep
 // of 2, 4, 8 and 16 rectangular contacts on a smooth random wrench series.
+// Then the paper's §3 on the reaching motion: the Foot CoPs stack with `ipopt`
+// on every instance (paper: 73 ms mean, 620 ms worst) against Contact Vertices
+// with `interior_point`, and the `analytic` closed form in solves per second
+// on one core (batches of the instances it answers; paper: over 1 MHz).
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -139,6 +144,77 @@ void runCase(const std::string& name, Stack& fast, Stack& reference, const std::
   }
 }
 
+/// Foot CoPs (non-convex, ipopt) on every instance, against interior_point on Contact Vertices.
+void runFootCops(const std::string& root, const std::vector<Wrench>& wrenches) {
+  Registries a, b;
+  cli::registerAllBuiltins(a);
+  cli::registerAllBuiltins(b);
+  Stack foot_cops = loadStack(root + "/examples/stacks/table1/foot_cops.yaml", a);
+  Stack vertices = loadStack(root + "/examples/stacks/double_support.yaml", b);
+  Figures nlp, cv;
+  Solution s = makeSolution(*foot_cops.program), v = makeSolution(*vertices.program);
+  double total = 0;
+  for (const Wrench& w : wrenches) {
+    foot_cops.program->setWrench(w);
+    ++nlp.statuses[toString(solveInstance(*foot_cops.program, *foot_cops.solver, s))];
+    nlp.us.push_back(s.solve_us);
+    nlp.iterations.push_back(s.iterations);
+    total += s.solve_us;
+    vertices.program->setWrench(w);
+    ++cv.statuses[toString(solveInstance(*vertices.program, *vertices.solver, v))];
+    cv.us.push_back(v.solve_us);
+    cv.iterations.push_back(v.iterations);
+  }
+  printRow("reaching/foot_cops", "ipopt", nlp);
+  printRow("reaching/double_support", "interior_point", cv);
+  std::printf("%-26s Foot CoPs mean %.0f us; ratio of medians ipopt (Foot CoPs) / interior_point (CV) = %.0fx\n", "",
+              total / std::max<size_t>(1, wrenches.size()), percentile(nlp.us, 0.5) / percentile(cv.us, 0.5));
+}
+
+/// The closed form's throughput: solver.solve() on the instances it answers,
+/// in batches timed as a whole (a clock read per solve would cost more than it).
+void runAnalytic(const std::string& root, const std::vector<Wrench>& wrenches) {
+  Registries a, b;
+  cli::registerAllBuiltins(a);
+  cli::registerAllBuiltins(b);
+  Stack analytic = loadStack(root + "/examples/stacks/table1/analytic.yaml", a);
+  Stack vertices = loadStack(root + "/examples/stacks/double_support.yaml", b);
+  Program& program = *analytic.program;
+  Solution s = makeSolution(program);
+  std::vector<Wrench> answered;
+  for (const Wrench& w : wrenches) {
+    program.setWrench(w);
+    analytic.solver->solve(program, s);
+    if (isFeasible(s.status)) answered.push_back(w);
+  }
+  if (answered.empty()) return;
+  std::vector<double> ns;
+  double checksum = 0;
+  for (int batch = 0; batch < 200; ++batch) {
+    const auto start = std::chrono::steady_clock::now();
+    for (const Wrench& w : answered) {
+      program.setWrench(w);
+      analytic.solver->solve(program, s);
+      checksum += s.x[2];
+    }
+    const auto stop = std::chrono::steady_clock::now();
+    ns.push_back(std::chrono::duration<double, std::nano>(stop - start).count() / answered.size());
+  }
+  // interior_point on the same instances, for the ratio.
+  Solution v = makeSolution(*vertices.program);
+  std::vector<double> cv_us;
+  for (const Wrench& w : answered) {
+    vertices.program->setWrench(w);
+    solveInstance(*vertices.program, *vertices.solver, v);
+    cv_us.push_back(v.solve_us);
+  }
+  const double median = percentile(ns, 0.5);
+  std::printf("%-26s %-15s %6zu  median %.1f ns per solve (batch p99 %.1f, max %.1f) = %.1f million solves/s on one "
+              "core; %zu of %zu instances answered; interior_point (CV) median / analytic = %.0fx  [checksum %.0f]\n",
+              "reaching/analytic", "analytic", answered.size(), median, percentile(ns, 0.99), percentile(ns, 1.0),
+              1e3 / median, answered.size(), wrenches.size(), 1e3 * percentile(cv_us, 0.5) / median, checksum);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -190,6 +266,8 @@ int main(int argc, char** argv) {
       const std::vector<Wrench> series = smoothSeries(*fast.program, rows > 0 ? rows : 2000);
       runCase("sweep/" + std::to_string(n) + " contacts", fast, reference, series, stride);
     }
+    if (wanted("reaching/foot_cops")) runFootCops(root, reaching);
+    if (wanted("reaching/analytic")) runAnalytic(root, reaching);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "forcedist_bench: %s\n", e.what());
     return 1;
