@@ -156,3 +156,26 @@ TEST(Cli, CompareWritesTheTableAndThePlot) {
   EXPECT_EQ(mixed.code, 0) << mixed.err;
   EXPECT_NE(mixed.out.find("| double_support | left_foot |"), std::string::npos) << mixed.out;
 }
+
+// The paper's Table 1 in small: Foot CoPs (ipopt), Contact Vertices
+// (interior_point) and the closed form on three rows, one of which breaks the
+// closed form's assumptions (its ZMP is beyond the left ankle's perpendicular).
+TEST(Cli, CompareTabulatesFormulationsAndTheAnalyticSolutionAnswersWhereItApplies) {
+  const std::string dir = std::string(FORCEDIST_SOURCE_DIR) + "/examples/stacks/table1/";
+  const std::string csv = scratch("table1.csv",
+                                  "t,fx,fy,fz,nx,ny,nz\n0,0,0,588.6,0,-17.6,0\n0.01,0,0,588.6,88.3,-17.6,0\n"
+                                  "0.02,3,-2,600,5,-20,0.5\n");
+  const CliRun r = run("compare " + dir + "foot_cops.yaml " + kStack + " " + dir + "analytic.yaml --wrenches " + csv +
+                       " --labels 'Foot CoPs,CV,analytic'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("| Foot CoPs | ipopt | 12 | 20 | 3 of 3 |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| CV | interior_point | 24 | 14 | 3 of 3 |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| analytic | analytic | 12 | 20 | 2 of 3 |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 not_applicable"), std::string::npos) << r.out;
+
+  const CliRun solve = run("solve " + dir + "analytic.yaml --wrenches " + csv);
+  EXPECT_EQ(solve.code, 2) << solve.err;  // a row outside the solver's assumptions
+  EXPECT_NE(solve.err.find("line 3: t=0.01: not_applicable: the ZMP lies beyond the perpendicular"), std::string::npos)
+      << solve.err;
+  EXPECT_NE(solve.err.find("2 suboptimal, 1 not_applicable"), std::string::npos) << solve.err;
+}
