@@ -8,6 +8,7 @@
 
 #include "forcedist/derivative_check.hpp"
 #include "forcedist/kkt.hpp"
+#include "forcedist/wrench_series.hpp"
 #include "test_support.hpp"
 
 using namespace forcedist;
@@ -204,4 +205,44 @@ TEST(FootCops, IpoptAnswersAreFeasibleKktPointsReportedAsLocalOptima) {
     EXPECT_LE(objective, at_generator * (1 + 1e-9));
   }
   EXPECT_EQ(solved, 60);
+}
+
+// The first 500 rows of the reaching motion with the Foot CoPs stack: every
+// row a local optimum within the cones, torsional friction and the soles, and
+// warm starting (the default) takes fewer Ipopt iterations than cold starts.
+TEST(FootCops, ReachingMotionRowsAreFeasibleLocalOptimaAndWarmStartHelps) {
+  const std::string path = test::sourcePath("examples/stacks/table1/foot_cops.yaml");
+  long iterations[2] = {0, 0};
+  for (int warm = 0; warm < 2; ++warm) {
+    Registries registries = test::builtinRegistries();
+    Stack stack = loadStack(path, registries);
+    if (!warm) {
+      const auto& plugin = registries.solvers.get("ipopt");
+      Params params = test::defaultParams(plugin.params);
+      params.set("warm_start", false);
+      stack.solver = plugin.build(params);
+      stack.solver->setup(*stack.program);
+    }
+    Program& p = *stack.program;
+    const std::vector<WrenchRow> rows =
+        readWrenchSeries(test::sourcePath("examples/motions/reaching.csv"), stack.reference_point);
+    Solution s = makeSolution(p);
+    for (int k = 0; k < 500; ++k) {
+      p.setWrench(rows[k].wrench);
+      ASSERT_EQ(solveInstance(p, *stack.solver, s), Status::suboptimal) << "row " << k << ": " << s.reason;
+      ASSERT_NE(std::string(s.reason).find("local optimum"), std::string::npos);
+      iterations[warm] += s.iterations;
+      const double scale = p.forceScale();
+      EXPECT_LT(s.wrench_residual, 1e-9);
+      for (int c = 0; c < 2; ++c) {
+        const auto v = s.x.segment<6>(p.contactOffset(c));
+        EXPECT_LE(v.head<2>().norm(), 0.7 * v[2] + 1e-9 * scale);
+        EXPECT_LE(std::abs(v[5]), kTorsion * v[2] + 1e-9 * scale);
+        EXPECT_GE(p.contacts()[c].polygon()->signedDistance(v.segment<2>(3)), -1e-9);
+      }
+    }
+  }
+  EXPECT_LT(iterations[1], iterations[0]);
+  RecordProperty("iterations_cold", std::to_string(iterations[0]));
+  RecordProperty("iterations_warm", std::to_string(iterations[1]));
 }

@@ -71,6 +71,25 @@ void drawCross(std::ostringstream& svg, const Frame& f, const Vector2d& p) {
       << fmt(f.py(p.x()) - 5) << "v10' stroke='black'/>\n";
 }
 
+/// Paper §3.5, fig. 8: the lines through the two ankles perpendicular to the
+/// line between them, dashed and clipped to the panel (`clip` names a clipPath).
+void drawPerpendiculars(std::ostringstream& svg, const Frame& f, const Program& program, double half_length,
+                        const std::string& clip) {
+  const auto& contacts = program.contacts();
+  if (contacts.size() != 2 || !contacts[0].effortPoint() || !contacts[1].effortPoint()) return;
+  const Vector2d a0 = program.pose(0).toWorld(*contacts[0].effortPoint()).head<2>();
+  const Vector2d a1 = program.pose(1).toWorld(*contacts[1].effortPoint()).head<2>();
+  const Vector2d axis = a0 - a1;
+  if (!(axis.norm() > 0)) return;
+  const Vector2d along = Vector2d(-axis.y(), axis.x()).normalized() * half_length;
+  svg << "<path clip-path='url(#" << clip << ")' stroke='#999' stroke-dasharray='4 3' d='";
+  for (const Vector2d& a : {a0, a1}) {
+    const Vector2d p = a - along, q = a + along;
+    svg << 'M' << fmt(f.px(p.y())) << ' ' << fmt(f.py(p.x())) << 'L' << fmt(f.px(q.y())) << ' ' << fmt(f.py(q.x()));
+  }
+  svg << "'/>\n";
+}
+
 /// A CoP trace; the pen lifts at points that are not finite (no CoP that row).
 template <class Points>
 void drawTrace(std::ostringstream& svg, const Frame& f, const Points& points, const char* colour) {
@@ -204,6 +223,10 @@ std::string comparisonSvg(const std::vector<ComparisonPanel>& panels, const std:
     Frame f{margin + k * (panel + margin), 40, panel, panel, cy + span / 2, cy - span / 2,
             cx - span / 2, cx + span / 2};
     axes(svg, f, "world y (m)", "world x (m)", "%.2f");
+    const std::string clip = "panel" + std::to_string(k);
+    svg << "<clipPath id='" << clip << "'><rect x='" << fmt(f.x0) << "' y='" << fmt(f.y0) << "' width='" << fmt(f.w)
+        << "' height='" << fmt(f.h) << "'/></clipPath>\n";
+    drawPerpendiculars(svg, f, *p.program, span, clip);
     svg << "<text x='" << fmt(f.x0 + panel / 2) << "' y='" << fmt(f.y0 - 6)
         << "' font-size='12' text-anchor='middle'>" << escape(p.title) << "</text>\n";
     for (size_t c = 0; c < p.program->contacts().size(); ++c) {
