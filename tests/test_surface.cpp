@@ -51,6 +51,24 @@ VectorXd randomAdmissible(std::mt19937& rng, const Program& program, double fz_m
   return x;
 }
 
+/// Solves the program's current instance; true when the answer says it is a
+/// local optimum and balances the wrench within the cones (μ = 0.7), the
+/// torsional friction and the soles of both feet.
+::testing::AssertionResult solvedToALocalOptimum(const Program& p, Solver& solver, Solution& s) {
+  if (solveInstance(p, solver, s) != Status::suboptimal || std::string(s.reason).find("local optimum") == std::string::npos)
+    return ::testing::AssertionFailure() << toString(s.status) << ": " << s.reason;
+  if (!(s.wrench_residual < 1e-9)) return ::testing::AssertionFailure() << "wrench residual " << s.wrench_residual;
+  const double tolerance = 1e-9 * p.forceScale();
+  for (int c = 0; c < 2; ++c) {
+    const auto v = s.x.segment<6>(p.contactOffset(c));
+    if (v.head<2>().norm() > 0.7 * v[2] + tolerance) return ::testing::AssertionFailure() << "cone " << c;
+    if (std::abs(v[5]) > kTorsion * v[2] + tolerance) return ::testing::AssertionFailure() << "torsion " << c;
+    if (p.contacts()[c].polygon()->signedDistance(v.segment<2>(3)) < -1e-9)
+      return ::testing::AssertionFailure() << "CoP outside foot " << c;
+  }
+  return ::testing::AssertionSuccess();
+}
+
 }  // namespace
 
 TEST(SurfaceContact, DeclaresCopNormalMomentAndTheirRows) {
@@ -178,19 +196,11 @@ TEST(FootCops, IpoptAnswersAreFeasibleKktPointsReportedAsLocalOptima) {
     w.reference_point = p.momentPoint();
     p.setWrench(w);
     Solution s = makeSolution(p);
-    const Status status = solveInstance(p, *stack.solver, s);
-    ASSERT_EQ(status, Status::suboptimal) << s.reason;
-    EXPECT_NE(std::string(s.reason).find("local optimum"), std::string::npos);
+    ASSERT_TRUE(solvedToALocalOptimum(p, *stack.solver, s));
     ++solved;
-
-    const double scale = p.forceScale();
-    EXPECT_LT(s.wrench_residual, 1e-9);
     for (int c = 0; c < 2; ++c) {
       const auto v = s.x.segment<6>(p.contactOffset(c));
-      EXPECT_LE(v.head<2>().norm(), 0.7 * v[2] + 1e-9 * scale);
-      EXPECT_LE(std::abs(v[5]), kTorsion * v[2] + 1e-9 * scale);
-      EXPECT_GE(p.contacts()[c].polygon()->signedDistance(v.segment<2>(3)), -1e-9);
-      if (v[2] > 1e-3 * scale) EXPECT_NEAR(s.contacts[c].cop.x(), v[3], 1e-9);  // reported CoP = the variable
+      if (v[2] > 1e-3 * p.forceScale()) EXPECT_NEAR(s.contacts[c].cop.x(), v[3], 1e-9);  // reported CoP = the variable
     }
     Program::Workspace ws = p.makeWorkspace();
     VectorXd scratch;
@@ -229,17 +239,8 @@ TEST(FootCops, ReachingMotionRowsAreFeasibleLocalOptimaAndWarmStartHelps) {
     Solution s = makeSolution(p);
     for (int k = 0; k < 500; ++k) {
       p.setWrench(rows[k].wrench);
-      ASSERT_EQ(solveInstance(p, *stack.solver, s), Status::suboptimal) << "row " << k << ": " << s.reason;
-      ASSERT_NE(std::string(s.reason).find("local optimum"), std::string::npos);
+      ASSERT_TRUE(solvedToALocalOptimum(p, *stack.solver, s)) << "row " << k;
       iterations[warm] += s.iterations;
-      const double scale = p.forceScale();
-      EXPECT_LT(s.wrench_residual, 1e-9);
-      for (int c = 0; c < 2; ++c) {
-        const auto v = s.x.segment<6>(p.contactOffset(c));
-        EXPECT_LE(v.head<2>().norm(), 0.7 * v[2] + 1e-9 * scale);
-        EXPECT_LE(std::abs(v[5]), kTorsion * v[2] + 1e-9 * scale);
-        EXPECT_GE(p.contacts()[c].polygon()->signedDistance(v.segment<2>(3)), -1e-9);
-      }
     }
   }
   EXPECT_LT(iterations[1], iterations[0]);

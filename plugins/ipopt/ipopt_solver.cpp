@@ -124,17 +124,33 @@ class IpoptSolver final : public Solver {
     has_previous_ = false;
     if (certifyInfeasible(program, scale, solution)) return;
     // Report the last iterate (already in `solution`) honestly.
-    if (last_status == Status::suboptimal) {
+    static constexpr Unsolved kConvex = {
+        "feasible, but Ipopt's answer failed the KKT certificate",
+        "Ipopt reached max_iterations without a certified answer",
+        "Ipopt reported infeasibility but no certificate could be verified",
+        "Ipopt failed to find a certified answer"};
+    reportUnsolved(kConvex, last_status == Status::suboptimal,
+                   last == Ipopt::Maximum_Iterations_Exceeded && !any_converged, last, solution);
+  }
+
+  /// What to say about an instance without an answer, by case.
+  struct Unsolved {
+    const char* feasible;        ///< a feasible point that is not certified
+    const char* max_iterations;  ///< out of iterations without one
+    const char* infeasible;      ///< Ipopt says infeasible, nothing proves it
+    const char* failed;          ///< anything else
+  };
+  static void reportUnsolved(const Unsolved& texts, bool feasible, bool out_of_iterations,
+                             Ipopt::ApplicationReturnStatus last, Solution& solution) {
+    if (feasible) {
       solution.status = Status::suboptimal;
-      solution.reason = "feasible, but Ipopt's answer failed the KKT certificate";
-    } else if (last == Ipopt::Maximum_Iterations_Exceeded && !any_converged) {
+      solution.reason = texts.feasible;
+    } else if (out_of_iterations) {
       solution.status = Status::max_iterations;
-      solution.reason = "Ipopt reached max_iterations without a certified answer";
+      solution.reason = texts.max_iterations;
     } else {
       solution.status = Status::numerical_error;
-      solution.reason = last == Ipopt::Infeasible_Problem_Detected
-                            ? "Ipopt reported infeasibility but no certificate could be verified"
-                            : "Ipopt failed to find a certified answer";
+      solution.reason = last == Ipopt::Infeasible_Problem_Detected ? texts.infeasible : texts.failed;
     }
   }
 
@@ -183,18 +199,12 @@ class IpoptSolver final : public Solver {
       }
     }
     has_previous_ = false;
-    if (feasible) {
-      solution.status = Status::suboptimal;
-      solution.reason = "feasible, but not a KKT point (Ipopt did not converge on this non-convex program)";
-    } else if (last == Ipopt::Maximum_Iterations_Exceeded) {
-      solution.status = Status::max_iterations;
-      solution.reason = "Ipopt reached max_iterations without a feasible point";
-    } else {
-      solution.status = Status::numerical_error;
-      solution.reason = last == Ipopt::Infeasible_Problem_Detected
-                            ? "Ipopt found no feasible point (not proven: the program is non-convex, so no certificate)"
-                            : "Ipopt failed on this non-convex program";
-    }
+    static constexpr Unsolved kNonConvex = {
+        "feasible, but not a KKT point (Ipopt did not converge on this non-convex program)",
+        "Ipopt reached max_iterations without a feasible point",
+        "Ipopt found no feasible point (not proven: the program is non-convex, so no certificate)",
+        "Ipopt failed on this non-convex program"};
+    reportUnsolved(kNonConvex, feasible, last == Ipopt::Maximum_Iterations_Exceeded, last, solution);
   }
 
   /// `objective_reference` (non-convex programs only): Ipopt's objective is

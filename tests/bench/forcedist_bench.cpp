@@ -144,13 +144,20 @@ void runCase(const std::string& name, Stack& fast, Stack& reference, const std::
   }
 }
 
+/// A bundled stack with the built-in plugins.
+Stack builtinStack(const std::string& path) {
+  static Registries registries = [] {
+    Registries r;
+    cli::registerAllBuiltins(r);
+    return r;
+  }();
+  return loadStack(path, registries);
+}
+
 /// Foot CoPs (non-convex, ipopt) on every instance, against interior_point on Contact Vertices.
 void runFootCops(const std::string& root, const std::vector<Wrench>& wrenches) {
-  Registries a, b;
-  cli::registerAllBuiltins(a);
-  cli::registerAllBuiltins(b);
-  Stack foot_cops = loadStack(root + "/examples/stacks/table1/foot_cops.yaml", a);
-  Stack vertices = loadStack(root + "/examples/stacks/double_support.yaml", b);
+  Stack foot_cops = builtinStack(root + "/examples/stacks/table1/foot_cops.yaml");
+  Stack vertices = builtinStack(root + "/examples/stacks/double_support.yaml");
   Figures nlp, cv;
   Solution s = makeSolution(*foot_cops.program), v = makeSolution(*vertices.program);
   double total = 0;
@@ -174,11 +181,8 @@ void runFootCops(const std::string& root, const std::vector<Wrench>& wrenches) {
 /// The closed form's throughput: solver.solve() on the instances it answers,
 /// in batches timed as a whole (a clock read per solve would cost more than it).
 void runAnalytic(const std::string& root, const std::vector<Wrench>& wrenches) {
-  Registries a, b;
-  cli::registerAllBuiltins(a);
-  cli::registerAllBuiltins(b);
-  Stack analytic = loadStack(root + "/examples/stacks/table1/analytic.yaml", a);
-  Stack vertices = loadStack(root + "/examples/stacks/double_support.yaml", b);
+  Stack analytic = builtinStack(root + "/examples/stacks/table1/analytic.yaml");
+  Stack vertices = builtinStack(root + "/examples/stacks/double_support.yaml");
   Program& program = *analytic.program;
   Solution s = makeSolution(program);
   std::vector<Wrench> answered;
