@@ -299,8 +299,9 @@ Stack Loader::load(const YAML::Node& root) {
     }
     if (params.has("effort_point")) common.effort_point = params.vec3("effort_point");
     models.push_back(buildAt(node, path, [&] { return plugin.build(common, params); }));
-    description << "contact " << common.name << ": " << type << ", " << models.back().numForces()
-                << " force point(s);";
+    description << "contact " << common.name << ": " << type << ", " << models.back().numForces() << " force point(s)";
+    for (const ContactExtras::Variable& extra : models.back().extras().variables) description << " + " << extra.name;
+    description << ';';
     describeParams(description, specs, params, {"name", "type"});
     description << '\n';
   }
@@ -364,9 +365,10 @@ Stack Loader::load(const YAML::Node& root) {
 
   const Program& program = *stack.program;
   description << "program: " << program.numVariables() << " variables ("
-              << program.numForceVariables() << " force, "
+              << program.numForceVariables() << " of the contacts, "
               << program.numVariables() - program.numForceVariables() << " auxiliary), "
-              << program.numForces() << " friction cones, 6 wrench rows, "
+              << program.numForces() << " friction cones, 6 wrench rows"
+              << (program.bilinearWrench().empty() ? "" : " (bilinear: non-convex)") << ", "
               << program.equalities().size() << " linear equalities, "
               << program.inequalities().size() << " linear inequalities\n";
   stack.description = description.str();
