@@ -2,6 +2,7 @@
 // their line while the rest is solved, both output formats, the plot.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -18,7 +19,9 @@ struct CliRun {
 CliRun run(const std::string& args) {
   const std::string dir = std::string(FORCEDIST_BINARY_DIR) + "/test_cli_output";
   std::system(("mkdir -p " + dir).c_str());
-  const std::string cmd = std::string(FORCEDIST_CLI) + " " + args + " >" + dir + "/out.txt 2>" + dir + "/err.txt";
+  // ctest runs these tests in parallel processes: one pair of capture files each.
+  const std::string tag = dir + "/run_" + std::to_string(getpid());
+  const std::string cmd = std::string(FORCEDIST_CLI) + " " + args + " >" + tag + ".out 2>" + tag + ".err";
   const int status = std::system(cmd.c_str());
   auto slurp = [](const std::string& path) {
     std::ifstream in(path);
@@ -26,7 +29,7 @@ CliRun run(const std::string& args) {
     s << in.rdbuf();
     return s.str();
   };
-  return {WEXITSTATUS(status), slurp(dir + "/out.txt"), slurp(dir + "/err.txt")};
+  return {WEXITSTATUS(status), slurp(tag + ".out"), slurp(tag + ".err")};
 }
 
 std::string scratch(const std::string& name, const std::string& text) {
