@@ -46,7 +46,7 @@ void BlockKkt::setup(const std::vector<std::vector<int>>& groups, int n, int m) 
     const int nb = static_cast<int>(vars.size());
     b.K = MatrixXd::Zero(nb, nb);
     b.At = MatrixXd::Zero(nb, m);
-    b.Y = MatrixXd::Zero(nb, m);
+    b.Z = MatrixXd::Zero(nb, m);
     b.v = VectorXd::Zero(nb);
     b.inv_diag = VectorXd::Zero(nb);
     b.fixed_size = m == 6 && hasFixedKernel(nb);
@@ -85,23 +85,18 @@ bool choleskyInPlace(double* K) {  // column-major, lower triangle
   return true;
 }
 
-// (L Lᵀ)⁻¹ applied to the M columns of Y (column-major N × M), the diagonal
-// inverted once. Several columns: row by row, the inner loops across the
-// independent columns. One column: in column form, so that after each
-// unknown the updates of the others are independent and the dependent chain
-// per row is one multiply-add rather than a dot product.
+// L⁻¹ (forward) and L⁻ᵀ (backward) applied to the M columns of Y
+// (column-major N × M), the diagonal inverted once. Several columns: row by
+// row, the inner loops across the independent columns. One column: in column
+// form, so that after each unknown the updates of the others are independent
+// and the dependent chain per row is one multiply-add rather than a dot product.
 template <int N, int M>
-void solveWithFactor(const double* L, const double* inv_diag, double* Y) {
+void forwardWithFactor(const double* L, const double* inv_diag, double* Y) {
   if constexpr (M == 1) {
     for (int k = 0; k < N; ++k) {
       const double t = Y[k] * inv_diag[k];
       Y[k] = t;
       for (int i = k + 1; i < N; ++i) Y[i] -= L[i + N * k] * t;
-    }
-    for (int k = N - 1; k >= 0; --k) {
-      const double t = Y[k] * inv_diag[k];
-      Y[k] = t;
-      for (int i = 0; i < k; ++i) Y[i] -= L[k + N * i] * t;
     }
   } else {
     for (int i = 0; i < N; ++i) {
@@ -113,16 +108,23 @@ void solveWithFactor(const double* L, const double* inv_diag, double* Y) {
       }
       for (int c = 0; c < M; ++c) Y[i + N * c] = t[c] * inv_diag[i];
     }
-    for (int i = N - 1; i >= 0; --i) {
-      double t[M];
-      for (int c = 0; c < M; ++c) t[c] = Y[i + N * c];
-      for (int k = i + 1; k < N; ++k) {
-        const double l = L[k + N * i];
-        for (int c = 0; c < M; ++c) t[c] -= l * Y[k + N * c];
-      }
-      for (int c = 0; c < M; ++c) Y[i + N * c] = t[c] * inv_diag[i];
-    }
   }
+}
+
+template <int N>
+void backwardWithFactor(const double* L, const double* inv_diag, double* y) {
+  for (int k = N - 1; k >= 0; --k) {
+    const double t = y[k] * inv_diag[k];
+    y[k] = t;
+    for (int i = 0; i < k; ++i) y[i] -= L[k + N * i] * t;
+  }
+}
+
+// (L Lᵀ)⁻¹ y.
+template <int N>
+void solveWithFactor(const double* L, const double* inv_diag, double* y) {
+  forwardWithFactor<N, 1>(L, inv_diag, y);
+  backwardWithFactor<N>(L, inv_diag, y);
 }
 
 template <int N, int M>
@@ -131,29 +133,32 @@ bool factorFixed(BlockKkt::Block& b, double primal_reg, MatrixXd& S_storage) {
   for (int i = 0; i < N; ++i) K[i + N * i] += primal_reg;
   if (!choleskyInPlace<N>(K)) return false;
   for (int i = 0; i < N; ++i) b.inv_diag[i] = 1.0 / K[i + N * i];
-  b.Y = b.At;
-  solveWithFactor<N, M>(K, b.inv_diag.data(), b.Y.data());
-  Eigen::Map<const Eigen::Matrix<double, N, M>> At(b.At.data());
-  Eigen::Map<const Eigen::Matrix<double, N, M>> Y(b.Y.data());
+  // Half the work of K⁻¹ A_bᵀ: only the forward substitution, then S += ZᵀZ.
+  b.Z = b.At;
+  forwardWithFactor<N, M>(K, b.inv_diag.data(), b.Z.data());
+  Eigen::Map<const Eigen::Matrix<double, N, M>> Z(b.Z.data());
   Eigen::Map<Eigen::Matrix<double, M, M>> S(S_storage.data());
-  S += At.transpose().lazyProduct(Y);
+  S += Z.transpose().lazyProduct(Z);
   return true;
 }
 
+// v = L⁻¹ rx_b and g += Zᵀ v (= A_b K_b⁻¹ rx_b).
 template <int N, int M>
 void forwardFixed(BlockKkt::Block& b, const VectorXd& rx, VectorXd& g) {
   double* v = b.v.data();
   for (int k = 0; k < N; ++k) v[k] = rx[b.vars[k]];
-  solveWithFactor<N, 1>(b.K.data(), b.inv_diag.data(), v);
-  Eigen::Map<const Eigen::Matrix<double, N, M>> At(b.At.data());
-  Eigen::Map<Eigen::Matrix<double, M, 1>>(g.data()) += At.transpose().lazyProduct(Eigen::Map<const Eigen::Matrix<double, N, 1>>(v));
+  forwardWithFactor<N, 1>(b.K.data(), b.inv_diag.data(), v);
+  Eigen::Map<const Eigen::Matrix<double, N, M>> Z(b.Z.data());
+  Eigen::Map<Eigen::Matrix<double, M, 1>>(g.data()) += Z.transpose().lazyProduct(Eigen::Map<const Eigen::Matrix<double, N, 1>>(v));
 }
 
+// dx_b = L⁻ᵀ (v − Z dy) = K_b⁻¹ (rx_b − A_bᵀ dy).
 template <int N, int M>
 void backwardFixed(BlockKkt::Block& b, const VectorXd& dy, VectorXd& dx) {
-  Eigen::Map<const Eigen::Matrix<double, N, M>> Y(b.Y.data());
+  Eigen::Map<const Eigen::Matrix<double, N, M>> Z(b.Z.data());
   Eigen::Matrix<double, N, 1> v = Eigen::Map<const Eigen::Matrix<double, N, 1>>(b.v.data());
-  v -= Y.lazyProduct(Eigen::Map<const Eigen::Matrix<double, M, 1>>(dy.data()));
+  v -= Z.lazyProduct(Eigen::Map<const Eigen::Matrix<double, M, 1>>(dy.data()));
+  backwardWithFactor<N>(b.K.data(), b.inv_diag.data(), v.data());
   for (int k = 0; k < N; ++k) dx[b.vars[k]] = v[k];
 }
 
@@ -171,9 +176,9 @@ bool BlockKkt::factor(double primal_reg, double dual_reg, double soft) {
     // In place: L_b overwrites the lower triangle of K_b, nothing is allocated.
     Eigen::LLT<Eigen::Ref<MatrixXd>> llt(b.K);
     if (llt.info() != Eigen::Success) return false;
-    b.Y = b.At;
-    llt.solveInPlace(b.Y);
-    S_.noalias() += b.At.transpose() * b.Y;
+    b.Z = b.At;
+    b.K.triangularView<Eigen::Lower>().solveInPlace(b.Z);
+    S_.noalias() += b.Z.transpose() * b.Z;
   }
   S_.diagonal().array() += dual_reg;
   S_.diagonal().head(std::min<Eigen::Index>(6, S_.rows())).array() += soft;
@@ -193,19 +198,19 @@ void BlockKkt::solve(const VectorXd& rx, const VectorXd& ry, VectorXd& dx, Vecto
     if (b.fixed_size && withFixedSize(static_cast<int>(b.vars.size()), [&](auto n) { forwardFixed<n, 6>(b, rx, g_); })) continue;
     for (size_t k = 0; k < b.vars.size(); ++k) b.v[k] = rx[b.vars[k]];
     b.K.triangularView<Eigen::Lower>().solveInPlace(b.v);
-    b.K.triangularView<Eigen::Lower>().adjoint().solveInPlace(b.v);
-    g_.noalias() += b.At.transpose() * b.v;
+    g_.noalias() += b.Z.transpose() * b.v;
   }
   dy = g_;
   if (S_.rows() == 6) {
-    solveWithFactor<6, 1>(S_.data(), s_inv_diag_.data(), dy.data());
+    solveWithFactor<6>(S_.data(), s_inv_diag_.data(), dy.data());
   } else {
     S_.triangularView<Eigen::Lower>().solveInPlace(dy);
     S_.triangularView<Eigen::Lower>().adjoint().solveInPlace(dy);
   }
   for (Block& b : blocks_) {
     if (b.fixed_size && withFixedSize(static_cast<int>(b.vars.size()), [&](auto n) { backwardFixed<n, 6>(b, dy, dx); })) continue;
-    b.v.noalias() -= b.Y * dy;
+    b.v.noalias() -= b.Z * dy;
+    b.K.triangularView<Eigen::Lower>().adjoint().solveInPlace(b.v);
     for (size_t k = 0; k < b.vars.size(); ++k) dx[b.vars[k]] = b.v[k];
   }
 }

@@ -58,7 +58,7 @@ class BlockKkt {
     std::vector<int> vars;  ///< global indices, sorted
     MatrixXd K;             ///< n_b × n_b; its lower triangle holds L_b after factor()
     MatrixXd At;            ///< n_b × m: the block's columns of A, transposed
-    MatrixXd Y;             ///< K_b⁻¹ A_bᵀ
+    MatrixXd Z;             ///< L_b⁻¹ A_bᵀ, so that A_b K_b⁻¹ A_bᵀ = Zᵀ Z
     VectorXd v;             ///< scratch for one right-hand side
     VectorXd inv_diag;      ///< 1 / diag(L_b) (fixed-size kernels)
     /// Factored by a fixed-size kernel (sizes 3, 12 and 14 with the 6 wrench
