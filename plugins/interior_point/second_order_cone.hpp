@@ -101,14 +101,17 @@ inline bool computeScaling(const Vector3d& s, const Vector3d& z, Scaling& out) {
 
 /// λ_min(λ)² for the NT-scaled point λ of (s, z), without forming W: from
 /// λᵀλ = sᵀz and λᵀJλ = ||s||_J ||z||_J. Equals μ on the central path; a
-/// small value means the pair is close to losing interiority.
+/// small value means the pair is close to losing interiority. With
+/// d² = ||s||_J² ||z||_J², λ_min² = d² / (sᵀz + sqrt((sᵀz)² − d²)): three
+/// square roots (this runs per cone per backtracking step).
 inline double scaledMinEigenvalueSquared(const Vector3d& s, const Vector3d& z) {
-  const double det = lorentzNorm(s) * lorentzNorm(z);
+  const double rs = s.tail<2>().norm(), rz = z.tail<2>().norm();
+  const double cs = (s[0] - rs) * (s[0] + rs), cz = (z[0] - rz) * (z[0] + rz);
+  if (!(cs > 0) || !(cz > 0)) return 0.0;
+  const double det2 = cs * cz;
   const double sz = s.dot(z);
-  const double sum = std::sqrt(0.5 * (sz + det)) + std::sqrt(std::max(0.0, 0.5 * (sz - det)));
-  if (!(sum > 0)) return 0.0;
-  const double lambda_min = det / sum;
-  return lambda_min * lambda_min;
+  const double denominator = sz + std::sqrt(std::max(0.0, sz * sz - det2));
+  return denominator > 0 ? det2 / denominator : 0.0;
 }
 
 /// Moves v into the interior so that t − ||u|| ≥ margin (for a warm start).

@@ -2,9 +2,9 @@
 //
 //   build/bin/forcedist_bench [--ipopt-stride K] [--rows N] [--only TEXT]
 //
-// For each case it runs the series warm started with `interior_point` and, on
-// every K-th instance of the same series (default 10), with `ipopt`, in this
-// process, and prints median / p99 / max µs, iterations, statuses and the
+// For each case it runs the series warm started with `interior_point` and
+// then every K-th instance of the same series (default 10) with `ipopt`, in
+// this process, and prints median / p99 / max µs, iterations, statuses and the
 // ratio of the medians on the instances both solved. Cases: the reaching
 // motion with the double-support and the hands-and-feet stacks, and a sweep
 // of 2, 4, 8 and 16 rectangular contacts on a smooth random wrench series.
@@ -116,7 +116,10 @@ std::vector<Wrench> smoothSeries(const Program& program, int rows) {
   return out;
 }
 
-/// Runs `wrenches` through both solvers; ipopt only on every stride-th row.
+/// Runs `wrenches` through interior_point, then every stride-th of them
+/// through ipopt: two passes, so that Ipopt's memory traffic does not sit in
+/// interior_point's caches (interleaved, the margin stack's max was 407 µs
+/// instead of ~250).
 void runCase(const std::string& name, Stack& fast, Stack& reference, const std::vector<Wrench>& wrenches,
              int stride) {
   Figures ip, ref, ip_on_ref_rows;
@@ -127,14 +130,14 @@ void runCase(const std::string& name, Stack& fast, Stack& reference, const std::
     ip.us.push_back(s.solve_us);
     ip.iterations.push_back(s.iterations);
     ++ip.statuses[toString(status)];
-    if (stride > 0 && k % stride == 0) {
-      ip_on_ref_rows.us.push_back(s.solve_us);
-      reference.program->setWrench(wrenches[k]);
-      const Status rs = solveInstance(*reference.program, *reference.solver, r);
-      ref.us.push_back(r.solve_us);
-      ref.iterations.push_back(r.iterations);
-      ++ref.statuses[toString(rs)];
-    }
+    if (stride > 0 && k % stride == 0) ip_on_ref_rows.us.push_back(s.solve_us);
+  }
+  for (size_t k = 0; stride > 0 && k < wrenches.size(); k += stride) {
+    reference.program->setWrench(wrenches[k]);
+    const Status rs = solveInstance(*reference.program, *reference.solver, r);
+    ref.us.push_back(r.solve_us);
+    ref.iterations.push_back(r.iterations);
+    ++ref.statuses[toString(rs)];
   }
   printRow(name, fast.solver_type, ip);
   if (stride > 0) {
