@@ -562,8 +562,8 @@ double InteriorPointSolver::maxStep(const PrimalDual& d, double limit) const {
     rate = std::max(rate, -d.z_lin[l] * inv_z_lin_[l]);
   }
   for (int j = 0; j < num_forces_; ++j) {
-    rate = std::max(rate, soc::boundaryRate(it_.s_cone.segment<3>(3 * j), jnorm2_s_[j], d.s_cone.segment<3>(3 * j)));
-    rate = std::max(rate, soc::boundaryRate(it_.z_cone.segment<3>(3 * j), jnorm2_z_[j], d.z_cone.segment<3>(3 * j)));
+    rate = soc::maxBoundaryRate(rate, it_.s_cone.segment<3>(3 * j), jnorm2_s_[j], d.s_cone.segment<3>(3 * j));
+    rate = soc::maxBoundaryRate(rate, it_.z_cone.segment<3>(3 * j), jnorm2_z_[j], d.z_cone.segment<3>(3 * j));
   }
   return 1.0 / rate;
 }

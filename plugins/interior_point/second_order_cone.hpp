@@ -46,6 +46,18 @@ inline double boundaryRate(const Vector3d& s, double c, const Vector3d& d) {
   return b > 0 ? -a / (b + root) : (root - b) / c;
 }
 
+/// max(rate, boundaryRate(s, c, d)), with the square root and the division
+/// only when the cone's rate can exceed `rate` (rate > 0): the rate is the larger
+/// root of q(β) = a + 2bβ + cβ² (c > 0), which exceeds `rate` only if
+/// q(rate) < 0 or `rate` lies left of the vertex −b/c. Most cones do not bind.
+inline double maxBoundaryRate(double rate, const Vector3d& s, double c, const Vector3d& d) {
+  const double a = d[0] * d[0] - d.tail<2>().squaredNorm();
+  const double b = s[0] * d[0] - s.tail<2>().dot(d.tail<2>());
+  if (a + rate * (2 * b + c * rate) >= 0 && rate * c >= -b) return rate;
+  const double root = std::sqrt(std::max(0.0, b * b - a * c));
+  return std::max(rate, b > 0 ? -a / (b + root) : (root - b) / c);
+}
+
 /// Largest α ≥ 0 with s + α d ∈ Q, for s in the interior (∞ when unbounded).
 /// With a = dᵀJd, b = sᵀJd, c = sᵀJs > 0, the boundary is a + 2bβ + cβ² = 0 in
 /// β = 1/α, and 1/α_max is its larger root (b² ≥ ac inside the cone); the
