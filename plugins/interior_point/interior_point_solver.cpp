@@ -642,15 +642,25 @@ void InteriorPointSolver::forcesFromSlacks() {
 void InteriorPointSolver::warmStart() {
   // The previous answer, rescaled to this instance and pushed inside the cones.
   rescale(previous_, 1.0 / F_, c_ * F_, it_);
+  // Each side of a pair goes at least `margin` inside, less when its partner
+  // is large: the pushed pair's product stays within margin × 1e-2, so an
+  // inactive row's or an unloaded hand's large multiplier does not start the
+  // solve far off the central path. (Measured, warm on the reaching motion:
+  // hands and feet 4.92 → 3.52 iterations, max 72 → 34; double support
+  // 2.49 → 2.23; cop_margin 6.50 → 6.24, max 22 → 11. 1e-3 gave hands 3.12
+  // but double support 2.64 and longer tails; 1e-1 and a flat margin, worse.)
   const double margin = o_.warm_margin;
+  auto pushFor = [margin](double partner) { return margin * std::min(1.0, 1e-2 / std::max(partner, 1e-300)); };
   for (int l = 0; l < num_lin_; ++l) {
-    it_.s_lin[l] = std::max(it_.s_lin[l], margin);
-    it_.z_lin[l] = std::max(it_.z_lin[l], margin);
+    const double s = it_.s_lin[l], z = it_.z_lin[l];
+    it_.s_lin[l] = std::max(s, pushFor(z));
+    it_.z_lin[l] = std::max(z, pushFor(s));
   }
   for (int j = 0; j < num_forces_; ++j) {
     Vector3d s = it_.s_cone.segment<3>(3 * j), z = it_.z_cone.segment<3>(3 * j);
-    soc::pushInside(s, margin);
-    soc::pushInside(z, margin);
+    const double s_size = s.norm(), z_size = z.norm();
+    soc::pushInside(s, pushFor(z_size));
+    soc::pushInside(z, pushFor(s_size));
     it_.s_cone.segment<3>(3 * j) = s;
     it_.z_cone.segment<3>(3 * j) = z;
   }
