@@ -51,10 +51,8 @@ Vector3d nanPoint() { return Vector3d::Constant(std::numeric_limits<double>::qui
 // ankles perpendicular to the line between them. Distance of `cop` (world, in
 // the horizontal plane) from contact c's line; NaN unless two contacts with effort points.
 double perpendicularDistance(const Program& program, int c, const Vector3d& cop) {
-  if (program.contacts().size() != 2 || !program.contacts()[0].effortPoint() || !program.contacts()[1].effortPoint())
-    return std::numeric_limits<double>::quiet_NaN();
-  const Vector2d a0 = program.pose(0).toWorld(*program.contacts()[0].effortPoint()).head<2>();
-  const Vector2d a1 = program.pose(1).toWorld(*program.contacts()[1].effortPoint()).head<2>();
+  Vector2d a0, a1;
+  if (!groundAnkles(program, a0, a1)) return std::numeric_limits<double>::quiet_NaN();
   const Vector2d axis = (a0 - a1).normalized();
   return std::abs((cop.head<2>() - (c == 0 ? a0 : a1)).dot(axis));
 }

@@ -1,5 +1,7 @@
 #include "cop_plot.hpp"
 
+#include "forcedist/series_summary.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -75,10 +77,8 @@ void drawCross(std::ostringstream& svg, const Frame& f, const Vector2d& p) {
 /// line between them, dashed and clipped to the panel (`clip` names a clipPath).
 void drawPerpendiculars(std::ostringstream& svg, const Frame& f, const Program& program, double half_length,
                         const std::string& clip) {
-  const auto& contacts = program.contacts();
-  if (contacts.size() != 2 || !contacts[0].effortPoint() || !contacts[1].effortPoint()) return;
-  const Vector2d a0 = program.pose(0).toWorld(*contacts[0].effortPoint()).head<2>();
-  const Vector2d a1 = program.pose(1).toWorld(*contacts[1].effortPoint()).head<2>();
+  Vector2d a0, a1;
+  if (!groundAnkles(program, a0, a1)) return;
   const Vector2d axis = a0 - a1;
   if (!(axis.norm() > 0)) return;
   const Vector2d along = Vector2d(-axis.y(), axis.x()).normalized() * half_length;

@@ -11,6 +11,14 @@ double ankleEffort(const ContactModel& contact, const ContactResult& r) {
   return (r.moment - contact.effortPoint()->cross(r.force)).squaredNorm();
 }
 
+bool groundAnkles(const Program& program, Vector2d& first, Vector2d& second) {
+  const auto& contacts = program.contacts();
+  if (contacts.size() != 2 || !contacts[0].effortPoint() || !contacts[1].effortPoint()) return false;
+  first = program.pose(0).toWorld(*contacts[0].effortPoint()).head<2>();
+  second = program.pose(1).toWorld(*contacts[1].effortPoint()).head<2>();
+  return true;
+}
+
 SeriesSummary::SeriesSummary(const Program& program) : program_(program), sums_(program.contacts().size()) {
   for (Sums& s : sums_) s.min_margin = std::numeric_limits<double>::infinity();
 }

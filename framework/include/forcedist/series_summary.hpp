@@ -40,4 +40,9 @@ class SeriesSummary {
 /// ||Σ_j (p_j − a) × f_j||² of one contact's result about its effort point a.
 double ankleEffort(const ContactModel& contact, const ContactResult& result);
 
+/// Double support's ankles in the horizontal plane (world x, y of the two
+/// contacts' effort points, paper §3.5); false unless the program has exactly
+/// two contacts and both have one. Allocation-free.
+bool groundAnkles(const Program& program, Vector2d& first, Vector2d& second);
+
 }  // namespace forcedist
