@@ -93,8 +93,10 @@ class AnalyticSolver final : public Solver {
   const char* closedForm(const Program& program, VectorXd& x) {
     const Pose& p1 = program.pose(0);
     const Pose& p2 = program.pose(1);
-    if (p1.rotation(2, 2) < 1 - kExact || p2.rotation(2, 2) < 1 - kExact)
-      return "a foot is not level (its normal is not vertical)";
+    // Level: the normal vertical, i.e. the world z row of R is (0, 0, 1) to rounding.
+    for (const Pose* pose : {&p1, &p2})
+      if (std::abs(pose->rotation(2, 0)) > kExact || std::abs(pose->rotation(2, 1)) > kExact)
+        return "a foot is not level (its normal is not vertical)";
     const double z0 = p1.position.z();
     if (std::abs(p2.position.z() - z0) > kExact) return "the feet are not coplanar";
 

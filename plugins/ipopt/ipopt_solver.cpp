@@ -163,40 +163,41 @@ class IpoptSolver final : public Solver {
     bool feasible = false;
     Ipopt::ApplicationReturnStatus last = Ipopt::Internal_Error;
     // Ipopt sees φ / F², tiny when ankle effort nearly vanishes; its absolute
-    // tolerances then mean little. Scale the objective to order one with the
-    // previous answer's value (or the start's), and when an answer still misses
-    // the KKT tolerance refine it once from itself with its own value.
-    double reference = has_previous_ ? previous_objective_ : -1;
-    bool refined = false;
-    for (Attempt attempt : {Attempt::warm, Attempt::cold_adaptive, Attempt::warm, Attempt::cold_monotone}) {
-      if (attempt == Attempt::warm && !(options_.warm_start && has_previous_)) continue;
-      if (attempt == Attempt::cold_adaptive) reference = -1;
+    // tolerances then mean little. `reference` scales the objective to order
+    // one: the previous answer's value warm, φ at the start cold (≤ 0).
+    // True when the answer is a KKT point; `feasible` says whether it is feasible.
+    auto run = [&](Attempt attempt, double reference) {
       current_scale_ = scale;
       last = runOnce(scale, attempt, reference);
       solution.iterations += iterationCount();
       const IpoptProgram& p = *optimize_;
       for (int i = 0; i < program.numVariables(); ++i) solution.x[i] = p.variableScale(i) * p.x[i];
+      feasible = false;
       if (!solution.x.allFinite() ||
           !program.evalObjective(solution.x, workspace_, solution.objective, nullptr, nullptr))
-        continue;
+        return false;
       fillDuals(program, p, scale, solution);
       last_kkt_ = kktResiduals(program, solution, workspace_, scratch_);
       feasible = std::max(last_kkt_.primal, last_kkt_.cone) <= options_.certify_tolerance;
-      if (feasible && last_kkt_.max() <= options_.certify_tolerance) {
-        solution.status = Status::suboptimal;
-        solution.reason = "a local optimum: the KKT conditions hold, but surface contacts make the program "
-                          "non-convex, so it is not proven global";
-        remember(p, solution.x);
-        previous_objective_ = solution.objective;
-        return;
-      }
-      if (feasible && !refined) {  // the next warm attempt starts here, scaled by this value
-        refined = true;
-        remember(p, solution.x);
-        reference = previous_objective_ = solution.objective;
-      } else if (attempt == Attempt::warm) {
-        has_previous_ = false;
-      }
+      return feasible && last_kkt_.max() <= options_.certify_tolerance;
+    };
+    auto accept = [&] {
+      solution.status = Status::suboptimal;
+      solution.reason = "a local optimum: the KKT conditions hold, but surface contacts make the program "
+                        "non-convex, so it is not proven global";
+      remember(*optimize_, solution.x);
+      previous_objective_ = solution.objective;
+    };
+    for (Attempt attempt : {Attempt::warm, Attempt::cold_adaptive, Attempt::cold_monotone}) {
+      if (attempt == Attempt::warm && !(options_.warm_start && has_previous_)) continue;
+      if (run(attempt, attempt == Attempt::warm ? previous_objective_ : -1)) return accept();
+      if (!feasible) continue;
+      // Feasible but short of the KKT tolerance: refine once from this answer,
+      // scaled by its own objective.
+      remember(*optimize_, solution.x);
+      previous_objective_ = solution.objective;
+      if (run(Attempt::warm, previous_objective_)) return accept();
+      if (feasible) break;  // report this feasible point
     }
     has_previous_ = false;
     static constexpr Unsolved kNonConvex = {
