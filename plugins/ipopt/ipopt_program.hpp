@@ -63,7 +63,7 @@ class IpoptProgram final : public Ipopt::TNLP {
 
   /// x = variableScale(i) · x̃: F for forces, moments and auxiliaries, 1 for positions.
   double variableScale(int i) const { return is_length_[i] ? 1.0 : scale_; }
-  /// Row k of the linear rows (equalities, then inequalities) is scaled by 1 / rowScale(k).
+  /// Equality / inequality row k is divided by this: F for rows over forces, 1 for rows in metres.
   double equalityScale(int k) const { return eq_length_[k] ? 1.0 : scale_; }
   double inequalityScale(int k) const { return ineq_length_[k] ? 1.0 : scale_; }
 
