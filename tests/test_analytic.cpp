@@ -183,6 +183,17 @@ TEST(Analytic, EachBrokenAssumptionIsNotApplicableWithItsReason) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("two surface contacts"), std::string::npos) << e.what();
   }
+  // From the library, on a program it cannot take: set up without harm, answer not_applicable.
+  Stack vertices = test::stackFromYaml(
+      polygons.substr(0, polygons.find("solver:")) + "solver: {type: interior_point}\n", registries);
+  const auto& plugin = registries.solvers.get("analytic");
+  auto analytic = plugin.build(test::defaultParams(plugin.params));
+  analytic->setup(*vertices.program);
+  Solution s = makeSolution(*vertices.program);
+  EXPECT_EQ(solveWith(vertices, throughZmp(rng, middle, 500), s), Status::optimal);  // the stack's own solver
+  vertices.program->setWrench(throughZmp(rng, middle, 500));
+  EXPECT_EQ(solveInstance(*vertices.program, *analytic, s), Status::not_applicable);
+  EXPECT_NE(std::string(s.reason).find("two surface contacts"), std::string::npos) << s.reason;
 }
 
 TEST(Analytic, TenThousandSolvesAllocateNothing) {

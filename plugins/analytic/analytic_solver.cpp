@@ -44,6 +44,8 @@ class AnalyticSolver final : public Solver {
   }
 
   void setup(const Program& program) override {
+    applicable_ = whyNotApplicable(program).empty();
+    if (!applicable_) return;  // solve() answers not_applicable
     weight_ = program.terms()[0].weight;
     for (int c = 0; c < 2; ++c) {
       offset_[c] = program.contactOffset(c);
@@ -74,7 +76,8 @@ class AnalyticSolver final : public Solver {
   void solve(const Program& program, Solution& solution) noexcept override {
     solution.iterations = 0;
     solution.objective = 0;
-    const char* why = closedForm(program, solution.x);
+    const char* why = applicable_ ? closedForm(program, solution.x)
+                                  : "analytic takes two surface contacts with effort points and ankle effort alone";
     if (why) {
       solution.status = Status::not_applicable;
       solution.reason = why;
@@ -157,6 +160,7 @@ class AnalyticSolver final : public Solver {
   }
 
   AnalyticOptions o_;
+  bool applicable_ = false;
   double weight_ = 1;
   int offset_[2] = {0, 0};
   Vector3d effort_[2];
