@@ -244,7 +244,8 @@ int main(int argc, char** argv) {
   CompareOptions compare;
   auto* compare_cmd = app.add_subcommand(
       "compare", "solve one wrench series with several stacks; print a table of CoP margins and ankle effort "
-                 "(relative to the first stack) and plot the CoPs side by side (paper fig. 9)");
+                 "(relative to the first stack, paper fig. 9) and one comparing them as formulations (size, "
+                 "solve times, effort, CoP distances: paper Table 1); plot the CoPs side by side");
   compare_cmd->add_option("configs", compare.configs, "stack configs (YAML), the first is the baseline")
       ->required()
       ->check(CLI::ExistingFile);
