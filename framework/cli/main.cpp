@@ -13,6 +13,7 @@
 #include "cop_plot.hpp"
 #include "forcedist/error.hpp"
 #include "forcedist/plugin_loader.hpp"
+#include "forcedist/series_summary.hpp"
 #include "forcedist/solution_writer.hpp"
 #include "forcedist/stack.hpp"
 #include "forcedist/timing_stats.hpp"
@@ -76,8 +77,7 @@ int runSolve(const SolveOptions& opt) {
   int bad_rows = 0;
   std::vector<double> times, iterations;
   double worst_residual = 0;
-  // Smallest CoP margin of each polygon contact over the feasible rows (m).
-  std::vector<double> min_margin(program.contacts().size(), std::numeric_limits<double>::infinity());
+  SeriesSummary summary(program);  // the smallest CoP margin of each polygon contact
   SeriesTrace trace;
   trace.cop.resize(program.contacts().size());
   trace.normal_force.resize(program.contacts().size());
@@ -118,10 +118,8 @@ int runSolve(const SolveOptions& opt) {
       times.push_back(solution.solve_us);
       iterations.push_back(solution.iterations);
       worst_residual = std::max(worst_residual, solution.wrench_residual);
-      for (size_t c = 0; c < program.contacts().size(); ++c)
-        if (std::isfinite(solution.contacts[c].cop_margin))
-          min_margin[c] = std::min(min_margin[c], solution.contacts[c].cop_margin);
     }
+    summary.add(solution);
     for (size_t c = 0; c < program.contacts().size(); ++c) {
       trace.cop[c].push_back(solved ? solution.contacts[c].cop : Vector2d::Constant(nan));
       trace.normal_force[c].push_back(solved ? solution.contacts[c].normal_force : nan);
@@ -151,9 +149,11 @@ int runSolve(const SolveOptions& opt) {
                 t.median, t.p99, t.max, it.median, it.max, worst_residual);
   std::cerr << line;
   std::string margins;
-  for (size_t c = 0; c < program.contacts().size(); ++c)
-    if (std::isfinite(min_margin[c]))
-      margins += (margins.empty() ? " " : ", ") + program.contacts()[c].name() + " " + millimetres(min_margin[c]) + " mm";
+  const std::vector<ContactSummary> contacts = summary.contacts();
+  for (size_t c = 0; c < contacts.size(); ++c)
+    if (std::isfinite(contacts[c].min_margin))
+      margins += (margins.empty() ? " " : ", ") + program.contacts()[c].name() + " " +
+                 millimetres(contacts[c].min_margin) + " mm";
   if (!margins.empty()) std::cerr << "minimum CoP margin:" << margins << '\n';
   if (!opt.out.empty()) std::cerr << "solutions: " << opt.out << '\n';
   if (!opt.plot.empty()) std::cerr << "plot: " << opt.plot << '\n';
