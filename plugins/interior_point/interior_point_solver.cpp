@@ -136,8 +136,9 @@ class InteriorPointSolver final : public Solver {
   Measures measure() const;
   void takeStep(const PrimalDual& from, double alpha);
   double lineSearch(const Program& program, double alpha, double descent);
-  Outcome iterate(const Program& program, int& iterations,
-                  std::chrono::steady_clock::time_point start);
+  /// `patience`: iterations without a better iterate before the attempt stops.
+  Outcome iterate(const Program& program, int& iterations, std::chrono::steady_clock::time_point start,
+                  int patience = 20);
   bool certifiesInfeasibility(const Program& program, bool thorough);
   void writeSolution(Solution& solution, Outcome outcome, int iterations) const;
   void remember();
@@ -150,7 +151,6 @@ class InteriorPointSolver final : public Solver {
   bool quadratic_ = true;
   bool phase1_ = false;  ///< solving the least-violation problem (certificate search)
   bool may_bail_ = true;  ///< an attempt may stop early for phase 1 (see iterate)
-  int patience_ = 20;     ///< iterations without a better iterate before an attempt stops
   double primal_history_[8] = {};
   double hessian_reference_ = 1.0;  ///< max |∂²φ/∂x_i²|, original units, sets the objective scale
   BlockKkt kkt_;
@@ -642,8 +642,8 @@ void InteriorPointSolver::forcesFromSlacks() {
 void InteriorPointSolver::warmStart() {
   // The previous answer, rescaled to this instance and pushed inside the cones.
   rescale(previous_, 1.0 / F_, c_ * F_, it_);
-  // Each side of a pair goes at least `margin` inside, less when its partner
-  // is large: the pushed pair's product stays within margin × 1e-2, so an
+  // Each side of a pair is pushed inside by up to `margin`, less when its
+  // partner is large: the pushed pair's product stays within margin × 1e-2, so an
   // inactive row's or an unloaded hand's large multiplier does not start the
   // solve far off the central path. (Measured, warm on the reaching motion:
   // hands and feet 4.92 → 3.52 iterations, max 72 → 34; double support
@@ -690,7 +690,8 @@ bool InteriorPointSolver::certifiesInfeasibility(const Program& program, bool th
 }
 
 InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program, int& iterations,
-                                                           std::chrono::steady_clock::time_point start) {
+                                                           std::chrono::steady_clock::time_point start,
+                                                           int patience) {
   const double tol = o_.tolerance;
   // Solution::wrench_residual's normalisation, max(1, ||w||∞), in scaled units.
   b_norm_ = std::max(1.0 / F_, b_.cwiseAbs().maxCoeff());
@@ -737,7 +738,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     if (merit < best_merit_) storeBest(merit, primal);
     if (progress) {
       best_k = k;
-    } else if (k - best_k >= (certifiable ? 2 : patience_)) {
+    } else if (k - best_k >= (certifiable ? 2 : patience)) {
       // Rounding has taken over: near the end, the distance of an active
       // cone's slack to the boundary (~μ) is below the digits of its entries.
       const Outcome stalled = finish(Outcome::stalled);
@@ -947,9 +948,8 @@ void InteriorPointSolver::solve(const Program& program, Solution& solution) noex
   };
   if (o_.warm_start && has_previous_) {
     warmStart();
-    patience_ = 8;  // a warm start that stops improving is abandoned early for a cold one
-    outcome = iterate(program, iterations, start);
-    patience_ = 20;
+    // A warm start that stops improving is abandoned early for a cold one.
+    outcome = iterate(program, iterations, start, 8);
   }
   // A cold start when there was no previous answer or the warm one failed
   // (a stall too: a start pushed against a boundary can stall where a cold one does not).
