@@ -124,6 +124,7 @@ class InteriorPointSolver final : public Solver {
   double maxStep(const PrimalDual& d, double limit) const;
   bool isCentred(double alpha) const;
   double complementarityAfter(double alpha) const;
+  double largestPairAfter(double alpha) const;
   void coldStart(const Program& program);
   void warmStart();
   void forcesFromSlacks();
@@ -132,6 +133,7 @@ class InteriorPointSolver final : public Solver {
     /// The line search's merit: unnormalised (scaled units), so that a step
     /// into a steep region of φ cannot hide behind a larger gradient.
     double descent = 0;
+    double objective_scale = 1;  ///< the gap's normalisation, scaled units
   };
   Measures measure() const;
   void takeStep(const PrimalDual& from, double alpha);
@@ -542,6 +544,17 @@ double InteriorPointSolver::complementarityAfter(double alpha) const {
   return gap / std::max(1, num_lin_ + num_forces_);
 }
 
+// max over pairs of |sᵀz| after a step α along d_ (measure()'s gap, unnormalised).
+double InteriorPointSolver::largestPairAfter(double alpha) const {
+  double largest = 0;
+  for (int l = 0; l < num_lin_; ++l)
+    largest = std::max(largest, std::abs((it_.s_lin[l] + alpha * d_.s_lin[l]) * (it_.z_lin[l] + alpha * d_.z_lin[l])));
+  for (int j = 0; j < num_forces_; ++j)
+    largest = std::max(largest, std::abs((it_.s_cone.segment<3>(3 * j) + alpha * d_.s_cone.segment<3>(3 * j))
+                                             .dot(it_.z_cone.segment<3>(3 * j) + alpha * d_.z_cone.segment<3>(3 * j))));
+  return largest;
+}
+
 bool InteriorPointSolver::isCentred(double alpha) const {
   const double beta = 1e-3;  // (1e-4 saved 3 % more iterations and cost endgame accuracy)
   const double floor = beta * complementarityAfter(alpha);
@@ -763,6 +776,22 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
       res_.c_cone.segment<3>(3 * j) = soc::product(scaling_[j].lambda, scaling_[j].lambda);
     newtonDirection(res_, d_);
     const double alpha_affine = maxStep(d_, 1.0);
+    // Close to the end (μ small) a quadratic stack's iterate may go nearer the
+    // boundary: 1 − √μ instead of 0.99 saves about one iteration in four
+    // (measured: 3.65 → 2.59 warm on the reaching motion). With a
+    // non-quadratic φ it costs iterations instead (its Hessian moves), so 0.99 stays.
+    const double fraction = quadratic_ ? std::max(o_.step_fraction, 1.0 - std::sqrt(mu_)) : o_.step_fraction;
+    // The last step of a quadratic stack: when the affine step alone lands
+    // within the tolerance (its residuals shrink by 1 − α exactly), take it
+    // and skip the corrector's solve; the next check confirms it.
+    if (quadratic_ && !phase1_) {
+      const double alpha = std::min(1.0, fraction * maxStep(d_, 1e300));
+      if ((1.0 - alpha) * primal <= 0.1 * tol && (1.0 - alpha) * dual <= tol &&
+          largestPairAfter(alpha) <= tol * measures.objective_scale) {
+        takeStep(it_, alpha);
+        continue;
+      }
+    }
     double sigma = std::pow(1.0 - alpha_affine, 3);
     // A non-quadratic φ's stationarity lags (its Hessian moves under the
     // step): complementarity racing ahead pins pairs to the boundary with the
@@ -782,11 +811,6 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
       res_.c_cone.segment<3>(3 * j) += rc;
     }
     newtonDirection(res_, d_);
-    // Close to the end (μ small) a quadratic stack's iterate may go nearer the
-    // boundary: 1 − √μ instead of 0.99 saves about one iteration in four
-    // (measured: 3.65 → 2.59 warm on the reaching motion). With a
-    // non-quadratic φ it costs iterations instead (its Hessian moves), so 0.99 stays.
-    const double fraction = quadratic_ ? std::max(o_.step_fraction, 1.0 - std::sqrt(mu_)) : o_.step_fraction;
     double alpha = std::min(1.0, fraction * maxStep(d_, 1e300));
     if (complementarityAfter(alpha) > mu_) {
       // The second-order term misled (far from the path it can): a plain centred step.
@@ -842,6 +866,7 @@ InteriorPointSolver::Measures InteriorPointSolver::measure() const {
   m.dual = res_.x.cwiseAbs().maxCoeff() / std::max(phase1_ ? 1.0 : c_ * F_, gradient_.cwiseAbs().maxCoeff());
   const double objective_scale = std::max(phase1_ ? 1.0 : c_, std::abs(c_ * objective_));
   m.gap = largest_pair_ / objective_scale;
+  m.objective_scale = objective_scale;
   m.descent = m.primal + res_.x.cwiseAbs().maxCoeff() + mu_;
   return m;
 }
