@@ -50,6 +50,7 @@ void BlockKkt::setup(const std::vector<std::vector<int>>& groups, int n, int m) 
     b.v = VectorXd::Zero(nb);
     b.inv_diag = VectorXd::Zero(nb);
     b.fixed_size = m == 6 && hasFixedKernel(nb);
+    if (b.fixed_size) b.T = MatrixXd::Zero(nb + m, nb + m);
     for (int k = 0; k < nb; ++k) {
       block_of_[vars[k]] = static_cast<int>(blocks_.size());
       position_of_[vars[k]] = k;
@@ -64,102 +65,102 @@ void BlockKkt::setup(const std::vector<std::vector<int>>& groups, int n, int m) 
 namespace {
 
 // Fixed-size kernels for the common block sizes (kFixedSizes) with the 6
-// wrench rows. Plain loops with
-// compile-time bounds: the compiler unrolls them, where Eigen's general
-// triangular-solve and GEMM paths cost more in set-up than in arithmetic.
-template <int N>
-bool choleskyInPlace(double* K) {  // column-major, lower triangle
+// wrench rows, and for S. A block factors the augmented matrix [K_b; A_b]
+// (R = N + M rows, column-major, lower triangle) by N steps of right-looking
+// Cholesky: its first N columns become L_b above Z_bᵀ = A_b L_b⁻ᵀ, and the
+// trailing M × M block −Z_bᵀ Z_b. One kernel does what a Cholesky, the forward
+// substitution of A_bᵀ and the product ZᵀZ did, in contiguous column
+// operations with compile-time bounds that the compiler unrolls and
+// vectorises (Eigen's general triangular-solve and GEMM paths cost more in
+// set-up than in arithmetic at these sizes). With N = R it is a plain Cholesky.
+template <int N, int R>
+bool partialCholesky(double* T, double* inv_diag) {
+#pragma GCC unroll 14
   for (int j = 0; j < N; ++j) {
-    double d = K[j + N * j];
-    for (int k = 0; k < j; ++k) d -= K[j + N * k] * K[j + N * k];
-    if (!(d > 0)) return false;
-    d = std::sqrt(d);
-    K[j + N * j] = d;
-    const double inv = 1.0 / d;
-    for (int i = j + 1; i < N; ++i) {
-      double v = K[i + N * j];
-      for (int k = 0; k < j; ++k) v -= K[i + N * k] * K[j + N * k];
-      K[i + N * j] = v * inv;
+    double* cj = T + R * j;
+    if (!(cj[j] > 0)) return false;
+    const double d = std::sqrt(cj[j]), inv = 1.0 / d;
+    cj[j] = d;
+    inv_diag[j] = inv;
+#pragma GCC unroll 20
+    for (int i = j + 1; i < R; ++i) cj[i] *= inv;
+#pragma GCC unroll 20
+    for (int c = j + 1; c < R; ++c) {
+      double* cc = T + R * c;
+      const double l = cj[c];
+#pragma GCC unroll 20
+      for (int i = c; i < R; ++i) cc[i] -= l * cj[i];
     }
   }
   return true;
 }
 
-// L⁻¹ (forward) and L⁻ᵀ (backward) applied to the M columns of Y
-// (column-major N × M), the diagonal inverted once. Several columns: row by
-// row, the inner loops across the independent columns. One column: in column
-// form, so that after each unknown the updates of the others are independent
-// and the dependent chain per row is one multiply-add rather than a dot product.
-template <int N, int M>
-void forwardWithFactor(const double* L, const double* inv_diag, double* Y) {
-  if constexpr (M == 1) {
-    for (int k = 0; k < N; ++k) {
-      const double t = Y[k] * inv_diag[k];
-      Y[k] = t;
-      for (int i = k + 1; i < N; ++i) Y[i] -= L[i + N * k] * t;
-    }
-  } else {
-    for (int i = 0; i < N; ++i) {
-      double t[M];
-      for (int c = 0; c < M; ++c) t[c] = Y[i + N * c];
-      for (int k = 0; k < i; ++k) {
-        const double l = L[i + N * k];
-        for (int c = 0; c < M; ++c) t[c] -= l * Y[k + N * c];
-      }
-      for (int c = 0; c < M; ++c) Y[i + N * c] = t[c] * inv_diag[i];
-    }
+// Forward elimination of v (R entries) through the first N columns of the
+// factor: v[0, N) becomes L⁻¹ v[0, N) and v[N, R) loses Z_bᵀ of it. In column
+// form: after each unknown the updates of the others are independent.
+template <int N, int R>
+void eliminateForward(const double* T, const double* inv_diag, double* v) {
+#pragma GCC unroll 14
+  for (int k = 0; k < N; ++k) {
+    const double t = v[k] * inv_diag[k];
+    v[k] = t;
+#pragma GCC unroll 20
+    for (int i = k + 1; i < R; ++i) v[i] -= T[i + R * k] * t;
   }
 }
 
-template <int N>
-void backwardWithFactor(const double* L, const double* inv_diag, double* y) {
+// Back substitution with the factor's transpose: x[N, R) known, x[0, N)
+// holding the right-hand side on entry and L⁻ᵀ (x[0, N) − Z_b x[N, R)) on exit.
+template <int N, int R>
+void substituteBackward(const double* T, const double* inv_diag, double* x) {
+#pragma GCC unroll 14
   for (int k = N - 1; k >= 0; --k) {
-    const double t = y[k] * inv_diag[k];
-    y[k] = t;
-    for (int i = 0; i < k; ++i) y[i] -= L[k + N * i] * t;
+    double t = x[k];
+#pragma GCC unroll 20
+    for (int i = k + 1; i < R; ++i) t -= T[i + R * k] * x[i];
+    x[k] = t * inv_diag[k];
   }
 }
 
-// (L Lᵀ)⁻¹ y.
-template <int N>
-void solveWithFactor(const double* L, const double* inv_diag, double* y) {
-  forwardWithFactor<N, 1>(L, inv_diag, y);
-  backwardWithFactor<N>(L, inv_diag, y);
-}
-
 template <int N, int M>
-bool factorFixed(BlockKkt::Block& b, double primal_reg, MatrixXd& S_storage) {
-  double* K = b.K.data();
-  for (int i = 0; i < N; ++i) K[i + N * i] += primal_reg;
-  if (!choleskyInPlace<N>(K)) return false;
-  for (int i = 0; i < N; ++i) b.inv_diag[i] = 1.0 / K[i + N * i];
-  // Half the work of K⁻¹ A_bᵀ: only the forward substitution, then S += ZᵀZ.
-  b.Z = b.At;
-  forwardWithFactor<N, M>(K, b.inv_diag.data(), b.Z.data());
-  Eigen::Map<const Eigen::Matrix<double, N, M>> Z(b.Z.data());
-  Eigen::Map<Eigen::Matrix<double, M, M>> S(S_storage.data());
-  S += Z.transpose().lazyProduct(Z);
+bool factorFixed(BlockKkt::Block& b, double primal_reg, MatrixXd& S) {
+  constexpr int R = N + M;
+  double* T = b.T.data();
+  const double* K = b.K.data();
+  const double* At = b.At.data();
+  for (int j = 0; j < N; ++j) {
+    for (int i = j; i < N; ++i) T[i + R * j] = K[i + N * j];
+    T[j + R * j] += primal_reg;
+    for (int c = 0; c < M; ++c) T[N + c + R * j] = At[j + N * c];
+  }
+  for (int j = N; j < R; ++j)
+    for (int i = j; i < R; ++i) T[i + R * j] = 0.0;
+  if (!partialCholesky<N, R>(T, b.inv_diag.data())) return false;
+  // S += Z_bᵀ Z_b, lower triangle (all that the factorisation of S reads).
+  for (int j = 0; j < M; ++j)
+    for (int i = j; i < M; ++i) S(i, j) -= T[N + i + R * (N + j)];
   return true;
 }
 
-// v = L⁻¹ rx_b and g += Zᵀ v (= A_b K_b⁻¹ rx_b).
+// v = L⁻¹ rx_b and g += Z_bᵀ v: [rx_b; 0] eliminated through the augmented factor.
 template <int N, int M>
 void forwardFixed(BlockKkt::Block& b, const VectorXd& rx, VectorXd& g) {
-  double* v = b.v.data();
+  double v[N + M];
   for (int k = 0; k < N; ++k) v[k] = rx[b.vars[k]];
-  forwardWithFactor<N, 1>(b.K.data(), b.inv_diag.data(), v);
-  Eigen::Map<const Eigen::Matrix<double, N, M>> Z(b.Z.data());
-  Eigen::Map<Eigen::Matrix<double, M, 1>>(g.data()) += Z.transpose().lazyProduct(Eigen::Map<const Eigen::Matrix<double, N, 1>>(v));
+  for (int c = 0; c < M; ++c) v[N + c] = 0.0;
+  eliminateForward<N, N + M>(b.T.data(), b.inv_diag.data(), v);
+  for (int k = 0; k < N; ++k) b.v[k] = v[k];
+  for (int c = 0; c < M; ++c) g[c] -= v[N + c];
 }
 
-// dx_b = L⁻ᵀ (v − Z dy) = K_b⁻¹ (rx_b − A_bᵀ dy).
+// dx_b = L⁻ᵀ (v − Z_b dy) = K_b⁻¹ (rx_b − A_bᵀ dy).
 template <int N, int M>
 void backwardFixed(BlockKkt::Block& b, const VectorXd& dy, VectorXd& dx) {
-  Eigen::Map<const Eigen::Matrix<double, N, M>> Z(b.Z.data());
-  Eigen::Matrix<double, N, 1> v = Eigen::Map<const Eigen::Matrix<double, N, 1>>(b.v.data());
-  v -= Z.lazyProduct(Eigen::Map<const Eigen::Matrix<double, M, 1>>(dy.data()));
-  backwardWithFactor<N>(b.K.data(), b.inv_diag.data(), v.data());
-  for (int k = 0; k < N; ++k) dx[b.vars[k]] = v[k];
+  double x[N + M];
+  for (int k = 0; k < N; ++k) x[k] = b.v[k];
+  for (int c = 0; c < M; ++c) x[N + c] = dy[c];
+  substituteBackward<N, N + M>(b.T.data(), b.inv_diag.data(), x);
+  for (int k = 0; k < N; ++k) dx[b.vars[k]] = x[k];
 }
 
 }  // namespace
@@ -183,9 +184,7 @@ bool BlockKkt::factor(double primal_reg, double dual_reg, double soft) {
   S_.diagonal().array() += dual_reg;
   S_.diagonal().head(std::min<Eigen::Index>(6, S_.rows())).array() += soft;
   if (S_.rows() == 6) {
-    if (!choleskyInPlace<6>(S_.data())) return false;
-    for (int i = 0; i < 6; ++i) s_inv_diag_[i] = 1.0 / S_(i, i);
-    return true;
+    return partialCholesky<6, 6>(S_.data(), s_inv_diag_.data());
   }
   Eigen::LLT<Eigen::Ref<MatrixXd>> llt(S_);
   return llt.info() == Eigen::Success;
@@ -202,7 +201,8 @@ void BlockKkt::solve(const VectorXd& rx, const VectorXd& ry, VectorXd& dx, Vecto
   }
   dy = g_;
   if (S_.rows() == 6) {
-    solveWithFactor<6>(S_.data(), s_inv_diag_.data(), dy.data());
+    eliminateForward<6, 6>(S_.data(), s_inv_diag_.data(), dy.data());
+    substituteBackward<6, 6>(S_.data(), s_inv_diag_.data(), dy.data());
   } else {
     S_.triangularView<Eigen::Lower>().solveInPlace(dy);
     S_.triangularView<Eigen::Lower>().adjoint().solveInPlace(dy);

@@ -58,7 +58,9 @@ class BlockKkt {
     std::vector<int> vars;  ///< global indices, sorted
     MatrixXd K;             ///< n_b × n_b; its lower triangle holds L_b after factor()
     MatrixXd At;            ///< n_b × m: the block's columns of A, transposed
-    MatrixXd Z;             ///< L_b⁻¹ A_bᵀ, so that A_b K_b⁻¹ A_bᵀ = Zᵀ Z
+    MatrixXd Z;             ///< L_b⁻¹ A_bᵀ, so that A_b K_b⁻¹ A_bᵀ = Zᵀ Z (dynamic-size blocks)
+    /// Fixed-size blocks: [K_b; A_b] factored in place, L_b above Zᵀ (n_b + m square).
+    MatrixXd T;
     VectorXd v;             ///< scratch for one right-hand side
     VectorXd inv_diag;      ///< 1 / diag(L_b) (fixed-size kernels)
     /// Factored by a fixed-size kernel (sizes 3, 12 and 14 with the 6 wrench

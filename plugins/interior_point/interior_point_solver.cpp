@@ -775,7 +775,8 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     for (int j = 0; j < num_forces_; ++j)
       res_.c_cone.segment<3>(3 * j) = soc::product(scaling_[j].lambda, scaling_[j].lambda);
     newtonDirection(res_, d_);
-    const double alpha_affine = maxStep(d_, 1.0);
+    const double step_affine = maxStep(d_, 1e300);  // to the boundary
+    const double alpha_affine = std::min(1.0, step_affine);
     // Close to the end (μ small) a quadratic stack's iterate may go nearer the
     // boundary: 1 − √μ instead of 0.99 saves about one iteration in four
     // (measured: 3.65 → 2.59 warm on the reaching motion). With a
@@ -785,7 +786,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     // within the tolerance (its residuals shrink by 1 − α exactly), take it
     // and skip the corrector's solve; the next check confirms it.
     if (quadratic_ && !phase1_) {
-      const double alpha = std::min(1.0, fraction * maxStep(d_, 1e300));
+      const double alpha = std::min(1.0, fraction * step_affine);
       if ((1.0 - alpha) * primal <= 0.1 * tol && (1.0 - alpha) * dual <= tol &&
           largestPairAfter(alpha) <= tol * measures.objective_scale) {
         takeStep(it_, alpha);
