@@ -123,6 +123,8 @@ class InteriorPointSolver final : public Solver {
   void stationarityOf(const Residuals& r, const PrimalDual& d, VectorXd& out);
   double maxStep(const PrimalDual& d, double limit) const;
   bool isCentred(double alpha) const;
+  void expandGapAlongDirection();
+  /// The mean pair product after a step α along d_ (expandGapAlongDirection first).
   double complementarityAfter(double alpha) const;
   double largestPairAfter(double alpha) const;
   void coldStart(const Program& program);
@@ -186,6 +188,7 @@ class InteriorPointSolver final : public Solver {
   VectorXd q_lin_, rhs_x_, rhs_y_;
   VectorXd block_scratch_;  ///< as long as the largest block
   PrimalDual d_;
+  double gap_along_[3] = {};  ///< mean sᵀz along d_: coefficients of 1, α, α²
   PrimalDual base_;  ///< the iterate a line search steps from
   Vector6d certificate_ = Vector6d::Zero();
 
@@ -535,13 +538,30 @@ void InteriorPointSolver::stationarityOf(const Residuals& r, const PrimalDual& d
   for (int l = 0; l < num_lin_; ++l) addRowTimes(lin_[l], kkt_.block(lin_[l].block).vars, d.z_lin[l], out);
 }
 
+// The mean pair sᵀz along d_ is a quadratic in α: its coefficients once per
+// direction, and every step length tried after that costs nothing.
+void InteriorPointSolver::expandGapAlongDirection() {
+  double g0 = 0, g1 = 0, g2 = 0;
+  for (int l = 0; l < num_lin_; ++l) {
+    g0 += it_.s_lin[l] * it_.z_lin[l];
+    g1 += it_.s_lin[l] * d_.z_lin[l] + d_.s_lin[l] * it_.z_lin[l];
+    g2 += d_.s_lin[l] * d_.z_lin[l];
+  }
+  for (int j = 0; j < num_forces_; ++j) {
+    const auto s = it_.s_cone.segment<3>(3 * j), z = it_.z_cone.segment<3>(3 * j);
+    const auto ds = d_.s_cone.segment<3>(3 * j), dz = d_.z_cone.segment<3>(3 * j);
+    g0 += s.dot(z);
+    g1 += s.dot(dz) + ds.dot(z);
+    g2 += ds.dot(dz);
+  }
+  const double pairs = std::max(1, num_lin_ + num_forces_);
+  gap_along_[0] = g0 / pairs;
+  gap_along_[1] = g1 / pairs;
+  gap_along_[2] = g2 / pairs;
+}
+
 double InteriorPointSolver::complementarityAfter(double alpha) const {
-  double gap = 0;
-  for (int l = 0; l < num_lin_; ++l) gap += (it_.s_lin[l] + alpha * d_.s_lin[l]) * (it_.z_lin[l] + alpha * d_.z_lin[l]);
-  for (int j = 0; j < num_forces_; ++j)
-    gap += (it_.s_cone.segment<3>(3 * j) + alpha * d_.s_cone.segment<3>(3 * j))
-               .dot(it_.z_cone.segment<3>(3 * j) + alpha * d_.z_cone.segment<3>(3 * j));
-  return gap / std::max(1, num_lin_ + num_forces_);
+  return gap_along_[0] + alpha * (gap_along_[1] + alpha * gap_along_[2]);
 }
 
 // max over pairs of |sᵀz| after a step α along d_ (measure()'s gap, unnormalised).
@@ -812,6 +832,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
       res_.c_cone.segment<3>(3 * j) += rc;
     }
     newtonDirection(res_, d_);
+    expandGapAlongDirection();
     double alpha = std::min(1.0, fraction * maxStep(d_, 1e300));
     if (complementarityAfter(alpha) > mu_) {
       // The second-order term misled (far from the path it can): a plain centred step.
@@ -821,6 +842,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
         res_.c_cone[3 * j] -= std::max(sigma, 0.1) * mu_;
       }
       newtonDirection(res_, d_);
+      expandGapAlongDirection();
       alpha = std::min(1.0, fraction * maxStep(d_, 1e300));
     }
     // Stay in a neighbourhood of the central path: a pair far more complementary
