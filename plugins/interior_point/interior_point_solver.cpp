@@ -93,8 +93,8 @@ inline void addRowTimes(const InequalityRow& row, const std::vector<int>& vars, 
 }
 
 /// D f = (μ fz, fx, fy) and Dᵀ v = (v1, v2, μ v0).
-inline Vector3d applyD(const Vector3d& f, double mu) { return Vector3d(mu * f.z(), f.x(), f.y()); }
-inline Vector3d applyDt(const Vector3d& v, double mu) { return Vector3d(v[1], v[2], mu * v[0]); }
+inline Vector3d applyD(const soc::Vec3& f, double mu) { return Vector3d(mu * f.z(), f.x(), f.y()); }
+inline Vector3d applyDt(const soc::Vec3& v, double mu) { return Vector3d(v[1], v[2], mu * v[0]); }
 
 class InteriorPointSolver final : public Solver {
  public:
@@ -410,7 +410,7 @@ void InteriorPointSolver::computeResiduals() {
   }
   for (int j = 0; j < num_forces_; ++j) {
     const ConeSlot& c = cones_[j];
-    const Vector3d z = it_.z_cone.segment<3>(3 * j);
+    const auto z = it_.z_cone.segment<3>(3 * j);
     const double pair = it_.s_cone.segment<3>(3 * j).dot(z);
     gap += pair;
     largest_pair_ = std::max(largest_pair_, std::abs(pair));
@@ -431,7 +431,7 @@ bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
       sc.W_inv2.setIdentity();
       sc.lambda = Vector3d(1, 0, 0);
     } else {
-      const Vector3d s = it_.s_cone.segment<3>(3 * j), z = it_.z_cone.segment<3>(3 * j);
+      const auto s = it_.s_cone.segment<3>(3 * j), z = it_.z_cone.segment<3>(3 * j);
       const double ns = soc::lorentzNorm(s), nz = soc::lorentzNorm(z);
       jnorm2_s_[j] = ns * ns;
       jnorm2_z_[j] = nz * nz;

@@ -11,16 +11,21 @@
 
 namespace forcedist::plugins::soc {
 
+/// The cone functions read 3-vectors in place (a segment of a long vector is
+/// not copied: a copy's 16 + 8-byte stores then read back as 8 + 16 bytes
+/// defeat the CPU's store forwarding, measured at 9 % of a solve in maxStep).
+using Vec3 = Eigen::Ref<const Vector3d>;
+
 /// sqrt(t² − ||u||²), computed as sqrt((t − ||u||)(t + ||u||)) to keep digits
 /// near the boundary; 0 outside the interior.
-inline double lorentzNorm(const Vector3d& v) {
+inline double lorentzNorm(const Vec3& v) {
   const double r = v.tail<2>().norm();
   const double d = (v[0] - r) * (v[0] + r);
   return d > 0 ? std::sqrt(d) : 0.0;
 }
 
 /// a ∘ b = (aᵀb, a0 b1 + b0 a1).
-inline Vector3d product(const Vector3d& a, const Vector3d& b) {
+inline Vector3d product(const Vec3& a, const Vec3& b) {
   Vector3d out;
   out[0] = a.dot(b);
   out.tail<2>() = a[0] * b.tail<2>() + b[0] * a.tail<2>();
@@ -28,7 +33,7 @@ inline Vector3d product(const Vector3d& a, const Vector3d& b) {
 }
 
 /// u with λ ∘ u = r (λ in the interior).
-inline Vector3d divide(const Vector3d& lambda, const Vector3d& r) {
+inline Vector3d divide(const Vec3& lambda, const Vec3& r) {
   using L = long double;
   const L norm1 = std::sqrt(L(lambda[1]) * lambda[1] + L(lambda[2]) * lambda[2]);
   const L det = (L(lambda[0]) - norm1) * (L(lambda[0]) + norm1);
@@ -39,7 +44,7 @@ inline Vector3d divide(const Vector3d& lambda, const Vector3d& r) {
 
 /// 1/α for the largest α ≥ 0 with s + α d ∈ Q (≤ 0: any α), given
 /// c = sᵀJs > 0 computed once per iterate (see maxStep).
-inline double boundaryRate(const Vector3d& s, double c, const Vector3d& d) {
+inline double boundaryRate(const Vec3& s, double c, const Vec3& d) {
   const double a = d[0] * d[0] - d.tail<2>().squaredNorm();
   const double b = s[0] * d[0] - s.tail<2>().dot(d.tail<2>());
   const double root = std::sqrt(std::max(0.0, b * b - a * c));
@@ -50,7 +55,7 @@ inline double boundaryRate(const Vector3d& s, double c, const Vector3d& d) {
 /// only when the cone's rate can exceed `rate` (rate > 0): the rate is the larger
 /// root of q(β) = a + 2bβ + cβ² (c > 0), which exceeds `rate` only if
 /// q(rate) < 0 or `rate` lies left of the vertex −b/c. Most cones do not bind.
-inline double maxBoundaryRate(double rate, const Vector3d& s, double c, const Vector3d& d) {
+inline double maxBoundaryRate(double rate, const Vec3& s, double c, const Vec3& d) {
   const double a = d[0] * d[0] - d.tail<2>().squaredNorm();
   const double b = s[0] * d[0] - s.tail<2>().dot(d.tail<2>());
   if (a + rate * (2 * b + c * rate) >= 0 && rate * c >= -b) return rate;
@@ -62,7 +67,7 @@ inline double maxBoundaryRate(double rate, const Vector3d& s, double c, const Ve
 /// With a = dᵀJd, b = sᵀJd, c = sᵀJs > 0, the boundary is a + 2bβ + cβ² = 0 in
 /// β = 1/α, and 1/α_max is its larger root (b² ≥ ac inside the cone); the
 /// root is taken in the form that does not cancel.
-inline double maxStep(const Vector3d& s, const Vector3d& d) {
+inline double maxStep(const Vec3& s, const Vec3& d) {
   const double r = s.tail<2>().norm();
   const double c = (s[0] - r) * (s[0] + r);
   if (!(c > 0)) return 0.0;
@@ -79,7 +84,7 @@ struct Scaling {
   Vector3d lambda;
 };
 
-inline bool computeScaling(const Vector3d& s, const Vector3d& z, double ns, double nz, Scaling& out) {
+inline bool computeScaling(const Vec3& s, const Vec3& z, double ns, double nz, Scaling& out) {
   if (!(ns > 0) || !(nz > 0)) return false;
   const Vector3d sb = s / ns, zb = z / nz;
   const double gamma = std::sqrt(0.5 * (1.0 + sb.dot(zb)));
@@ -107,7 +112,7 @@ inline bool computeScaling(const Vector3d& s, const Vector3d& z, double ns, doub
   return std::isfinite(out.W_inv2.sum()) && std::isfinite(out.lambda.sum());
 }
 
-inline bool computeScaling(const Vector3d& s, const Vector3d& z, Scaling& out) {
+inline bool computeScaling(const Vec3& s, const Vec3& z, Scaling& out) {
   return computeScaling(s, z, lorentzNorm(s), lorentzNorm(z), out);
 }
 
@@ -116,7 +121,7 @@ inline bool computeScaling(const Vector3d& s, const Vector3d& z, Scaling& out) {
 /// small value means the pair is close to losing interiority. With
 /// d² = ||s||_J² ||z||_J², λ_min² = d² / (sᵀz + sqrt((sᵀz)² − d²)): three
 /// square roots (this runs per cone per backtracking step).
-inline double scaledMinEigenvalueSquared(const Vector3d& s, const Vector3d& z) {
+inline double scaledMinEigenvalueSquared(const Vec3& s, const Vec3& z) {
   const double rs = s.tail<2>().norm(), rz = z.tail<2>().norm();
   const double cs = (s[0] - rs) * (s[0] + rs), cz = (z[0] - rz) * (z[0] + rz);
   if (!(cs > 0) || !(cz > 0)) return 0.0;
