@@ -89,26 +89,23 @@ inline bool computeScaling(const Vec3& s, const Vec3& z, double ns, double nz, S
   const Vector3d sb = s / ns, zb = z / nz;
   const double gamma = std::sqrt(0.5 * (1.0 + sb.dot(zb)));
   const double a = (sb[0] + zb[0]) / (2.0 * gamma);
-  const Vector2d q = (sb.tail<2>() - zb.tail<2>()) / (2.0 * gamma);
+  const double q1 = (sb[1] - zb[1]) / (2.0 * gamma), q2 = (sb[2] - zb[2]) / (2.0 * gamma);
   const double eta = std::sqrt(ns / nz);
-  const Eigen::Matrix2d boost = Eigen::Matrix2d::Identity() + q * q.transpose() / (1.0 + a);
-  out.W(0, 0) = a;
-  out.W.block<1, 2>(0, 1) = q.transpose();
-  out.W.block<2, 1>(1, 0) = q;
-  out.W.block<2, 2>(1, 1) = boost;
-  out.W_inv = out.W;
-  out.W_inv.block<1, 2>(0, 1) = -q.transpose();
-  out.W_inv.block<2, 1>(1, 0) = -q;
-  // W⁻² = (2 v vᵀ − J)/η² with v = J w̄.
-  const Vector3d v(a, -q.x(), -q.y());
-  out.W_inv2 = 2.0 * v * v.transpose();
-  out.W_inv2(0, 0) -= 1.0;
-  out.W_inv2(1, 1) += 1.0;
-  out.W_inv2(2, 2) += 1.0;
-  out.W_inv2 /= eta * eta;
-  out.lambda.noalias() = eta * (out.W * z);
-  out.W *= eta;
-  out.W_inv /= eta;
+  // The entries from scalars, each matrix written once: a matrix written in
+  // pieces and read back at once stalls store forwarding.
+  const double b11 = 1.0 + q1 * q1 / (1.0 + a), b12 = q1 * q2 / (1.0 + a), b22 = 1.0 + q2 * q2 / (1.0 + a);
+  const double l0 = a * z[0] + q1 * z[1] + q2 * z[2];
+  const double l1 = q1 * z[0] + b11 * z[1] + b12 * z[2];
+  const double l2 = q2 * z[0] + b12 * z[1] + b22 * z[2];
+  out.lambda = Vector3d(eta * l0, eta * l1, eta * l2);
+  out.W << eta * a, eta * q1, eta * q2, eta * q1, eta * b11, eta * b12, eta * q2, eta * b12, eta * b22;
+  out.W_inv << a / eta, -q1 / eta, -q2 / eta, -q1 / eta, b11 / eta, b12 / eta, -q2 / eta, b12 / eta, b22 / eta;
+  // W⁻² = (2 v vᵀ − J)/η² with v = J w̄ = (a, −q1, −q2).
+  const double e2 = eta * eta;
+  const double v0 = a, v1 = -q1, v2 = -q2;
+  out.W_inv2 << (2.0 * v0 * v0 - 1.0) / e2, 2.0 * v0 * v1 / e2, 2.0 * v0 * v2 / e2,  //
+      2.0 * v1 * v0 / e2, (2.0 * v1 * v1 + 1.0) / e2, 2.0 * v1 * v2 / e2,            //
+      2.0 * v2 * v0 / e2, 2.0 * v2 * v1 / e2, (2.0 * v2 * v2 + 1.0) / e2;
   return std::isfinite(out.W_inv2.sum()) && std::isfinite(out.lambda.sum());
 }
 
