@@ -44,12 +44,12 @@ void BlockKkt::setup(const std::vector<std::vector<int>>& groups, int n, int m) 
     Block b;
     b.vars = vars;
     const int nb = static_cast<int>(vars.size());
-    b.K = MatrixXd::Zero(nb, nb);
+    b.fixed_size = m == 6 && hasFixedKernel(nb);
+    if (!b.fixed_size) b.K = MatrixXd::Zero(nb, nb);
     b.At = MatrixXd::Zero(nb, m);
-    b.Z = MatrixXd::Zero(nb, m);
+    if (!b.fixed_size) b.Z = MatrixXd::Zero(nb, m);
     b.v = VectorXd::Zero(nb);
     b.inv_diag = VectorXd::Zero(nb);
-    b.fixed_size = m == 6 && hasFixedKernel(nb);
     if (b.fixed_size) b.T = MatrixXd::Zero(nb + m, nb + m);
     for (int k = 0; k < nb; ++k) {
       block_of_[vars[k]] = static_cast<int>(blocks_.size());
@@ -125,11 +125,9 @@ void substituteBackward(const double* T, const double* inv_diag, double* x) {
 template <int N, int M>
 bool factorFixed(BlockKkt::Block& b, double primal_reg, MatrixXd& S) {
   constexpr int R = N + M;
-  double* T = b.T.data();
-  const double* K = b.K.data();
+  double* T = b.T.data();  // K_b assembled in its top-left corner
   const double* At = b.At.data();
   for (int j = 0; j < N; ++j) {
-    for (int i = j; i < N; ++i) T[i + R * j] = K[i + N * j];
     T[j + R * j] += primal_reg;
     for (int c = 0; c < M; ++c) T[N + c + R * j] = At[j + N * c];
   }

@@ -56,7 +56,7 @@ class BlockKkt {
  public:
   struct Block {
     std::vector<int> vars;  ///< global indices, sorted
-    MatrixXd K;             ///< n_b × n_b; its lower triangle holds L_b after factor()
+    MatrixXd K;             ///< dynamic-size blocks: n_b × n_b; its lower triangle holds L_b after factor()
     MatrixXd At;            ///< n_b × m: the block's columns of A, transposed
     MatrixXd Z;             ///< L_b⁻¹ A_bᵀ, so that A_b K_b⁻¹ A_bᵀ = Zᵀ Z (dynamic-size blocks)
     /// Fixed-size blocks: [K_b; A_b] factored in place, L_b above Zᵀ (n_b + m square).
@@ -67,6 +67,12 @@ class BlockKkt {
     /// rows: a point, four vertices, four vertices with cop_margin's
     /// auxiliaries), else by Eigen's dynamic-size one.
     bool fixed_size = false;
+    /// Where K_b is assembled before factor(): T's top-left corner or K.
+    Eigen::Ref<MatrixXd> matrix() {
+      const Eigen::Index nb = static_cast<Eigen::Index>(vars.size());
+      if (fixed_size) return T.topLeftCorner(nb, nb);
+      return K;
+    }
   };
 
   void setup(const std::vector<std::vector<int>>& groups, int num_variables, int num_rows);

@@ -449,13 +449,13 @@ bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
   }
 
   for (double reg : {1e-13, 1e-10, 1e-7}) {
-    for (int bi = 0; bi < kkt_.numBlocks(); ++bi) kkt_.block(bi).K = hessian_scale * hessian_[bi];
+    for (int bi = 0; bi < kkt_.numBlocks(); ++bi) kkt_.block(bi).matrix() = hessian_scale * hessian_[bi];
     for (int j = 0; j < num_forces_; ++j) {
       const ConeSlot& c = cones_[j];
       // (Dᵀ M D)_ab = σ_a σ_b M_π(a)π(b) with π = (1, 2, 0), σ = (1, 1, μ).
       const int pi[3] = {1, 2, 0};
       const double sigma[3] = {1.0, 1.0, c.mu};
-      MatrixXd& K = kkt_.block(c.block).K;
+      Eigen::Ref<MatrixXd> K = kkt_.block(c.block).matrix();
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b)
           K(c.position + a, c.position + b) += sigma[a] * sigma[b] * scaling_[j].W_inv2(pi[a], pi[b]);
@@ -463,7 +463,7 @@ bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
     for (int l = 0; l < num_lin_; ++l) {
       const InequalityRow& row = lin_[l];
       const double d = ratio_lin_[l];
-      MatrixXd& K = kkt_.block(row.block).K;
+      Eigen::Ref<MatrixXd> K = kkt_.block(row.block).matrix();
       for (size_t a = 0; a < row.positions.size(); ++a)
         for (size_t b = 0; b < row.positions.size(); ++b)
           K(row.positions[a], row.positions[b]) += d * row.coefficients[a] * row.coefficients[b];
