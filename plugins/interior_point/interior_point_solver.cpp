@@ -449,7 +449,16 @@ bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
   }
 
   for (double reg : {1e-13, 1e-10, 1e-7}) {
-    for (int bi = 0; bi < kkt_.numBlocks(); ++bi) kkt_.block(bi).matrix() = hessian_scale * hessian_[bi];
+    for (int bi = 0; bi < kkt_.numBlocks(); ++bi) {
+      BlockKkt::Block& b = kkt_.block(bi);
+      const int nb = static_cast<int>(b.vars.size());
+      if (!(b.fixed_size && withFixedSize(nb, [&](auto n) {
+            // (a fixed-size copy: the dynamic one costs more than the arithmetic)
+            Eigen::Map<Eigen::Matrix<double, n, n>, 0, Eigen::OuterStride<n + 6>>(b.T.data()) =
+                hessian_scale * Eigen::Map<const Eigen::Matrix<double, n, n>>(hessian_[bi].data());
+          })))
+        b.matrix() = hessian_scale * hessian_[bi];
+    }
     for (int j = 0; j < num_forces_; ++j) {
       const ConeSlot& c = cones_[j];
       // (Dᵀ M D)_ab = σ_a σ_b M_π(a)π(b) with π = (1, 2, 0), σ = (1, 1, μ).
