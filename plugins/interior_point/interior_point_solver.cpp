@@ -139,6 +139,7 @@ class InteriorPointSolver final : public Solver {
   };
   Measures measure() const;
   void takeStep(const PrimalDual& from, double alpha);
+  void advanceQuadraticModel(double alpha);
   double lineSearch(const Program& program, double alpha, double descent);
   /// `patience`: iterations without a better iterate before the attempt stops.
   Outcome iterate(const Program& program, int& iterations, std::chrono::steady_clock::time_point start,
@@ -186,7 +187,8 @@ class InteriorPointSolver final : public Solver {
   VectorXd lambda_lin_, ratio_lin_, inv_s_lin_, inv_z_lin_;  ///< per row: √(sz), z/s, 1/s, 1/z (assembleAndFactor)
   VectorXd jnorm2_s_, jnorm2_z_;  ///< sᵀJs, zᵀJz per cone at the iterate (step lengths)
   VectorXd q_lin_, rhs_x_, rhs_y_;
-  VectorXd block_scratch_;  ///< as long as the largest block
+  VectorXd block_scratch_, block_hessian_scratch_;  ///< as long as the largest block
+  VectorXd hessian_times_dx_;  ///< H̃ dx for the direction stationarityOf saw last (advanceQuadraticModel)
   PrimalDual d_;
   double gap_along_[3] = {};  ///< mean sᵀz along d_: coefficients of 1, α, α²
   PrimalDual base_;  ///< the iterate a line search steps from
@@ -309,6 +311,8 @@ void InteriorPointSolver::setup(const Program& program) {
   for (int bi = 0; bi < kkt_.numBlocks(); ++bi)
     largest_block = std::max(largest_block, static_cast<int>(kkt_.block(bi).vars.size()));
   block_scratch_ = VectorXd::Zero(largest_block);
+  block_hessian_scratch_ = VectorXd::Zero(largest_block);
+  hessian_times_dx_ = VectorXd::Zero(n_);
   for (PrimalDual* v : {&it_, &best_, &previous_, &d_, &base_}) v->resize(n_, m_, num_lin_, num_forces_);
   scaling_.resize(num_forces_);
   jnorm2_s_ = VectorXd::Ones(num_forces_);
@@ -532,17 +536,26 @@ void InteriorPointSolver::stationarityOf(const Residuals& r, const PrimalDual& d
     const int nb = static_cast<int>(b.vars.size());
     for (int k = 0; k < nb; ++k) b.v[k] = d.x[b.vars[k]];
     auto t = block_scratch_.head(nb);  // H̃_b dx_b + A_bᵀ dy
+    auto h = block_hessian_scratch_.head(nb);  // H̃_b dx_b
     if (!(m_ == 6 && withFixedSize(nb, [&](auto n) {
           Eigen::Map<Eigen::Matrix<double, n, 1>> tn(t.data());
+          Eigen::Map<Eigen::Matrix<double, n, 1>> hn(h.data());
           tn.noalias() = Eigen::Map<const Eigen::Matrix<double, n, 6>>(b.At.data()) * d.y.head<6>();
-          if (hessian_scale != 0.0)
-            tn.noalias() += hessian_scale * (Eigen::Map<const Eigen::Matrix<double, n, n>>(hessian_[bi].data()) *
-                                             Eigen::Map<const Eigen::Matrix<double, n, 1>>(b.v.data()));
+          if (hessian_scale != 0.0) {
+            hn.noalias() = hessian_scale * (Eigen::Map<const Eigen::Matrix<double, n, n>>(hessian_[bi].data()) *
+                                            Eigen::Map<const Eigen::Matrix<double, n, 1>>(b.v.data()));
+            tn += hn;
+          }
         }))) {
       t.noalias() = b.At * d.y;
-      if (hessian_scale != 0.0) t.noalias() += hessian_scale * (hessian_[bi] * b.v);
+      if (hessian_scale != 0.0) {
+        h.noalias() = hessian_scale * (hessian_[bi] * b.v);
+        t += h;
+      }
     }
     for (int k = 0; k < nb; ++k) out[b.vars[k]] += t[k];
+    if (hessian_scale != 0.0)
+      for (int k = 0; k < nb; ++k) hessian_times_dx_[b.vars[k]] = h[k];
   }
   for (int l = 0; l < num_lin_; ++l) addRowTimes(lin_[l], kkt_.block(lin_[l].block).vars, d.z_lin[l], out);
 }
@@ -754,7 +767,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     if (outcome == Outcome::max_iterations && best_primal_ <= 0.1 * tol) return Outcome::stalled;
     return outcome;
   };
-  bool evaluated = false;  // the line search has left the iterate evaluated
+  bool evaluated = false;  // the step has left the iterate evaluated (line search, quadratic model)
   for (int k = 0;; ++k) {
     if (!evaluated) {
       if (!evaluate(program, !quadratic_)) return finish(Outcome::numerical_error);
@@ -818,7 +831,10 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
       const double alpha = std::min(1.0, fraction * step_affine);
       if ((1.0 - alpha) * primal <= 0.1 * tol && (1.0 - alpha) * dual <= tol &&
           largestPairAfter(alpha) <= tol * measures.objective_scale) {
+        advanceQuadraticModel(alpha);
         takeStep(it_, alpha);
+        computeResiduals();
+        evaluated = true;
         continue;
       }
     }
@@ -869,8 +885,13 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     if (quadratic_)
       for (int backtrack = 0; backtrack < 8 && complementarityAfter(alpha) > mu_; ++backtrack) alpha *= 0.5;
     if (!(alpha > 0)) return finish(Outcome::numerical_error);
-    if (quadratic_ || phase1_) {
+    if (phase1_) {
       takeStep(it_, alpha);
+    } else if (quadratic_) {
+      advanceQuadraticModel(alpha);
+      takeStep(it_, alpha);
+      computeResiduals();
+      evaluated = true;
     } else {
       // φ is not its quadratic model: backtrack until the KKT residual drops.
       if (!(lineSearch(program, alpha, measures.descent) > 0)) return finish(Outcome::numerical_error);
@@ -886,6 +907,15 @@ void InteriorPointSolver::takeStep(const PrimalDual& from, double alpha) {
   it_.z_lin = from.z_lin + alpha * d_.z_lin;
   it_.s_cone = from.s_cone + alpha * d_.s_cone;
   it_.z_cone = from.z_cone + alpha * d_.z_cone;
+}
+
+// A quadratic φ along a step α d_ (call before takeStep): its gradient and
+// value follow from H̃ dx, which stationarityOf computed with the direction,
+// so the terms are not evaluated again (8 % of a solve on the sweep).
+void InteriorPointSolver::advanceQuadraticModel(double alpha) {
+  const double along = gradient_.dot(d_.x), curvature = d_.x.dot(hessian_times_dx_);
+  objective_ += (alpha * along + 0.5 * alpha * alpha * curvature) / c_;
+  gradient_ += alpha * hessian_times_dx_;
 }
 
 // The framework's KKT measures (kkt.hpp) in scaled units: relative to the
