@@ -838,6 +838,13 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
         continue;
       }
     }
+    // The first step of an attempt (from a warm start, in practice): when the
+    // affine step is all but full, it is taken as it is, without the
+    // corrector's solve. (Measured, warm: sweep/8 19.9 → 17.6 µs at 2.00
+    // iterations; the reaching rows' iterations unchanged. Skipping at every
+    // step, or from α_aff ≥ 0.99, cost the reaching motion 0.04–0.3
+    // iterations per row, and hands and feet 0.3.)
+    const bool affine_only = quadratic_ && !phase1_ && k == 0 && alpha_affine >= 0.999;
     double sigma = std::pow(1.0 - alpha_affine, 3);
     // A non-quadratic φ's stationarity lags (its Hessian moves under the
     // step): complementarity racing ahead pins pairs to the boundary with the
@@ -847,19 +854,21 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     // 20–204 stalls per 4580 rows, 1e-3 doubles the iterations).
     if (!quadratic_ && !phase1_ && mu_ > 0)
       sigma = std::max(sigma, std::min(0.5, 5e-5 * res_.x.cwiseAbs().maxCoeff() / mu_));
-    // Corrector: centring σμ and Mehrotra's second-order term (W⁻¹Δs_a) ∘ (W Δz_a).
-    for (int l = 0; l < num_lin_; ++l)
-      res_.c_lin[l] += d_.s_lin[l] * d_.z_lin[l] - sigma * mu_;
-    for (int j = 0; j < num_forces_; ++j) {
-      const soc::Scaling& sc = scaling_[j];
-      Vector3d rc = soc::product(sc.W_inv * d_.s_cone.segment<3>(3 * j), sc.W * d_.z_cone.segment<3>(3 * j));
-      rc[0] -= sigma * mu_;
-      res_.c_cone.segment<3>(3 * j) += rc;
+    double alpha = std::min(1.0, fraction * step_affine);
+    if (!affine_only) {
+      // Corrector: centring σμ and Mehrotra's second-order term (W⁻¹Δs_a) ∘ (W Δz_a).
+      for (int l = 0; l < num_lin_; ++l) res_.c_lin[l] += d_.s_lin[l] * d_.z_lin[l] - sigma * mu_;
+      for (int j = 0; j < num_forces_; ++j) {
+        const soc::Scaling& sc = scaling_[j];
+        Vector3d rc = soc::product(sc.W_inv * d_.s_cone.segment<3>(3 * j), sc.W * d_.z_cone.segment<3>(3 * j));
+        rc[0] -= sigma * mu_;
+        res_.c_cone.segment<3>(3 * j) += rc;
+      }
+      newtonDirection(res_, d_);
+      alpha = std::min(1.0, fraction * maxStep(d_, 1e300));
     }
-    newtonDirection(res_, d_);
     expandGapAlongDirection();
-    double alpha = std::min(1.0, fraction * maxStep(d_, 1e300));
-    if (complementarityAfter(alpha) > mu_) {
+    if (!affine_only && complementarityAfter(alpha) > mu_) {
       // The second-order term misled (far from the path it can): a plain centred step.
       for (int l = 0; l < num_lin_; ++l) res_.c_lin[l] = lambda_lin_[l] * lambda_lin_[l] - std::max(sigma, 0.1) * mu_;
       for (int j = 0; j < num_forces_; ++j) {
