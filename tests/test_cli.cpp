@@ -112,7 +112,7 @@ TEST(Cli, ReachingMotionWithTheDoubleSupportStackIsAllOptimal) {
   const std::string out = std::string(FORCEDIST_BINARY_DIR) + "/test_cli_output/reaching.jsonl";
   const CliRun r = run("solve " + kStack + " --quiet --out " + out);
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("4580 rows: 4580 optimal, (interior_point)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("4580 rows: 4580 optimal (interior_point)"), std::string::npos) << r.err;
 }
 
 TEST(Cli, SolveReportsEachCopMarginAndTheSmallest) {

@@ -138,7 +138,11 @@ int runSolve(const SolveOptions& opt) {
     if (count > kMessagesPerReason)
       std::cerr << series_path << ": " << count - kMessagesPerReason << " more rows: " << what << '\n';
   std::cerr << rows.size() << " rows:";
-  for (const auto& [status, count] : counts) std::cerr << ' ' << count << ' ' << toString(status) << ',';
+  const char* separator = " ";
+  for (const auto& [status, count] : counts) {
+    std::cerr << separator << count << ' ' << toString(status);
+    separator = ", ";
+  }
   std::cerr << " (" << stack.solver_type << ")\n";
   const TimingStats t = timingStats(times);
   const TimingStats it = timingStats(iterations);
