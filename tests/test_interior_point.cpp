@@ -15,6 +15,7 @@
 #include "test_support.hpp"
 
 #include "allocation_counter.hpp"
+#include "forcedist/kkt.hpp"
 
 using namespace forcedist;
 
@@ -90,9 +91,11 @@ TEST(SecondOrderCone, JordanDivisionInvertsTheProductAndMaxStepFindsTheBoundary)
 }
 
 // Both paths: the quadratic one (ankle effort) and the non-quadratic one
-// (cop_margin: Hessians re-evaluated, line search, auxiliaries started).
+// (cop_margin: Hessians re-evaluated, line search, auxiliaries started); hands
+// and feet also ends ~5 % of its rows with the active-set polish.
 class AllocationFree : public ::testing::TestWithParam<std::string> {};
-INSTANTIATE_TEST_SUITE_P(Stacks, AllocationFree, ::testing::Values("double_support", "double_support_margin"));
+INSTANTIATE_TEST_SUITE_P(Stacks, AllocationFree,
+                         ::testing::Values("double_support", "double_support_margin", "hands_and_feet"));
 
 TEST_P(AllocationFree, TenThousandSolvesAfterSetupAllocateNothing) {
   Registries registries = test::builtinRegistries();
@@ -157,6 +160,29 @@ TEST(InteriorPoint, WarmStartTakesFewerIterationsOnTheReachingMotion) {
   EXPECT_LT(warm_iterations, cold_iterations);
   RecordProperty("warm_iterations_mean", std::to_string(double(warm_iterations) / rows.size()));
   RecordProperty("cold_iterations_mean", std::to_string(double(cold_iterations) / rows.size()));
+}
+
+// Hands and feet ends ~5 % of its rows in the endgame stall (an unloaded
+// hand's cone at its apex), certified at 1e-8 … 1e-7; the active-set polish
+// takes most of them to rounding. Measured: 4320 of 4580 within 1e-8 without
+// it, 4521 with it.
+TEST(InteriorPoint, ActiveSetPolishTakesStalledAnswersToTheTolerance) {
+  Registries registries = test::builtinRegistries();
+  Stack stack = reachingStack(registries, "solver: {type: interior_point}", "hands_and_feet");
+  const std::vector<WrenchRow> rows = reachingRows();
+  Solution s = makeSolution(*stack.program);
+  Program::Workspace ws = stack.program->makeWorkspace();
+  VectorXd scratch;
+  int tight = 0;
+  for (const WrenchRow& row : rows) {
+    stack.program->setWrench(row.wrench);
+    ASSERT_EQ(solveInstance(*stack.program, *stack.solver, s), Status::optimal) << "line " << row.line;
+    const KktResiduals kkt = kktResiduals(*stack.program, s, ws, scratch);
+    EXPECT_LE(kkt.max(), 1e-7) << "line " << row.line;
+    tight += kkt.max() <= 1e-8;
+  }
+  EXPECT_GE(tight, 0.98 * rows.size());
+  RecordProperty("kkt_within_1e-8", tight);
 }
 
 TEST(InteriorPoint, BudgetsStopTheSolveWithAStatusAndTheNextSolveRecovers) {

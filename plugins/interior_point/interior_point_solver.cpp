@@ -16,6 +16,7 @@
 #include <random>
 
 #include "block_kkt.hpp"
+#include "dense_lu.hpp"
 #include "forcedist/kkt.hpp"
 #include "second_order_cone.hpp"
 
@@ -149,6 +150,13 @@ class InteriorPointSolver final : public Solver {
   void remember();
   bool runPhase1(const Program& program, int& iterations, std::chrono::steady_clock::time_point start);
   void storeBest(double merit, double primal);
+  bool polishActiveSet(const Program& program);
+  void classifyForPolish(double dual_scale);
+  bool solveActiveSet();
+  bool flipContradictedGuesses();
+  /// What the polish makes of a cone or a row (polish_kind_).
+  enum PolishKind { kFree, kUnloaded, kOnBoundary, kFreeRow, kActiveRow };
+  double coneViolation() const;
   void restoreBest();
 
   Options o_;
@@ -198,6 +206,15 @@ class InteriorPointSolver final : public Solver {
   double best_merit_ = 0, best_primal_ = 0;
   double b_norm_ = 1;  ///< Solution::wrench_residual's normalisation, max(1, ||w||∞), scaled units
   PrimalDual best_;
+  // Active-set polish (polishActiveSet): a dense Newton system, sized at setup.
+  MatrixXd polish_jacobian_;
+  VectorXd polish_residual_, polish_unknowns_;
+  std::vector<int> polish_pivots_, polish_kind_;  ///< polish_kind_: per cone, then per row
+  VectorXd polish_gamma_;  ///< per cone on its boundary: z = γ J s
+  bool polished_ = false;  ///< this solve's answer was polished; base_ holds the interior point
+  bool polish_enabled_ = true;
+  static constexpr int kMaxPolishSize = 640;  ///< unknowns of the dense system (3.3 MB)
+  std::vector<int> polish_flips_;  ///< per cone: how often a guess was flipped
 
   // Warm start: the previous answer in original units.
   bool has_previous_ = false;
@@ -315,6 +332,17 @@ void InteriorPointSolver::setup(const Program& program) {
   hessian_times_dx_ = VectorXd::Zero(n_);
   for (PrimalDual* v : {&it_, &best_, &previous_, &d_, &base_}) v->resize(n_, m_, num_lin_, num_forces_);
   scaling_.resize(num_forces_);
+  // (A dense system: beyond ~40 contacts it would cost megabytes, and the polish is skipped.)
+  const int polish_size = n_ + m_ + num_lin_ + 3 * num_forces_;
+  polish_enabled_ = polish_size <= kMaxPolishSize;
+  const int storage = polish_enabled_ ? polish_size : 0;
+  polish_jacobian_ = MatrixXd::Zero(storage, storage);
+  polish_residual_ = VectorXd::Zero(storage);
+  polish_unknowns_ = VectorXd::Zero(storage);
+  polish_pivots_.assign(storage, 0);
+  polish_kind_.assign(num_forces_ + num_lin_, 0);
+  polish_gamma_ = VectorXd::Zero(num_forces_);
+  polish_flips_.assign(num_forces_, 0);
   jnorm2_s_ = VectorXd::Ones(num_forces_);
   jnorm2_z_ = VectorXd::Ones(num_forces_);
 
@@ -761,6 +789,12 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     restoreBest();
     evaluate(program, false);
     computeResiduals();
+    // A stall short of the tolerance: the active-set polish, time permitting.
+    const bool in_time = o_.time_budget_us <= 0 ||
+                         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() <
+                             o_.time_budget_us;
+    if (in_time && best_merit_ > tol && best_merit_ <= o_.certify_tolerance && best_primal_ <= 0.1 * tol)
+      polishActiveSet(program);
     // The wrench residual is held to the tight tolerance even then: users read it.
     if (best_merit_ <= o_.certify_tolerance && best_primal_ <= 0.1 * tol) return Outcome::optimal;
     // Out of iterations with a feasible best iterate: an answer, just not a certified one.
@@ -969,8 +1003,273 @@ void InteriorPointSolver::storeBest(double merit, double primal) {
 
 void InteriorPointSolver::restoreBest() { it_ = best_; }
 
+// How far s and z lie outside their cones (and rows' s, z below zero), relative
+// as in measure(): the polished point is on the boundaries, not inside.
+double InteriorPointSolver::coneViolation() const {
+  double primal = 0, dual = 0;
+  for (int l = 0; l < num_lin_; ++l) {
+    primal = std::max(primal, -it_.s_lin[l]);
+    dual = std::max(dual, -it_.z_lin[l]);
+  }
+  for (int j = 0; j < num_forces_; ++j) {
+    const auto s = it_.s_cone.segment<3>(3 * j), z = it_.z_cone.segment<3>(3 * j);
+    primal = std::max(primal, s.tail<2>().norm() - s[0]);
+    dual = std::max(dual, z.tail<2>().norm() - z[0]);
+  }
+  const double dual_scale = std::max(c_ * F_, gradient_.cwiseAbs().maxCoeff());
+  return std::max(primal / b_norm_, dual / dual_scale);
+}
+
+
+// The endgame's stall (complementarity 1e-8 … 1e-7 left in an active cone
+// whose slack sits a rounding away from its boundary, where the NT-scaled
+// system is too ill-conditioned to reduce it) ends with a Newton solve of the
+// KKT conditions on the active set the interior point has found: an inactive
+// cone's z = 0, an unloaded force's f = 0, a force on its cone's boundary
+// (μ f_z = ||f_xy||) with z = γ J D f, active rows as equalities. A guess that
+// the solve contradicts (a free force leaving its cone, γ < 0, a free row
+// violated, an active row's z < 0, an unloaded force's z outside its
+// cone) is flipped and the solve repeated, up to
+// four rounds. Quadratic stacks only (φ's Hessian is constant); a dense
+// system sized at setup; the result is kept only if its KKT measures (cone
+// violations counted) beat the best iterate's. Returns whether it was kept.
+bool InteriorPointSolver::polishActiveSet(const Program& program) {
+  if (!quadratic_ || phase1_ || !polish_enabled_) return false;
+  const double dual_scale = std::max(c_ * F_, gradient_.cwiseAbs().maxCoeff());
+  classifyForPolish(dual_scale);
+  base_ = it_;  // the best iterate, where gradient_ was evaluated
+  for (int round = 0; round < 4; ++round) {
+    if (!solveActiveSet()) break;
+    if (flipContradictedGuesses()) continue;
+    if (evaluate(program, false)) {
+      computeResiduals();
+      const Measures m = measure();
+      const double merit = std::max({m.primal, m.dual, m.gap, coneViolation()});
+      if (merit < best_merit_ && m.primal <= 0.1 * o_.tolerance) {
+        best_merit_ = merit;
+        best_primal_ = m.primal;
+        polished_ = true;
+        return true;
+      }
+    }
+    break;
+  }
+  it_ = base_;
+  evaluate(program, false);
+  computeResiduals();
+  return false;
+}
+
+// Near the optimum one side of a pair is inside its cone and the other
+// vanishes, or both lie on the boundary: which side is inside decides (both
+// inside, both small: the relatively smaller one vanishes). A row: the
+// relatively smaller of slack and multiplier vanishes.
+void InteriorPointSolver::classifyForPolish(double dual_scale) {
+  const double small = 1e-6, flat = 1e-5;
+  for (int j = 0; j < num_forces_; ++j) {
+    const auto s = it_.s_cone.segment<3>(3 * j), z = it_.z_cone.segment<3>(3 * j);
+    const double ns = s.norm(), nz = z.norm();
+    const bool s_inside = s[0] - s.tail<2>().norm() > flat * ns, z_inside = z[0] - z.tail<2>().norm() > flat * nz;
+    const bool s_vanishes = ns <= small * b_norm_ || (s_inside && z_inside && ns / b_norm_ < nz / dual_scale);
+    if (s_vanishes || (z_inside && !s_inside))
+      polish_kind_[j] = kUnloaded;
+    else if (s_inside || nz <= small * dual_scale)
+      polish_kind_[j] = kFree;
+    else
+      polish_kind_[j] = kOnBoundary;
+  }
+  for (int l = 0; l < num_lin_; ++l)
+    polish_kind_[num_forces_ + l] = it_.s_lin[l] / b_norm_ < it_.z_lin[l] / dual_scale ? kActiveRow : kFreeRow;
+  std::fill(polish_flips_.begin(), polish_flips_.end(), 0);
+}
+
+// Newton on the KKT conditions of the guessed active set, from base_ (the best
+// iterate); leaves the result in it_ (s = D f, rows' s = h − G x). Unknowns:
+// x, y, then per active row z_l, per unloaded force z_j (3), per force on its
+// boundary γ_j.
+bool InteriorPointSolver::solveActiveSet() {
+  int N = n_ + m_;
+  for (int j = 0; j < num_forces_; ++j) N += polish_kind_[j] == kUnloaded ? 3 : polish_kind_[j] == kOnBoundary ? 1 : 0;
+  for (int l = 0; l < num_lin_; ++l) N += polish_kind_[num_forces_ + l] == kActiveRow ? 1 : 0;
+  VectorXd& u = polish_unknowns_;
+  u.head(n_) = base_.x;
+  u.segment(n_, m_) = base_.y;
+  int k = n_ + m_;
+  for (int l = 0; l < num_lin_; ++l)
+    if (polish_kind_[num_forces_ + l] == kActiveRow) u[k++] = std::max(base_.z_lin[l], 0.0);
+  for (int j = 0; j < num_forces_; ++j) {
+    const Vector3d s = base_.s_cone.segment<3>(3 * j), z = base_.z_cone.segment<3>(3 * j);
+    if (polish_kind_[j] == kUnloaded) {
+      u.segment<3>(k) = z;
+      k += 3;
+    } else if (polish_kind_[j] == kOnBoundary) {
+      u[k++] = std::max(0.0, z[0] * s[0] - z.tail<2>().dot(s.tail<2>())) / std::max(s.squaredNorm(), 1e-300);
+    }
+  }
+  const VectorXd& x0 = base_.x;  // where gradient_ was evaluated
+  const double hessian_scale = c_ * F_ * F_;
+  MatrixXd& J = polish_jacobian_;
+  VectorXd& F = polish_residual_;
+  // Newton's chord variant: the Jacobian of the start, factored once (the
+  // start is within 1e-7 of the answer, so each step still gains orders).
+  for (int newton = 0; newton < 6; ++newton) {
+    const bool factor = newton == 0;
+    auto setJ = [&](int i, int j, double v) {
+      if (factor) J(i, j) = v;
+    };
+    auto addJ = [&](int i, int j, double v) {
+      if (factor) J(i, j) += v;
+    };
+    if (factor) J.topLeftCorner(N, N).setZero();
+    F.head(N).setZero();
+    const auto x = u.head(n_);
+    const auto y = u.segment(n_, m_);
+    // Stationarity ∇φ̃(x) + Aᵀy + Σ g_l z_l − Σ Dᵀ z_j, and A x − b.
+    F.head(n_) = gradient_;
+    for (int bi = 0; bi < kkt_.numBlocks(); ++bi) {
+      const BlockKkt::Block& b = kkt_.block(bi);
+      const int nb = static_cast<int>(b.vars.size());
+      for (int r = 0; r < nb; ++r) {
+        const int gr = b.vars[r];
+        for (int c = 0; c < nb; ++c) {
+          const double h = hessian_scale * hessian_[bi](r, c);
+          setJ(gr, b.vars[c], h);
+          F[gr] += h * (x[b.vars[c]] - x0[b.vars[c]]);
+        }
+        for (int e = 0; e < m_; ++e) {
+          setJ(gr, n_ + e, b.At(r, e));
+          setJ(n_ + e, gr, b.At(r, e));
+          F[gr] += b.At(r, e) * y[e];
+          F[n_ + e] += b.At(r, e) * x[gr];
+        }
+      }
+    }
+    F.segment(n_, m_) -= b_;
+    k = n_ + m_;
+    for (int l = 0; l < num_lin_; ++l) {
+      if (polish_kind_[num_forces_ + l] != kActiveRow) continue;
+      const InequalityRow& row = lin_[l];
+      const std::vector<int>& vars = kkt_.block(row.block).vars;
+      double gx = 0;
+      for (size_t a = 0; a < row.positions.size(); ++a) {
+        const int g = vars[row.positions[a]];
+        addJ(g, k, row.coefficients[a]);
+        addJ(k, g, row.coefficients[a]);
+        F[g] += row.coefficients[a] * u[k];
+        gx += row.coefficients[a] * x[g];
+      }
+      F[k++] = gx - h_[l];
+    }
+    for (int j = 0; j < num_forces_; ++j) {
+      const int o = cones_[j].offset;
+      const double mu = cones_[j].mu;
+      const Vector3d f = x.segment<3>(o);
+      if (polish_kind_[j] == kUnloaded) {
+        // −Dᵀ z (Dᵀ v = (v1, v2, μ v0)), and f = 0.
+        const Vector3d z = u.segment<3>(k);
+        F.segment<3>(o) -= Vector3d(z[1], z[2], mu * z[0]);
+        addJ(o, k + 1, -1.0);
+        addJ(o + 1, k + 2, -1.0);
+        addJ(o + 2, k, -mu);
+        for (int a = 0; a < 3; ++a) {
+          setJ(k + a, o + a, 1.0);
+          F[k + a] = f[a];
+        }
+        k += 3;
+      } else if (polish_kind_[j] == kOnBoundary) {
+        // −γ Dᵀ J D f = γ (f_x, f_y, −μ² f_z), and μ f_z − ||f_xy|| = 0.
+        const double gamma = u[k];
+        const double r = std::max(f.head<2>().norm(), 1e-300);
+        F.segment<3>(o) += gamma * Vector3d(f.x(), f.y(), -mu * mu * f.z());
+        addJ(o, o, gamma);
+        addJ(o + 1, o + 1, gamma);
+        addJ(o + 2, o + 2, -gamma * mu * mu);
+        setJ(o, k, f.x());
+        setJ(o + 1, k, f.y());
+        setJ(o + 2, k, -mu * mu * f.z());
+        setJ(k, o, -f.x() / r);
+        setJ(k, o + 1, -f.y() / r);
+        setJ(k, o + 2, mu);
+        F[k++] = mu * f.z() - r;
+      }
+    }
+    if (!F.head(N).allFinite()) return false;
+    if (F.head(N).cwiseAbs().maxCoeff() <= 1e-15 * std::max(1.0, u.head(N).cwiseAbs().maxCoeff())) break;
+    // Regularised in the Jacobian only (the fixed point stays an exact KKT
+    // point): the optimum need not be unique (ankle effort has a line of optima).
+    if (factor) {
+      for (int i = 0; i < n_; ++i) J(i, i) += 1e-9;
+      for (int i = n_; i < N; ++i) J(i, i) -= 1e-9;
+      if (!luInPlace(J, N, polish_pivots_)) return false;
+    }
+    F.head(N) *= -1.0;
+    luSolveInPlace(J, N, polish_pivots_, F);
+    if (!F.head(N).allFinite()) return false;
+    u.head(N) += F.head(N);
+  }
+  // The result as an iterate.
+  it_.x = u.head(n_);
+  it_.y = u.segment(n_, m_);
+  k = n_ + m_;
+  for (int l = 0; l < num_lin_; ++l) {
+    it_.s_lin[l] = h_[l] - rowTimes(lin_[l], kkt_.block(lin_[l].block).vars, it_.x);
+    it_.z_lin[l] = polish_kind_[num_forces_ + l] == kActiveRow ? u[k++] : 0.0;
+  }
+  for (int j = 0; j < num_forces_; ++j) {
+    const Vector3d sd = applyD(it_.x.segment<3>(cones_[j].offset), cones_[j].mu);
+    it_.s_cone.segment<3>(3 * j) = sd;
+    polish_gamma_[j] = 0;
+    if (polish_kind_[j] == kUnloaded) {
+      it_.z_cone.segment<3>(3 * j) = u.segment<3>(k);
+      k += 3;
+    } else if (polish_kind_[j] == kOnBoundary) {
+      polish_gamma_[j] = u[k++];
+      it_.z_cone.segment<3>(3 * j) = polish_gamma_[j] * Vector3d(sd[0], -sd[1], -sd[2]);
+    } else {
+      it_.z_cone.segment<3>(3 * j).setZero();
+    }
+  }
+  return true;
+}
+
+// After solveActiveSet: flips every guess its result contradicts; false when none.
+bool InteriorPointSolver::flipContradictedGuesses() {
+  bool flipped = false;
+  for (int j = 0; j < num_forces_; ++j) {
+    const auto s = it_.s_cone.segment<3>(3 * j);
+    const double outside = s.tail<2>().norm() - s[0];
+    if (polish_kind_[j] == kFree && outside > 1e-12 * s.norm()) {
+      // (A force that left its cone free and pulls inward on its boundary
+      // wants no load: the second flip makes it unloaded.)
+      polish_kind_[j] = polish_flips_[j]++ ? kUnloaded : kOnBoundary;
+      flipped = true;
+    } else if (polish_kind_[j] == kOnBoundary && polish_gamma_[j] < 0) {
+      polish_kind_[j] = polish_flips_[j]++ ? kUnloaded : kFree;
+      flipped = true;
+    } else if (polish_kind_[j] == kUnloaded) {
+      const auto z = it_.z_cone.segment<3>(3 * j);
+      if (z.tail<2>().norm() - z[0] > 1e-12 * z.norm()) {  // the force wants to carry load
+        polish_kind_[j] = kOnBoundary;
+        flipped = true;
+      }
+    }
+  }
+  for (int l = 0; l < num_lin_; ++l) {
+    int& kind = polish_kind_[num_forces_ + l];
+    if (kind == kFreeRow && it_.s_lin[l] < -1e-12 * b_norm_) {
+      kind = kActiveRow;
+      flipped = true;
+    } else if (kind == kActiveRow && it_.z_lin[l] < 0) {
+      kind = kFreeRow;
+      flipped = true;
+    }
+  }
+  return flipped;
+}
 void InteriorPointSolver::remember() {
-  rescale(it_, F_, 1.0 / (c_ * F_), previous_);
+  // A polished answer sits exactly on its boundaries; the next instance
+  // starts from the interior point it came from, as without the polish.
+  rescale(polished_ ? base_ : it_, F_, 1.0 / (c_ * F_), previous_);
   has_previous_ = true;
 }
 
@@ -1035,6 +1334,7 @@ void InteriorPointSolver::solve(const Program& program, Solution& solution) noex
     return;
   }
   const auto start = std::chrono::steady_clock::now();
+  polished_ = false;
   setScaling(program);
   int iterations = 0;
   may_bail_ = true;
