@@ -157,6 +157,7 @@ class InteriorPointSolver final : public Solver {
   /// What the polish makes of a cone or a row (polish_kind_).
   enum PolishKind { kFree, kUnloaded, kOnBoundary, kFreeRow, kActiveRow };
   double coneViolation() const;
+  void largestExcursion(const PrimalDual& p, double& s_out, double& z_out) const;
   void restoreBest();
 
   Options o_;
@@ -671,16 +672,8 @@ void InteriorPointSolver::coldStart(const Program& program) {
   newtonDirection(res_, d_);
   it_.x = d_.x;
   it_.y = d_.y;
-  double ts = -1e300, tz = -1e300;
-  for (int l = 0; l < num_lin_; ++l) {
-    ts = std::max(ts, -d_.s_lin[l]);
-    tz = std::max(tz, -d_.z_lin[l]);
-  }
-  for (int j = 0; j < num_forces_; ++j) {
-    const Vector3d s = d_.s_cone.segment<3>(3 * j), z = d_.z_cone.segment<3>(3 * j);
-    ts = std::max(ts, s.tail<2>().norm() - s[0]);
-    tz = std::max(tz, z.tail<2>().norm() - z[0]);
-  }
+  double ts = 0, tz = 0;
+  largestExcursion(d_, ts, tz);
   const double shift_s = ts >= -1e-8 ? 1.0 + ts : 0.0;
   const double shift_z = tz >= -1e-8 ? 1.0 + tz : 0.0;
   it_.s_lin = d_.s_lin.array() + shift_s;
@@ -1003,21 +996,28 @@ void InteriorPointSolver::storeBest(double merit, double primal) {
 
 void InteriorPointSolver::restoreBest() { it_ = best_; }
 
+// The largest amount by which p's s and z leave their cones (rows: fall below
+// zero), negative when all are inside (−1e300 with no rows and no cones).
+void InteriorPointSolver::largestExcursion(const PrimalDual& p, double& s_out, double& z_out) const {
+  s_out = z_out = -1e300;
+  for (int l = 0; l < num_lin_; ++l) {
+    s_out = std::max(s_out, -p.s_lin[l]);
+    z_out = std::max(z_out, -p.z_lin[l]);
+  }
+  for (int j = 0; j < num_forces_; ++j) {
+    const auto s = p.s_cone.segment<3>(3 * j), z = p.z_cone.segment<3>(3 * j);
+    s_out = std::max(s_out, s.tail<2>().norm() - s[0]);
+    z_out = std::max(z_out, z.tail<2>().norm() - z[0]);
+  }
+}
+
 // How far s and z lie outside their cones (and rows' s, z below zero), relative
 // as in measure(): the polished point is on the boundaries, not inside.
 double InteriorPointSolver::coneViolation() const {
   double primal = 0, dual = 0;
-  for (int l = 0; l < num_lin_; ++l) {
-    primal = std::max(primal, -it_.s_lin[l]);
-    dual = std::max(dual, -it_.z_lin[l]);
-  }
-  for (int j = 0; j < num_forces_; ++j) {
-    const auto s = it_.s_cone.segment<3>(3 * j), z = it_.z_cone.segment<3>(3 * j);
-    primal = std::max(primal, s.tail<2>().norm() - s[0]);
-    dual = std::max(dual, z.tail<2>().norm() - z[0]);
-  }
+  largestExcursion(it_, primal, dual);
   const double dual_scale = std::max(c_ * F_, gradient_.cwiseAbs().maxCoeff());
-  return std::max(primal / b_norm_, dual / dual_scale);
+  return std::max(std::max(primal, 0.0) / b_norm_, std::max(dual, 0.0) / dual_scale);
 }
 
 
