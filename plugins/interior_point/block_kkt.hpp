@@ -5,10 +5,12 @@
 //   [ A  0  ] [dy] = [ry]      the auxiliaries tied to it), A = the wrench rows
 //                              plus the terms' equality rows (few).
 //
-// Each block is factored on its own (K_b = L_b L_bᵀ), Y_b = K_b⁻¹ A_bᵀ, and
-// only the small Schur complement S = Σ A_b Y_b couples the blocks, so the
-// cost grows linearly with the number of contacts. Storage is sized once by
-// setup(); factor() and solve() allocate nothing.
+// Each block is factored on its own (K_b = L_b L_bᵀ), Z_b = L_b⁻¹ A_bᵀ, and
+// only the small Schur complement S = Σ Z_bᵀ Z_b couples the blocks, so the
+// cost grows linearly with the number of contacts. (Fixed-size blocks keep
+// [K_b; A_b] in one matrix, T, and one partial Cholesky leaves L_b, Z_bᵀ and
+// −Z_bᵀ Z_b in it.) Storage is sized once by setup(); factor() and solve()
+// allocate nothing.
 #include <type_traits>
 #include <vector>
 
