@@ -150,7 +150,7 @@ class InteriorPointSolver final : public Solver {
   void remember();
   bool runPhase1(const Program& program, int& iterations, std::chrono::steady_clock::time_point start);
   void storeBest(double merit, double primal);
-  bool polishActiveSet(const Program& program);
+  bool polishActiveSet(const Program& program, std::chrono::steady_clock::time_point start);
   void classifyForPolish(double dual_scale);
   bool solveActiveSet();
   bool flipContradictedGuesses();
@@ -782,12 +782,9 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     restoreBest();
     evaluate(program, false);
     computeResiduals();
-    // A stall short of the tolerance: the active-set polish, time permitting.
-    const bool in_time = o_.time_budget_us <= 0 ||
-                         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() <
-                             o_.time_budget_us;
-    if (in_time && best_merit_ > tol && best_merit_ <= o_.certify_tolerance && best_primal_ <= 0.1 * tol)
-      polishActiveSet(program);
+    // A stall short of the tolerance: the active-set polish (time permitting).
+    if (best_merit_ > tol && best_merit_ <= o_.certify_tolerance && best_primal_ <= 0.1 * tol)
+      polishActiveSet(program, start);
     // The wrench residual is held to the tight tolerance even then: users read it.
     if (best_merit_ <= o_.certify_tolerance && best_primal_ <= 0.1 * tol) return Outcome::optimal;
     // Out of iterations with a feasible best iterate: an answer, just not a certified one.
@@ -1028,17 +1025,20 @@ double InteriorPointSolver::coneViolation() const {
 // cone's z = 0, an unloaded force's f = 0, a force on its cone's boundary
 // (μ f_z = ||f_xy||) with z = γ J D f, active rows as equalities. A guess that
 // the solve contradicts (a free force leaving its cone, γ < 0, a free row
-// violated, an active row's z < 0, an unloaded force's z outside its
-// cone) is flipped and the solve repeated, up to
-// four rounds. Quadratic stacks only (φ's Hessian is constant); a dense
+// violated, an active row's z < 0, an unloaded force's z outside its cone) is
+// flipped and the solve repeated: at most four rounds, none started past
+// time_budget_us. Quadratic stacks only (φ's Hessian is constant); a dense
 // system sized at setup; the result is kept only if its KKT measures (cone
 // violations counted) beat the best iterate's. Returns whether it was kept.
-bool InteriorPointSolver::polishActiveSet(const Program& program) {
+bool InteriorPointSolver::polishActiveSet(const Program& program, std::chrono::steady_clock::time_point start) {
   if (!quadratic_ || phase1_ || !polish_enabled_) return false;
   const double dual_scale = std::max(c_ * F_, gradient_.cwiseAbs().maxCoeff());
   classifyForPolish(dual_scale);
   base_ = it_;  // the best iterate, where gradient_ was evaluated
   for (int round = 0; round < 4; ++round) {
+    if (o_.time_budget_us > 0 &&
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() > o_.time_budget_us)
+      break;  // time_budget_us: the certified best iterate stands
     if (!solveActiveSet()) break;
     if (flipContradictedGuesses()) continue;
     if (evaluate(program, false)) {
