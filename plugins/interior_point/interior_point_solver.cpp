@@ -139,6 +139,7 @@ class InteriorPointSolver final : public Solver {
     double objective_scale = 1;  ///< the gap's normalisation, scaled units
   };
   Measures measure() const;
+  double dualScale() const;
   void takeStep(const PrimalDual& from, double alpha);
   void advanceQuadraticModel(double alpha);
   double lineSearch(const Program& program, double alpha, double descent);
@@ -951,6 +952,12 @@ void InteriorPointSolver::advanceQuadraticModel(double alpha) {
   gradient_ += alpha * hessian_times_dx_;
 }
 
+// The stationarity residual's normalisation (scaled units): the gradient, at least
+// the objective's unit (phase 1 minimises ½||A x − b||², whose scale is 1).
+double InteriorPointSolver::dualScale() const {
+  return std::max(phase1_ ? 1.0 : c_ * F_, gradient_.cwiseAbs().maxCoeff());
+}
+
 // The framework's KKT measures (kkt.hpp) in scaled units: relative to the
 // wrench, to the gradient, and to max(1, |φ|) in original units.
 InteriorPointSolver::Measures InteriorPointSolver::measure() const {
@@ -958,7 +965,7 @@ InteriorPointSolver::Measures InteriorPointSolver::measure() const {
   m.primal = std::max({res_.y.cwiseAbs().maxCoeff(), num_lin_ ? res_.lin.cwiseAbs().maxCoeff() : 0.0,
                        num_forces_ ? res_.cone.cwiseAbs().maxCoeff() : 0.0}) / b_norm_;
   // (Phase 1 minimises ½||A x − b||², whose scale is 1.)
-  m.dual = res_.x.cwiseAbs().maxCoeff() / std::max(phase1_ ? 1.0 : c_ * F_, gradient_.cwiseAbs().maxCoeff());
+  m.dual = res_.x.cwiseAbs().maxCoeff() / dualScale();
   const double objective_scale = std::max(phase1_ ? 1.0 : c_, std::abs(c_ * objective_));
   m.gap = largest_pair_ / objective_scale;
   m.objective_scale = objective_scale;
@@ -1013,8 +1020,7 @@ void InteriorPointSolver::largestExcursion(const PrimalDual& p, double& s_out, d
 double InteriorPointSolver::coneViolation() const {
   double primal = 0, dual = 0;
   largestExcursion(it_, primal, dual);
-  const double dual_scale = std::max(c_ * F_, gradient_.cwiseAbs().maxCoeff());
-  return std::max(std::max(primal, 0.0) / b_norm_, std::max(dual, 0.0) / dual_scale);
+  return std::max(std::max(primal, 0.0) / b_norm_, std::max(dual, 0.0) / dualScale());
 }
 
 
@@ -1032,8 +1038,7 @@ double InteriorPointSolver::coneViolation() const {
 // violations counted) beat the best iterate's. Returns whether it was kept.
 bool InteriorPointSolver::polishActiveSet(const Program& program, std::chrono::steady_clock::time_point start) {
   if (!quadratic_ || phase1_ || !polish_enabled_) return false;
-  const double dual_scale = std::max(c_ * F_, gradient_.cwiseAbs().maxCoeff());
-  classifyForPolish(dual_scale);
+  classifyForPolish(dualScale());
   base_ = it_;  // the best iterate, where gradient_ was evaluated
   for (int round = 0; round < 4; ++round) {
     if (o_.time_budget_us > 0 &&
