@@ -161,9 +161,10 @@ class SolverBattery : public ::testing::TestWithParam<std::string> {};
 // What each solver is held to: every `optimal` answer within the solver's
 // certify_tolerance (interior_point 1e-7, ipopt 1e-6) on the kkt.hpp measures,
 // and (interior_point) all but a few within 1e-8: 1998 of 2000 measured, with
-// the active-set polish that ends an endgame stall (1990 without it). The Ipopt reference honestly reports numerical_error on a
-// few per cent of these problems, and its infeasibility path is slow
-// (retries), so it runs fewer of those.
+// the active-set polish that ends an endgame stall (1990 without it). The
+// Ipopt reference honestly reports numerical_error on a few per cent of these
+// problems, and its infeasibility path is slow (retries), so it runs fewer of
+// those.
 struct Limits {
   double kkt = 1e-7;
   double tight_fraction = 0.998;  ///< of the optimal answers, within 1e-8
