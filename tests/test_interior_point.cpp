@@ -164,8 +164,8 @@ TEST(InteriorPoint, WarmStartTakesFewerIterationsOnTheReachingMotion) {
 
 // Hands and feet ends ~5 % of its rows in the endgame stall (an unloaded
 // hand's cone at its apex), certified at 1e-8 … 1e-7; the active-set polish
-// takes most of them to rounding. Measured: 4320 of 4580 within 1e-8 without
-// it, 4521 with it.
+// takes nearly all of them to rounding. Measured: 4320 of 4580 within 1e-8
+// without it, 4567 with it (4521 with one set of guesses and the chord alone).
 TEST(InteriorPoint, ActiveSetPolishTakesStalledAnswersToTheTolerance) {
   Registries registries = test::builtinRegistries();
   Stack stack = reachingStack(registries, "solver: {type: interior_point}", "hands_and_feet");
@@ -181,7 +181,7 @@ TEST(InteriorPoint, ActiveSetPolishTakesStalledAnswersToTheTolerance) {
     EXPECT_LE(kkt.max(), 1e-7) << "line " << row.line;
     tight += kkt.max() <= 1e-8;
   }
-  EXPECT_GE(tight, 0.98 * rows.size());
+  EXPECT_GE(tight, 0.995 * rows.size());
   RecordProperty("kkt_within_1e-8", tight);
 }
 

@@ -152,7 +152,8 @@ class InteriorPointSolver final : public Solver {
   bool runPhase1(const Program& program, int& iterations, std::chrono::steady_clock::time_point start);
   void storeBest(double merit, double primal);
   bool polishActiveSet(const Program& program, std::chrono::steady_clock::time_point start);
-  void classifyForPolish(double dual_scale);
+  bool classifyForPolish(double dual_scale, double flat);
+  bool polishFrom(const Program& program, std::chrono::steady_clock::time_point start);
   bool solveActiveSet();
   bool flipContradictedGuesses();
   /// What the polish makes of a cone or a row (polish_kind_).
@@ -216,6 +217,9 @@ class InteriorPointSolver final : public Solver {
   bool polished_ = false;  ///< this solve's answer was polished; base_ holds the interior point
   bool polish_enabled_ = true;
   static constexpr int kMaxPolishSize = 640;  ///< unknowns of the dense system (3.3 MB)
+  /// Relative margins at which both sides of a pair count as on their boundaries:
+  /// the first guesses, then the second (see polishActiveSet).
+  static constexpr double kBoundaryMargin = 1e-6, kBoundaryMarginWide = 1e-4;
   std::vector<int> polish_flips_;  ///< per cone: how often a guess was flipped
 
   // Warm start: the previous answer in original units.
@@ -1033,59 +1037,89 @@ double InteriorPointSolver::coneViolation() const {
 // the solve contradicts (a free force leaving its cone, γ < 0, a free row
 // violated, an active row's z < 0, an unloaded force's z outside its cone) is
 // flipped and the solve repeated: at most four rounds, none started past
-// time_budget_us. Quadratic stacks only (φ's Hessian is constant); a dense
-// system sized at setup; the result is kept only if its KKT measures (cone
-// violations counted) beat the best iterate's. Returns whether it was kept.
+// time_budget_us. Where the iterate leaves a force's side undecided (see
+// classifyForPolish) and the first guesses end short of the tolerance, a
+// second set of guesses is tried from the same iterate. Quadratic stacks only
+// (φ's Hessian is constant); a dense system sized at setup; a result is kept
+// only if its KKT measures (cone violations counted) beat the best so far.
+// Returns whether one was kept.
 bool InteriorPointSolver::polishActiveSet(const Program& program, std::chrono::steady_clock::time_point start) {
   if (!quadratic_ || phase1_ || !polish_enabled_) return false;
-  classifyForPolish(dualScale());
   base_ = it_;  // the best iterate, where gradient_ was evaluated
+  const double dual_scale = dualScale();
+  // Both sides of a pair on their boundaries: relative margins ≤ 1e-6 first
+  // (measured on hands and feet: 4560 rows of 4580 within 1e-8, 4503 with
+  // 1e-4), then ≤ 1e-4 (battery trial 1038: a loaded force near its apex).
+  const bool ambiguous = classifyForPolish(dual_scale, kBoundaryMargin);
+  bool kept = polishFrom(program, start);
+  if (ambiguous && best_merit_ > o_.tolerance) {
+    it_ = base_;
+    evaluate(program, false);  // gradient_ at base_ again
+    classifyForPolish(dual_scale, kBoundaryMarginWide);
+    kept = polishFrom(program, start) || kept;
+  }
+  it_ = kept ? best_ : base_;
+  polished_ = kept;
+  evaluate(program, false);
+  computeResiduals();
+  return kept;
+}
+
+// The rounds of polishActiveSet from base_ and the guesses in polish_kind_;
+// an improvement becomes best_ (base_ keeps the interior point).
+bool InteriorPointSolver::polishFrom(const Program& program, std::chrono::steady_clock::time_point start) {
   for (int round = 0; round < 4; ++round) {
     if (o_.time_budget_us > 0 &&
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() > o_.time_budget_us)
-      break;  // time_budget_us: the certified best iterate stands
-    if (!solveActiveSet()) break;
+      return false;  // time_budget_us: the certified best iterate stands
+    if (!solveActiveSet()) return false;
     if (flipContradictedGuesses()) continue;
-    if (evaluate(program, false)) {
-      computeResiduals();
-      const Measures m = measure();
-      const double merit = std::max({m.primal, m.dual, m.gap, coneViolation()});
-      if (merit < best_merit_ && m.primal <= 0.1 * o_.tolerance) {
-        best_merit_ = merit;
-        best_primal_ = m.primal;
-        polished_ = true;
-        return true;
-      }
-    }
-    break;
+    if (!evaluate(program, false)) return false;
+    computeResiduals();
+    const Measures m = measure();
+    const double merit = std::max({m.primal, m.dual, m.gap, coneViolation()});
+    if (merit >= best_merit_ || m.primal > 0.1 * o_.tolerance) return false;
+    best_merit_ = merit;
+    best_primal_ = m.primal;
+    best_ = it_;
+    return true;
   }
-  it_ = base_;
-  evaluate(program, false);
-  computeResiduals();
   return false;
 }
 
 // Near the optimum one side of a pair is inside its cone and the other
-// vanishes, or both lie on the boundary: which side is inside decides (both
-// inside, both small: the relatively smaller one vanishes). A row: the
-// relatively smaller of slack and multiplier vanishes.
-void InteriorPointSolver::classifyForPolish(double dual_scale) {
-  const double small = 1e-6, flat = 1e-5;
+// vanishes, or both lie on the boundary. On the central path s ∘ z = μe makes
+// the two sides' relative margins (x₀ − ||x̄||)/||x|| equal, about
+// μ / (2 s₀ z₀): tiny for a pair on the boundaries, O(1) for a pair with one
+// side inside. So: a side that vanishes outright decides (s first); else both
+// margins ≤ `flat` put the force on its boundary; else the relatively smaller
+// side vanishes. Returns whether that last rule decided a force whose
+// margins are ≤ kBoundaryMarginWide (undecided: a loaded force near its apex,
+// or an unloaded one with z on its boundary). A row: the relatively smaller of slack and
+// multiplier vanishes.
+bool InteriorPointSolver::classifyForPolish(double dual_scale, double flat) {
+  const double small = 1e-6;
+  bool ambiguous = false;
   for (int j = 0; j < num_forces_; ++j) {
     const auto s = it_.s_cone.segment<3>(3 * j), z = it_.z_cone.segment<3>(3 * j);
     const double ns = s.norm(), nz = z.norm();
-    const bool s_inside = s[0] - s.tail<2>().norm() > flat * ns, z_inside = z[0] - z.tail<2>().norm() > flat * nz;
-    const bool s_vanishes = ns <= small * b_norm_ || (s_inside && z_inside && ns / b_norm_ < nz / dual_scale);
-    if (s_vanishes || (z_inside && !s_inside))
+    const double margin = std::max((s[0] - s.tail<2>().norm()) / std::max(ns, 1e-300),
+                                   (z[0] - z.tail<2>().norm()) / std::max(nz, 1e-300));
+    if (ns <= small * b_norm_) {
       polish_kind_[j] = kUnloaded;
-    else if (s_inside || nz <= small * dual_scale)
+    } else if (nz <= small * dual_scale) {
       polish_kind_[j] = kFree;
-    else
+    } else if (margin <= flat) {
       polish_kind_[j] = kOnBoundary;
+    } else {
+      ambiguous = ambiguous || margin <= kBoundaryMarginWide;
+      polish_kind_[j] = ns / b_norm_ < nz / dual_scale ? kUnloaded : kFree;
+    }
   }
   for (int l = 0; l < num_lin_; ++l)
     polish_kind_[num_forces_ + l] = it_.s_lin[l] / b_norm_ < it_.z_lin[l] / dual_scale ? kActiveRow : kFreeRow;
   std::fill(polish_flips_.begin(), polish_flips_.end(), 0);
+  return ambiguous;
 }
 
 // Newton on the KKT conditions of the guessed active set, from base_ (the best
@@ -1116,9 +1150,12 @@ bool InteriorPointSolver::solveActiveSet() {
   MatrixXd& J = polish_jacobian_;
   VectorXd& F = polish_residual_;
   // Newton's chord variant: the Jacobian of the start, factored once (the
-  // start is within 1e-7 of the answer, so each step still gains orders).
+  // start is within 1e-7 of the answer, so each step still gains orders),
+  // and again where a step gained less than a factor 10 (a guess flipped from
+  // the start's, the force then far from where J was taken: battery trial 1081).
+  double previous = std::numeric_limits<double>::infinity();
+  bool factor = true;
   for (int newton = 0; newton < 6; ++newton) {
-    const bool factor = newton == 0;
     auto setJ = [&](int i, int j, double v) {
       if (factor) J(i, j) = v;
     };
@@ -1199,7 +1236,14 @@ bool InteriorPointSolver::solveActiveSet() {
       }
     }
     if (!F.head(N).allFinite()) return false;
-    if (F.head(N).cwiseAbs().maxCoeff() <= 1e-15 * std::max(1.0, u.head(N).cwiseAbs().maxCoeff())) break;
+    const double residual = F.head(N).cwiseAbs().maxCoeff();
+    if (residual <= 1e-15 * std::max(1.0, u.head(N).cwiseAbs().maxCoeff())) break;
+    if (!factor && residual > 0.1 * previous) {
+      factor = true;  // the same step again, with J taken here
+      --newton;
+      continue;
+    }
+    previous = residual;
     // Regularised in the Jacobian only (the fixed point stays an exact KKT
     // point): the optimum need not be unique (ankle effort has a line of optima).
     if (factor) {
@@ -1211,6 +1255,7 @@ bool InteriorPointSolver::solveActiveSet() {
     luSolveInPlace(J, N, polish_pivots_, F);
     if (!F.head(N).allFinite()) return false;
     u.head(N) += F.head(N);
+    factor = false;
   }
   // The result as an iterate.
   it_.x = u.head(n_);
