@@ -1151,8 +1151,9 @@ bool InteriorPointSolver::solveActiveSet() {
   VectorXd& F = polish_residual_;
   // Newton's chord variant: the Jacobian of the start, factored once (the
   // start is within 1e-7 of the answer, so each step still gains orders),
-  // and again where a step gained less than a factor 10 (a guess flipped from
-  // the start's, the force then far from where J was taken: battery trial 1081).
+  // and again where a step gained less than a factor 2 (a guess flipped from
+  // the start's, the force then far from where J was taken: battery trial
+  // 1081; from a factor 10 the same answers with 9 % more factorisations).
   double previous = std::numeric_limits<double>::infinity();
   bool factor = true;
   for (int newton = 0; newton < 6; ++newton) {
@@ -1238,7 +1239,7 @@ bool InteriorPointSolver::solveActiveSet() {
     if (!F.head(N).allFinite()) return false;
     const double residual = F.head(N).cwiseAbs().maxCoeff();
     if (residual <= 1e-15 * std::max(1.0, u.head(N).cwiseAbs().maxCoeff())) break;
-    if (!factor && residual > 0.1 * previous) {
+    if (!factor && residual > 0.5 * previous) {
       factor = true;  // the same step again, with J taken here
       --newton;
       continue;
