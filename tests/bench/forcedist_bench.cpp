@@ -1,11 +1,15 @@
 // forcedist_bench: solve-time figures for docs/performance.md.
 //
-//   build/bin/forcedist_bench [--ipopt-stride K] [--rows N] [--only TEXT]
+//   build/bin/forcedist_bench [--ipopt-stride K] [--rows N] [--only TEXT] [--passes P]
 //
 // For each case it runs the series warm started with `interior_point` and
 // then every K-th instance of the same series (default 10) with `ipopt`, in
 // this process, and prints median / p99 / max µs, iterations, statuses and the
-// ratio of the medians on the instances both solved. Cases: the reaching
+// ratio of the medians on the instances both solved. With --passes P the
+// interior_point series is solved P times, each pass with a fresh solver (so
+// the same warm starts and iterations), and a second line gives each row's
+// fastest pass: the solver's own time, without the preemptions of a shared
+// machine, which seldom hit the same row twice. Cases: the reaching
 // motion with the double-support and the hands-and-feet stacks, and a sweep
 // of 2, 4, 8 and 16 rectangular contacts on a smooth random wrench series.
 // Then the paper's §3 on the reaching motion: the Foot CoPs stack with `ipopt`
@@ -17,6 +21,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <random>
 #include <sstream>
@@ -116,22 +121,36 @@ std::vector<Wrench> smoothSeries(const Program& program, int rows) {
   return out;
 }
 
-/// Runs `wrenches` through interior_point, then every stride-th of them
-/// through ipopt: two passes, so that Ipopt's memory traffic does not sit in
+/// Runs `wrenches` through interior_point (`passes` times, each with a fresh
+/// stack from `make_fast`), then every stride-th of them through ipopt: in
+/// that order, so that Ipopt's memory traffic does not sit in
 /// interior_point's caches (interleaved, the margin stack's max was 407 µs
 /// instead of ~250).
-void runCase(const std::string& name, Stack& fast, Stack& reference, const std::vector<Wrench>& wrenches,
-             int stride) {
-  Figures ip, ref, ip_on_ref_rows;
-  Solution s = makeSolution(*fast.program), r = makeSolution(*reference.program);
-  for (size_t k = 0; k < wrenches.size(); ++k) {
-    fast.program->setWrench(wrenches[k]);
-    const Status status = solveInstance(*fast.program, *fast.solver, s);
-    ip.us.push_back(s.solve_us);
-    ip.iterations.push_back(s.iterations);
-    ++ip.statuses[toString(status)];
-    if (stride > 0 && k % stride == 0) ip_on_ref_rows.us.push_back(s.solve_us);
+void runCase(const std::string& name, const std::function<Stack()>& make_fast, Stack& reference,
+             const std::vector<Wrench>& wrenches, int stride, int passes) {
+  Figures ip, fastest, ref, ip_on_ref_rows;
+  bool same_iterations = true;
+  std::string solver_type;
+  for (int pass = 0; pass < passes; ++pass) {
+    Stack fast = make_fast();
+    solver_type = fast.solver_type;
+    Solution s = makeSolution(*fast.program);
+    for (size_t k = 0; k < wrenches.size(); ++k) {
+      fast.program->setWrench(wrenches[k]);
+      const Status status = solveInstance(*fast.program, *fast.solver, s);
+      if (pass == 0) {
+        ip.us.push_back(s.solve_us);
+        ip.iterations.push_back(s.iterations);
+        ++ip.statuses[toString(status)];
+        if (stride > 0 && k % stride == 0) ip_on_ref_rows.us.push_back(s.solve_us);
+      } else {
+        fastest.us[k] = std::min(fastest.us[k], s.solve_us);
+        same_iterations = same_iterations && s.iterations == ip.iterations[k];
+      }
+    }
+    if (pass == 0) fastest = ip;
   }
+  Solution r = makeSolution(*reference.program);
   for (size_t k = 0; stride > 0 && k < wrenches.size(); k += stride) {
     reference.program->setWrench(wrenches[k]);
     const Status rs = solveInstance(*reference.program, *reference.solver, r);
@@ -139,7 +158,12 @@ void runCase(const std::string& name, Stack& fast, Stack& reference, const std::
     ref.iterations.push_back(r.iterations);
     ++ref.statuses[toString(rs)];
   }
-  printRow(name, fast.solver_type, ip);
+  printRow(name, solver_type, ip);
+  if (passes > 1) {
+    printRow("", "fastest of " + std::to_string(passes), fastest);
+    std::printf("%-26s (each row's fastest pass%s)\n", "",
+                same_iterations ? "; the same iterations in every pass" : "; the iterations DIFFERED between passes");
+  }
   if (stride > 0) {
     printRow("", reference.solver_type + " (1/" + std::to_string(stride) + ")", ref);
     std::printf("%-26s ratio of medians on the same %zu instances: ipopt / interior_point = %.0fx\n", "",
@@ -225,7 +249,7 @@ void runAnalytic(const std::string& root, const std::vector<Wrench>& wrenches) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int stride = 10, rows = 0;
+  int stride = 10, rows = 0, passes = 1;
   std::string only;  // run only the cases whose name contains this
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--ipopt-stride") && i + 1 < argc) {
@@ -234,12 +258,16 @@ int main(int argc, char** argv) {
       rows = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) {
       only = argv[++i];
+    } else if (!std::strcmp(argv[i], "--passes") && i + 1 < argc && std::atoi(argv[i + 1]) >= 1) {
+      passes = std::atoi(argv[++i]);
     } else {
       std::fprintf(stderr,
-                   "usage: forcedist_bench [--ipopt-stride K] [--rows N] [--only TEXT]\n"
+                   "usage: forcedist_bench [--ipopt-stride K] [--rows N] [--only TEXT] [--passes P]\n"
                    "  --ipopt-stride K  solve every K-th instance with ipopt too (0: never; default 10)\n"
                    "  --rows N          limit every series to N instances\n"
-                   "  --only TEXT       run only the cases whose name contains TEXT\n");
+                   "  --only TEXT       run only the cases whose name contains TEXT\n"
+                   "  --passes P        solve each interior_point series P times (fresh solver each time) and\n"
+                   "                    also print each row's fastest pass (default 1)\n");
       return std::strcmp(argv[i], "--help") ? 2 : 0;
     }
   }
@@ -259,19 +287,19 @@ int main(int argc, char** argv) {
       cli::registerAllBuiltins(a);
       cli::registerAllBuiltins(b);
       const std::string path = root + "/examples/stacks/" + stack + ".yaml";
-      Stack fast = stackWithSolver(path, "interior_point", a);
       Stack reference = stackWithSolver(path, "ipopt", b);
-      runCase(std::string("reaching/") + stack, fast, reference, reaching, stride);
+      runCase(std::string("reaching/") + stack, [&] { return stackWithSolver(path, "interior_point", a); },
+              reference, reaching, stride, passes);
     }
     for (int n : {2, 4, 8, 16}) {
       if (!wanted("sweep/" + std::to_string(n) + " contacts")) continue;
       Registries a, b;
       cli::registerAllBuiltins(a);
       cli::registerAllBuiltins(b);
-      Stack fast = loadStackFromString(sweepStack(n, "interior_point"), "sweep.yaml", root, a);
+      auto make_fast = [&] { return loadStackFromString(sweepStack(n, "interior_point"), "sweep.yaml", root, a); };
       Stack reference = loadStackFromString(sweepStack(n, "ipopt"), "sweep.yaml", root, b);
-      const std::vector<Wrench> series = smoothSeries(*fast.program, rows > 0 ? rows : 2000);
-      runCase("sweep/" + std::to_string(n) + " contacts", fast, reference, series, stride);
+      const std::vector<Wrench> series = smoothSeries(*make_fast().program, rows > 0 ? rows : 2000);
+      runCase("sweep/" + std::to_string(n) + " contacts", make_fast, reference, series, stride, passes);
     }
     if (wanted("reaching/foot_cops")) runFootCops(root, reaching);
     if (wanted("reaching/analytic")) runAnalytic(root, reaching);
