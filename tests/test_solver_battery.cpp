@@ -162,10 +162,9 @@ class SolverBattery : public ::testing::TestWithParam<std::string> {};
 // certify_tolerance (interior_point 1e-7, ipopt 1e-6) on the kkt.hpp measures,
 // and (interior_point) every one within 1e-8, which takes the active-set
 // polish that ends an endgame stall (1990 of 2000 without it, 1998 with one
-// set of guesses and the chord alone). The
-// Ipopt reference honestly reports numerical_error on a few per cent of these
-// problems, and its infeasibility path is slow (retries), so it runs fewer of
-// those.
+// set of guesses and the chord alone). The Ipopt reference honestly reports
+// numerical_error on a few per cent of these problems, and its infeasibility
+// path is slow (retries), so it runs fewer of those.
 struct Limits {
   double kkt = 1e-7;
   double tight_fraction = 1.0;  ///< of the optimal answers, within 1e-8
