@@ -213,8 +213,8 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
     Solution s = makeSolution(*p.program);
     const Status status = solveInstance(*p.program, *p.solver, s);
     if (status != Status::optimal) {
-      // Never a wrong answer: a stall is reported as such (under 1 % of
-      // these cold solves end suboptimal).
+      // Never a wrong answer: a stall is reported as such (2 of these 571
+      // cold solves end suboptimal, their multipliers lagging the forces).
       EXPECT_NE(status, Status::infeasible);
       continue;
     }
@@ -265,7 +265,9 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
     }
   }
   // Ipopt certifies fewer of these (it crawls on the steeper exponentials).
-  EXPECT_GE(optimal, (solver == "ipopt" ? 0.9 : 0.98) * with_margin);
+  // (interior_point: 569 of 571; 566 when a restart after phase 1 began from
+  // the cold start again, where three crawled out of iterations.)
+  EXPECT_GE(optimal, (solver == "ipopt" ? 0.9 : 0.995) * with_margin);
   if (solver != "ipopt") {
     EXPECT_GE(compared, 500);
   }

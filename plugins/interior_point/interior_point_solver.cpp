@@ -128,7 +128,7 @@ class InteriorPointSolver final : public Solver {
   /// The mean pair product after a step α along d_ (expandGapAlongDirection first).
   double complementarityAfter(double alpha) const;
   double largestPairAfter(double alpha) const;
-  void coldStart(const Program& program);
+  void coldStart(const Program& program, const VectorXd* forces = nullptr);
   void warmStart();
   void forcesFromSlacks();
   struct Measures {
@@ -189,6 +189,7 @@ class InteriorPointSolver final : public Solver {
   // Iterate and its residuals (scaled units).
   PrimalDual it_;
   VectorXd gradient_, x_original_;
+  VectorXd phase1_x_;  ///< phase 1's feasible point (scaled), for the restart after it
   double objective_ = 0;
   Residuals res_;
   double mu_ = 0;
@@ -326,7 +327,7 @@ void InteriorPointSolver::setup(const Program& program) {
   }
 
   auto resize = [](VectorXd& v, int size) { v = VectorXd::Zero(size); };
-  for (VectorXd* v : {&gradient_, &x_original_, &rhs_x_}) resize(*v, n_);
+  for (VectorXd* v : {&gradient_, &x_original_, &rhs_x_, &phase1_x_}) resize(*v, n_);
   for (VectorXd* v : {&b_, &rhs_y_}) resize(*v, m_);
   for (VectorXd* v : {&h_, &lambda_lin_, &ratio_lin_, &inv_s_lin_, &inv_z_lin_, &q_lin_}) resize(*v, num_lin_);
   res_.resize(n_, m_, num_lin_, num_forces_);
@@ -658,8 +659,9 @@ double InteriorPointSolver::maxStep(const PrimalDual& d, double limit) const {
 }
 
 // CVXOPT's start: with W = I, x minimises φ's model plus ½||G x − h||² on A x = b;
-// s and z are then shifted into the cones by a common multiple of e.
-void InteriorPointSolver::coldStart(const Program& program) {
+// s and z are then shifted into the cones by a common multiple of e. A
+// non-quadratic φ starts from `forces` instead when given (scaled units).
+void InteriorPointSolver::coldStart(const Program& program, const VectorXd* forces) {
   it_.x.setZero();
   it_.y.setZero();
   it_.s_lin.setZero();
@@ -696,6 +698,7 @@ void InteriorPointSolver::coldStart(const Program& program) {
     // iteration), and the inequality slacks that these leave.
     // (The forces of the start are kept, just pushed inside: slacks shifted by
     // CVXOPT's common multiple of e would carry ~F/μ of extra load each.)
+    if (forces) it_.x = *forces;
     for (int j = 0; j < num_forces_; ++j) {
       Vector3d s = applyD(it_.x.segment<3>(cones_[j].offset), cones_[j].mu);
       soc::pushInside(s, 1e-2);
@@ -1411,7 +1414,11 @@ void InteriorPointSolver::solve(const Program& program, Solution& solution) noex
       return;
     }
     may_bail_ = false;  // feasible after all (or phase 1 failed): finish the solve
-    coldStart(program);
+    // A non-quadratic φ restarts from phase 1's forces, which balance the
+    // wrench: from the cold start again, the margin battery's three crawls
+    // (steps of α ≈ 0.025 against an exponential) ran out of iterations.
+    phase1_x_ = it_.x;
+    coldStart(program, phase1_x_.allFinite() ? &phase1_x_ : nullptr);
     outcome = iterate(program, iterations, start);
   }
   if (outcome == Outcome::optimal)
