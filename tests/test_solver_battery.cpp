@@ -213,8 +213,7 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
     Solution s = makeSolution(*p.program);
     const Status status = solveInstance(*p.program, *p.solver, s);
     if (status != Status::optimal) {
-      // Never a wrong answer: a stall is reported as such (2 of these 571
-      // cold solves end suboptimal, their multipliers lagging the forces).
+      // Never a wrong answer: a stall is reported as such (Ipopt's, here).
       EXPECT_NE(status, Status::infeasible);
       continue;
     }
@@ -265,9 +264,10 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
     }
   }
   // Ipopt certifies fewer of these (it crawls on the steeper exponentials).
-  // (interior_point: 569 of 571; 566 when a restart after phase 1 began from
-  // the cold start again, where three crawled out of iterations.)
-  EXPECT_GE(optimal, (solver == "ipopt" ? 0.9 : 0.995) * with_margin);
+  // (interior_point: all 571; 566 when a restart after phase 1 began from the
+  // cold start again, where three crawled out of iterations, and two cold
+  // stalls were not retried from phase 1's forces.)
+  EXPECT_GE(optimal, (solver == "ipopt" ? 0.9 : 1.0) * with_margin);
   if (solver != "ipopt") {
     EXPECT_GE(compared, 500);
   }

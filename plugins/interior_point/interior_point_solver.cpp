@@ -1407,7 +1407,10 @@ void InteriorPointSolver::solve(const Program& program, Solution& solution) noex
     coldStart(program);
     outcome = iterate(program, iterations, start);
   }
-  if (outcome == Outcome::looks_infeasible) {
+  // A non-quadratic stack's cold attempt that stalls short of certify_tolerance
+  // takes the same way (phase 1, then its forces): the margin battery's two
+  // such stalls, complementarity run ahead of the multipliers, end optimal.
+  if (outcome == Outcome::looks_infeasible || (!quadratic_ && outcome == Outcome::stalled)) {
     if (runPhase1(program, iterations, start)) {
       has_previous_ = false;
       writeSolution(solution, Outcome::infeasible, iterations);
@@ -1417,6 +1420,7 @@ void InteriorPointSolver::solve(const Program& program, Solution& solution) noex
     // A non-quadratic φ restarts from phase 1's forces, which balance the
     // wrench: from the cold start again, the margin battery's three crawls
     // (steps of α ≈ 0.025 against an exponential) ran out of iterations.
+    // (coldStart uses them on non-quadratic stacks only.)
     phase1_x_ = it_.x;
     coldStart(program, phase1_x_.allFinite() ? &phase1_x_ : nullptr);
     outcome = iterate(program, iterations, start);
