@@ -9,6 +9,8 @@
 
 #include "forcedist/kkt.hpp"
 #include "test_support.hpp"
+// (after the Eigen headers: it defines posix_memalign, which mm_malloc.h declares)
+#include "allocation_counter.hpp"
 
 using namespace forcedist;
 
@@ -176,6 +178,16 @@ Limits limitsFor(const std::string& solver) {
   return {};
 }
 
+// A solve with its heap allocations counted (allocation_counter.hpp) for the
+// real-time solvers: the batteries reach paths the reaching motion does not
+// (phase 1 and the restart after it, the polish's second guesses).
+Status solveCounted(const Program& program, Solver& solver, Solution& s, const std::string& name) {
+  counting = name != "ipopt";
+  const Status status = solveInstance(program, solver, s);
+  counting = false;
+  return status;
+}
+
 // Every inequality row (normal-force bounds, the terms' rows) holds at x, to 1e-9 of the load.
 void expectInequalitiesHold(const Program& program, const VectorXd& x, double load) {
   for (const LinearRow& row : program.inequalities()) {
@@ -203,6 +215,7 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
   std::mt19937 rng(1949);
   const std::string solver = GetParam();
   const Limits limits = limitsFor(solver);
+  allocations = 0;
   const int trials = solver == "ipopt" ? 60 : 660;
   int optimal = 0, compared = 0, with_margin = 0;
   for (int trial = 0; trial < trials; ++trial) {
@@ -211,7 +224,7 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
     if (p.program->terms().size() < 3) continue;  // no polygon drawn
     ++with_margin;
     Solution s = makeSolution(*p.program);
-    const Status status = solveInstance(*p.program, *p.solver, s);
+    const Status status = solveCounted(*p.program, *p.solver, s, solver);
     if (status != Status::optimal) {
       // Never a wrong answer: a stall is reported as such (Ipopt's, here).
       EXPECT_NE(status, Status::infeasible);
@@ -274,6 +287,7 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
   RecordProperty("margin_problems", with_margin);
   RecordProperty("optimal", optimal);
   RecordProperty("compared", compared);
+  EXPECT_EQ(allocations.load(), 0) << "heap allocations inside " << solver << "'s solves";
 }
 
 TEST_P(SolverBattery, RandomFeasibleProblemsAreOptimalAndAgreeWithIpopt) {
@@ -281,13 +295,14 @@ TEST_P(SolverBattery, RandomFeasibleProblemsAreOptimalAndAgreeWithIpopt) {
   std::mt19937 rng(2024);
   const std::string solver = GetParam();
   const Limits limits = limitsFor(solver);
+  allocations = 0;
   int optimal = 0, compared = 0, tight = 0;
   const int trials = 2000;
   for (int trial = 0; trial < trials; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
     Problem p = randomProblem(rng, registries, solver);
     Solution s = makeSolution(*p.program);
-    const Status status = solveInstance(*p.program, *p.solver, s);
+    const Status status = solveCounted(*p.program, *p.solver, s, solver);
     if (status != Status::optimal) {
       // Never a wrong answer: a failure is reported as such.
       EXPECT_NE(status, Status::infeasible);
@@ -333,6 +348,7 @@ TEST_P(SolverBattery, RandomFeasibleProblemsAreOptimalAndAgreeWithIpopt) {
   EXPECT_GE(tight, limits.tight_fraction * optimal);
   RecordProperty("optimal", optimal);
   RecordProperty("kkt_within_1e-8", tight);
+  EXPECT_EQ(allocations.load(), 0) << "heap allocations inside " << solver << "'s solves";
   // Ipopt certified at 1e-8 on nearly every problem, so the comparison is real.
   if (solver != "ipopt") {
     EXPECT_GE(compared, trials * 95 / 100);
@@ -344,6 +360,7 @@ TEST_P(SolverBattery, RandomInfeasibleProblemsComeWithAVerifiedCertificate) {
   std::mt19937 rng(99);
   const std::string solver = GetParam();
   const Limits limits = limitsFor(solver);
+  allocations = 0;
   int certified = 0, made = 0;
   for (int trial = 0; made < limits.infeasible_problems; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
@@ -351,7 +368,7 @@ TEST_P(SolverBattery, RandomInfeasibleProblemsComeWithAVerifiedCertificate) {
     if (!makeInfeasible(rng, p)) continue;
     ++made;
     Solution s = makeSolution(*p.program);
-    const Status status = solveInstance(*p.program, *p.solver, s);
+    const Status status = solveCounted(*p.program, *p.solver, s, solver);
     if (status != Status::infeasible || !s.has_certificate) {
       EXPECT_FALSE(isFeasible(status)) << "an infeasible problem reported solved";
       if (limits.min_optimal_fraction == 1.0) ADD_FAILURE() << toString(status) << ": " << s.reason;
@@ -365,6 +382,7 @@ TEST_P(SolverBattery, RandomInfeasibleProblemsComeWithAVerifiedCertificate) {
     ++certified;
   }
   EXPECT_GE(certified, limits.min_optimal_fraction * made);
+  EXPECT_EQ(allocations.load(), 0) << "heap allocations inside " << solver << "'s solves";
 }
 
 TEST_P(SolverBattery, SingleSupportGivesTheUniqueAnswerCopEqualsZmp) {
