@@ -271,6 +271,8 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
       auto reference = buildSolver(registries, "ipopt", *p.program, 1e-8, 300);
       Solution r = makeSolution(*p.program);
       if (solveInstance(*p.program, *reference, r) == Status::optimal) {
+        // (1e-6: a non-quadratic stack stops at 5 × tolerance, and Ipopt is
+        // less sure of itself on steep exponentials: up to 3.9e-7 measured.)
         EXPECT_NEAR(s.objective, r.objective, 1e-6 * std::max(1.0, std::abs(r.objective)));
         ++compared;
       }
@@ -329,7 +331,9 @@ TEST_P(SolverBattery, RandomFeasibleProblemsAreOptimalAndAgreeWithIpopt) {
       auto reference = buildSolver(registries, "ipopt", *p.program, 1e-8);
       Solution r = makeSolution(*p.program);
       if (solveInstance(*p.program, *reference, r) == Status::optimal) {
-        EXPECT_NEAR(s.objective, r.objective, 1e-6 * std::max(1.0, std::abs(r.objective)));
+        // What the default tolerances promise: the objective within 1e-7 of
+        // Ipopt's, relative (measured: 4.3e-8 at most, 2e-10 median, on 1961).
+        EXPECT_NEAR(s.objective, r.objective, 1e-7 * std::max(1.0, std::abs(r.objective)));
         ++compared;
       }
     }
