@@ -189,7 +189,7 @@ class InteriorPointSolver final : public Solver {
   // Iterate and its residuals (scaled units).
   PrimalDual it_;
   VectorXd gradient_, x_original_;
-  VectorXd phase1_x_;  ///< phase 1's feasible point (scaled), for the restart after it
+  VectorXd phase1_x_;  ///< phase 1's answer (scaled), for the restart after it
   double objective_ = 0;
   Residuals res_;
   double mu_ = 0;
@@ -1409,7 +1409,7 @@ void InteriorPointSolver::solve(const Program& program, Solution& solution) noex
   }
   // A non-quadratic stack's cold attempt that stalls short of certify_tolerance
   // takes the same way (phase 1, then its forces): the margin battery's two
-  // such stalls, complementarity run ahead of the multipliers, end optimal.
+  // such stalls (in one, complementarity ran ahead of the multipliers) end optimal.
   if (outcome == Outcome::looks_infeasible || (!quadratic_ && outcome == Outcome::stalled)) {
     if (runPhase1(program, iterations, start)) {
       has_previous_ = false;
