@@ -1030,7 +1030,6 @@ double InteriorPointSolver::coneViolation() const {
   return std::max(std::max(primal, 0.0) / b_norm_, std::max(dual, 0.0) / dualScale());
 }
 
-
 // The endgame's stall (complementarity 1e-8 … 1e-7 left in an active cone
 // whose slack sits a rounding away from its boundary, where the NT-scaled
 // system is too ill-conditioned to reduce it) ends with a Newton solve of the
@@ -1098,8 +1097,8 @@ bool InteriorPointSolver::polishFrom(const Program& program, std::chrono::steady
 // margins ≤ `flat` put the force on its boundary; else the relatively smaller
 // side vanishes. Returns whether that last rule decided a force whose
 // margins are ≤ kBoundaryMarginWide (undecided: a loaded force near its apex,
-// or an unloaded one with z on its boundary). A row: the relatively smaller of slack and
-// multiplier vanishes.
+// or an unloaded one with z on its boundary). A row: the relatively smaller
+// of slack and multiplier vanishes.
 bool InteriorPointSolver::classifyForPolish(double dual_scale, double flat) {
   const double small = 1e-6;
   bool ambiguous = false;
@@ -1320,6 +1319,7 @@ bool InteriorPointSolver::flipContradictedGuesses() {
   }
   return flipped;
 }
+
 void InteriorPointSolver::remember() {
   // A polished answer sits exactly on its boundaries; the next instance
   // starts from the interior point it came from, as without the polish.
