@@ -1410,7 +1410,9 @@ void InteriorPointSolver::solve(const Program& program, Solution& solution) noex
   // A non-quadratic stack's cold attempt that stalls short of certify_tolerance
   // takes the same way (phase 1, then its forces): the margin battery's two
   // such stalls (in one, complementarity ran ahead of the multipliers) end optimal.
+  bool phase1_done = false;
   if (outcome == Outcome::looks_infeasible || (!quadratic_ && outcome == Outcome::stalled)) {
+    phase1_done = true;
     if (runPhase1(program, iterations, start)) {
       has_previous_ = false;
       writeSolution(solution, Outcome::infeasible, iterations);
@@ -1430,7 +1432,9 @@ void InteriorPointSolver::solve(const Program& program, Solution& solution) noex
   else
     has_previous_ = false;
   writeSolution(solution, outcome, iterations);
-  if (outcome == Outcome::max_iterations || outcome == Outcome::numerical_error) {
+  // (Not when phase 1 has run already: it starts cold from the program alone,
+  // so a second run would find no certificate either.)
+  if (!phase1_done && (outcome == Outcome::max_iterations || outcome == Outcome::numerical_error)) {
     int phase1_iterations = 0;
     if (runPhase1(program, phase1_iterations, start))
       writeSolution(solution, Outcome::infeasible, iterations + phase1_iterations);
