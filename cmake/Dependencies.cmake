@@ -19,6 +19,11 @@ forcedist_require(PKG_CONFIG_FOUND pkg-config "pkg-config")
 pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)
 forcedist_require(IPOPT_FOUND coinor-libipopt-dev "Ipopt")
 
+find_package(DART 6.12 QUIET CONFIG COMPONENTS utils-urdf collision-ode)
+forcedist_require(DART_FOUND "libdart-utils-urdf-dev libdart-collision-ode-dev" "DART 6.12")
+pkg_check_modules(TINYXML2 QUIET IMPORTED_TARGET tinyxml2)
+forcedist_require(TINYXML2_FOUND libtinyxml2-dev "tinyxml2")
+
 if(FORCEDIST_BUILD_TESTS)
   find_package(GTest QUIET)
   forcedist_require(GTest_FOUND libgtest-dev "GoogleTest")

@@ -12,6 +12,8 @@ forcedist_layer_library(forcedist_framework framework
     src/pose.cpp
     src/program.cpp
     src/registry.cpp
+    src/robot.cpp
+    src/robot_binding.cpp
     src/series_summary.cpp
     src/solution.cpp
     src/solution_writer.cpp

@@ -57,6 +57,7 @@ void registerBuiltins(Registries& registries) {
   registries.objectives.add(ankleEffortPlugin());
   registries.objectives.add(copMarginPlugin());
   registries.objectives.add(forceNormPlugin());
+  registries.objectives.add(jointTorquePlugin());
 }
 
 }  // namespace forcedist::objectives

@@ -36,6 +36,25 @@ std::vector<ContactModel> mixedContacts() {
           ContactModel("point", hand, {Vector3d::Zero()}), ContactModel("point", knee, {Vector3d::Zero()})};
 }
 
+/// The program of one term over mixedContacts(); a term that needs a robot
+/// gets the bundled humanoid in a random state, each contact's Jacobian taken
+/// at a link of its own.
+std::unique_ptr<Program> programOf(TermItem item, Registries& registries, std::mt19937& rng) {
+  std::shared_ptr<Robot> robot;
+  if (item.term->needsRobot()) robot = test::bundledRobot(registries);
+  auto program = std::make_unique<Program>(mixedContacts(), std::vector<TermItem>{item}, robot);
+  if (robot) {
+    robot->setState(test::randomRobotState(*robot, rng));
+    RobotInstance& instance = program->robotInstance();
+    instance.tau = VectorXd::Random(robot->numDofs()) * 50;
+    const char* links[] = {"left_foot", "right_foot", "right_hand", "left_shin"};
+    for (size_t c = 0; c < program->contacts().size(); ++c)
+      robot->pointJacobian(robot->findLink(links[c]), Vector3d(0.02, -0.01, -0.05), instance.contact_jacobians[c]);
+    program->instanceChanged();
+  }
+  return program;
+}
+
 Params defaults(const std::vector<ParamSpec>& specs) {
   Params params;
   for (const ParamSpec& spec : specs) params.set(spec.name, spec.default_value);
@@ -53,7 +72,8 @@ TEST(ObjectiveConformance, EveryTermMatchesFiniteDifferences) {
     SCOPED_TRACE(name);
     const auto& plugin = registries.objectives.get(name);
     TermItem item{name, name, 1.0, plugin.build(defaults(plugin.params))};
-    Program program(mixedContacts(), {item});
+    const std::unique_ptr<Program> owned = programOf(item, registries, rng);
+    const Program& program = *owned;
     const ObjectiveTerm& term = *program.terms()[0].term;
     ASSERT_GT(term.localSize(), 0);
     // Normal forces are drawn positive: a term may be defined only for
@@ -80,8 +100,9 @@ TEST(ObjectiveConformance, TermsRejectWrongSizes) {
   for (const std::string& name : registries.objectives.names()) {
     const auto& plugin = registries.objectives.get(name);
     TermItem item{name, name, 1.0, plugin.build(defaults(plugin.params))};
-    Program program(mixedContacts(), {item});
-    const ObjectiveTerm& term = *program.terms()[0].term;
+    std::mt19937 rng(3);
+    const std::unique_ptr<Program> program = programOf(item, registries, rng);
+    const ObjectiveTerm& term = *program->terms()[0].term;
     double value = 0;
     VectorXd wrong(term.localSize() + 1);
     EXPECT_FALSE(term.eval(wrong, value, nullptr, nullptr)) << name;

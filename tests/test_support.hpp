@@ -29,6 +29,26 @@ inline std::string sourcePath(const std::string& relative) {
   return std::string(FORCEDIST_SOURCE_DIR) + "/" + relative;
 }
 
+/// The bundled humanoid (examples/models/humanoid), loaded by the DART plugin.
+inline std::shared_ptr<Robot> bundledRobot(Registries& registries) {
+  RobotSpec spec;
+  spec.urdf = sourcePath("examples/models/humanoid/humanoid.urdf");
+  return registries.robots.get("dart").build(spec, Params());
+}
+
+/// A random state near the nominal one: base tilted and moving, every joint
+/// within ±0.5 rad and moving.
+inline RobotState randomRobotState(const Robot& robot, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  RobotState s;
+  s.base = Pose::fromRpy(Vector3d(u(rng), u(rng), 0.9 + u(rng)), Vector3d(u(rng), u(rng), 4 * u(rng)));
+  s.base_linear_velocity = Vector3d(u(rng), u(rng), u(rng));
+  s.base_angular_velocity = Vector3d(u(rng), u(rng), u(rng));
+  s.joint_positions = VectorXd::NullaryExpr(robot.numJoints(), [&] { return u(rng); });
+  s.joint_velocities = VectorXd::NullaryExpr(robot.numJoints(), [&] { return 2 * u(rng); });
+  return s;
+}
+
 /// A random admissible force in the cone ||(fx, fy)|| ≤ μ fz, strictly inside by `margin`.
 inline Vector3d randomConeForce(std::mt19937& rng, double mu, double fz_max, double margin = 0.9) {
   std::uniform_real_distribution<double> u(0.0, 1.0);

@@ -1,7 +1,7 @@
 # The `forcedist` executable: the one place that links every built-in plugin.
 add_library(forcedist_builtins STATIC builtins.cpp)
 target_include_directories(forcedist_builtins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(forcedist_builtins PUBLIC forcedist_contacts forcedist_objectives forcedist_ipopt forcedist_interior_point forcedist_analytic
+target_link_libraries(forcedist_builtins PUBLIC forcedist_contacts forcedist_objectives forcedist_ipopt forcedist_interior_point forcedist_analytic forcedist_dart_robot
   PRIVATE forcedist_warnings)
 
 add_executable(forcedist main.cpp compare.cpp cop_plot.cpp)

@@ -3,6 +3,7 @@
 #include "forcedist/contacts/builtins.hpp"
 #include "forcedist/objectives/builtins.hpp"
 #include "forcedist/plugins/analytic_solver.hpp"
+#include "forcedist/plugins/dart_robot.hpp"
 #include "forcedist/plugins/interior_point_solver.hpp"
 #include "forcedist/plugins/ipopt_solver.hpp"
 
@@ -14,6 +15,7 @@ void registerAllBuiltins(Registries& registries) {
   registries.solvers.add(plugins::interiorPointSolverPlugin());
   registries.solvers.add(plugins::ipoptSolverPlugin());
   registries.solvers.add(plugins::analyticSolverPlugin());
+  registries.robots.add(plugins::dartRobotPlugin());
 }
 
 }  // namespace forcedist::cli

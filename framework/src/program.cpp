@@ -14,13 +14,15 @@ namespace {
 class ProgramBinder final : public TermBinder {
  public:
   ProgramBinder(const std::vector<ContactModel>& contacts, const std::vector<int>& contact_offsets,
-                int first_free_variable, const std::string& term_name)
-      : contacts_(contacts),
+                int first_free_variable, const std::string& term_name, const Robot* robot)
+      : robot_(robot),
+        contacts_(contacts),
         offsets_(contact_offsets),
         next_variable_(first_free_variable),
         term_name_(term_name) {}
 
   const std::vector<ContactModel>& contacts() const override { return contacts_; }
+  const Robot* robot() const override { return robot_; }
 
   std::vector<int> local_to_global;
   std::vector<std::string> auxiliary_names;
@@ -48,6 +50,7 @@ class ProgramBinder final : public TermBinder {
   }
 
  private:
+  const Robot* robot_;
   const std::vector<ContactModel>& contacts_;
   const std::vector<int>& offsets_;
   int next_variable_;
@@ -56,8 +59,13 @@ class ProgramBinder final : public TermBinder {
 
 }  // namespace
 
-Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms)
-    : contacts_(std::move(contacts)), terms_(std::move(terms)) {
+Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms,
+                 std::shared_ptr<const Robot> robot)
+    : contacts_(std::move(contacts)), terms_(std::move(terms)), robot_(std::move(robot)) {
+  if (robot_) {
+    robot_instance_.tau = VectorXd::Zero(robot_->numDofs());
+    robot_instance_.contact_jacobians.assign(contacts_.size(), Matrix6Xd::Zero(6, robot_->numDofs()));
+  }
   if (contacts_.empty()) throw std::invalid_argument("a program needs at least one contact");
   const char* axes[3] = {"fx", "fy", "fz"};
   for (size_t c = 0; c < contacts_.size(); ++c) {
@@ -126,7 +134,10 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
   num_variables_ = num_force_variables_;
   for (TermItem& item : terms_) {
     if (!item.term) throw std::invalid_argument("term '" + item.name + "' has no implementation");
-    ProgramBinder binder(contacts_, contact_offsets_, num_variables_, item.name);
+    if (item.term->needsRobot() && !robot_)
+      throw TermBindError(static_cast<int>(&item - terms_.data()), "type",
+                          "term '" + item.name + "' needs a robot: add `robot: {urdf: …}` to the stack");
+    ProgramBinder binder(contacts_, contact_offsets_, num_variables_, item.name, robot_.get());
     try {
       item.term->bind(binder);
     } catch (const ParamError& e) {
@@ -150,6 +161,10 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
   for (const ContactModel& contact : contacts_) poses_.push_back(contact.pose());
   for (size_t c = 0; c < contacts_.size(); ++c) updateWrenchMap(static_cast<int>(c));
   updateTarget();
+}
+
+void Program::instanceChanged() noexcept {
+  for (TermItem& item : terms_) item.term->updateInstance(*this);
 }
 
 double Program::forceScale() const {

@@ -24,6 +24,7 @@ Solution makeSolution(const Program& program) {
   s.equality_dual = VectorXd::Zero(static_cast<Eigen::Index>(program.equalities().size()));
   s.inequality_dual = VectorXd::Zero(static_cast<Eigen::Index>(program.inequalities().size()));
   s.cone_dual = VectorXd::Zero(3 * program.numForces());
+  if (program.robot()) s.joint_torques = VectorXd::Zero(program.robot()->numJoints());
   for (const ContactModel& contact : program.contacts()) {
     ContactResult r;
     r.point_forces.assign(contact.numForces(), Vector3d::Zero());

@@ -17,6 +17,14 @@ std::string num(double v) {
   return buf;
 }
 
+// Joint torques keep 12 digits: they are differences of large generalized forces.
+std::string torque(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
 std::string jsonString(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
@@ -65,7 +73,14 @@ class JsonlWriter final : public SolutionWriter {
         o += (j ? "," : "") + jsonVector(r.point_forces[j]);
       o += "]}";
     }
-    out_ << o << "}}\n" << std::flush;
+    o += "}";
+    if (const Robot* robot = program_.robot(); robot && s.joint_torques.size() == robot->numJoints()) {
+      o += ",\"joint_torques\":{";
+      for (int j = 0; j < robot->numJoints(); ++j)
+        o += (j ? "," : "") + jsonString(robot->jointNames()[j]) + ":" + torque(s.joint_torques[j]);
+      o += "}";
+    }
+    out_ << o << "}\n" << std::flush;
   }
 
   void writeBadRow(double t, int line, const std::string& error) override {
@@ -90,6 +105,8 @@ class CsvWriter final : public SolutionWriter {
         for (const char* f : {"fx", "fy", "fz"})
           h += "," + c.name() + ".p" + std::to_string(j) + "." + f;
     }
+    if (const Robot* robot = program.robot())
+      for (const std::string& joint : robot->jointNames()) h += ",tau." + joint;
     columns_ = 1 + static_cast<int>(std::count(h.begin(), h.end(), ','));
     out_ << h << ",reason\n" << std::flush;
   }
@@ -107,6 +124,8 @@ class CsvWriter final : public SolutionWriter {
       for (const Vector3d& f : r.point_forces)
         for (int k = 0; k < 3; ++k) o += "," + num(f[k]);
     }
+    if (program_.robot())
+      for (Eigen::Index j = 0; j < s.joint_torques.size(); ++j) o += "," + torque(s.joint_torques[j]);
     out_ << o << "," << csvField(s.reason ? s.reason : "") << "\n" << std::flush;
   }
 

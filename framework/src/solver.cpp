@@ -1,6 +1,7 @@
 #include "forcedist/solver.hpp"
 
 #include "forcedist/kkt.hpp"
+#include "forcedist/robot_binding.hpp"
 
 #include <chrono>
 
@@ -17,6 +18,7 @@ Status solveInstance(const Program& program, Solver& solver, Solution& solution)
     solution.iterations = 0;
     solution.solve_us = 0;
     computeContactResults(program, solution);
+    computeJointTorques(program, solution);
     solution.wrench_residual = 0;
     return solution.status;
   }
@@ -25,6 +27,7 @@ Status solveInstance(const Program& program, Solver& solver, Solution& solution)
   const auto stop = std::chrono::steady_clock::now();
   solution.solve_us = std::chrono::duration<double, std::micro>(stop - start).count();
   computeContactResults(program, solution);
+  computeJointTorques(program, solution);
   if (solution.status == Status::infeasible && solution.has_certificate)
     solution.reason = infeasibilityCause(program, solution.certificate);
   return solution.status;

@@ -10,6 +10,7 @@
 
 #include "forcedist/error.hpp"
 #include "forcedist/plugin_loader.hpp"
+#include "forcedist/robot_binding.hpp"
 
 namespace forcedist {
 namespace fs = std::filesystem;
@@ -19,7 +20,11 @@ const std::vector<ParamSpec>& commonContactParams() {
     std::vector<ParamSpec> s;
     s.push_back(requiredParam("name", ParamType::string, "unique contact name"));
     s.push_back(requiredParam("type", ParamType::string, "contact model plugin"));
-    s.push_back(requiredParam("position", ParamType::vec3, "contact frame origin in world, m"));
+    s.push_back(optionalParam("position", ParamType::vec3,
+                              "contact frame origin in world, m (required unless `link` is given)"));
+    s.push_back(optionalParam("link", ParamType::string,
+                              "robot link the contact is fixed to (needs `robot:`); its frame is the "
+                              "link's frame times `offset: {position, rpy}`"));
     ParamSpec rpy = optionalParam("rpy", ParamType::vec3,
                                   "contact frame orientation, rad, R = Rz(yaw) Ry(pitch) Rx(roll)");
     rpy.default_value = Vector3d(Vector3d::Zero());
@@ -33,7 +38,8 @@ const std::vector<ParamSpec>& commonContactParams() {
     max.min = 0;
     s.push_back(max);
     s.push_back(optionalParam("effort_point", ParamType::vec3,
-                              "point whose moment ankle_effort penalises (e.g. ankle), local frame, m"));
+                              "point whose moment ankle_effort penalises (e.g. ankle), local frame, m; "
+                              "or {joint: NAME}, that joint's origin (needs `robot:`)"));
     return s;
   }();
   return specs;
@@ -64,6 +70,13 @@ class Loader {
   Stack load(const YAML::Node& root);
 
  private:
+  void loadRobot(const YAML::Node& node, Stack& stack, std::ostream& description);
+  /// A contact's frame on the robot from `link` and `offset:`, and a joint-named effort point.
+  ContactAttachment attach(const YAML::Node& node, const std::string& path, const std::string& link,
+                           const Robot& robot) const;
+  Vector3d jointEffortPoint(const YAML::Node& node, const std::string& path,
+                            const ContactAttachment& attachment, const Robot& robot) const;
+
   [[noreturn]] void fail(const YAML::Node& node, const std::string& path,
                          const std::string& message) const {
     std::ostringstream out;
@@ -86,8 +99,9 @@ class Loader {
                  const std::string& path) const;
   double readNumber(const YAML::Node& node, const std::string& path) const;
   ParamValue readValue(const YAML::Node& node, const ParamSpec& spec, const std::string& path) const;
+  /// `where`: the node a missing parameter is reported at (default: `map`).
   Params readParams(const YAML::Node& map, const std::vector<ParamSpec>& specs,
-                    const std::string& path) const;
+                    const std::string& path, const YAML::Node* where = nullptr) const;
   static void describeParams(std::ostream& out, const std::vector<ParamSpec>& specs,
                              const Params& params, const std::set<std::string>& skip);
 
@@ -208,7 +222,7 @@ ParamValue Loader::readValue(const YAML::Node& node, const ParamSpec& spec,
 }
 
 Params Loader::readParams(const YAML::Node& map, const std::vector<ParamSpec>& specs,
-                          const std::string& path) const {
+                          const std::string& path, const YAML::Node* where) const {
   std::set<std::string> known;
   for (const ParamSpec& spec : specs) known.insert(spec.name);
   checkKeys(map, known, path);
@@ -218,7 +232,7 @@ Params Loader::readParams(const YAML::Node& map, const std::vector<ParamSpec>& s
     if (node && !node.IsNull())
       params.set(spec.name, readValue(node, spec, childPath(path, spec.name)));
     else if (spec.required)
-      fail(map, childPath(path, spec.name), "missing (required: " + spec.doc + ")");
+      fail(where ? *where : map, childPath(path, spec.name), "missing (required: " + spec.doc + ")");
     else
       params.set(spec.name, spec.default_value);
   }
@@ -237,9 +251,80 @@ void Loader::describeParams(std::ostream& out, const std::vector<ParamSpec>& spe
   }
 }
 
+void Loader::loadRobot(const YAML::Node& node, Stack& stack, std::ostream& description) {
+  requireMap(node, "robot");
+  const auto& plugin = pluginFor(node, "robot", registries_.robots, "dart");
+  std::vector<ParamSpec> specs = {
+      optionalParam("type", ParamType::string, "robot plugin"),
+      requiredParam("urdf", ParamType::string, "the robot's URDF, relative to this file"),
+      optionalParam("gravity", ParamType::vec3, "m/s², world frame"),
+      nonNegativeNumber("default_link_mass", RobotSpec().default_link_mass,
+                        "kg of a URDF link without <inertial>")};
+  specs[2].default_value = RobotSpec().gravity;
+  specs.insert(specs.end(), plugin.params.begin(), plugin.params.end());
+  YAML::Node plain(YAML::NodeType::Map);
+  for (const auto& entry : node)
+    if (entry.first.as<std::string>() != "packages") plain[entry.first] = entry.second;
+  const Params params = readParams(plain, specs, "robot", &node);
+  RobotSpec spec;
+  spec.urdf = fs::absolute(resolve(params.string("urdf"))).lexically_normal().string();
+  spec.gravity = params.vec3("gravity");
+  spec.default_link_mass = params.number("default_link_mass");
+  if (const YAML::Node packages = node["packages"]; packages && !packages.IsNull()) {
+    if (!packages.IsMap()) fail(packages, "robot.packages", "expected a map of NAME: FOLDER");
+    for (const auto& entry : packages) {
+      const std::string name = entry.first.as<std::string>();
+      if (!entry.second.IsScalar()) fail(entry.second, "robot.packages." + name, "expected a folder path");
+      const std::string dir = fs::absolute(resolve(entry.second.Scalar())).lexically_normal().string();
+      if (!fs::is_directory(dir)) fail(entry.second, "robot.packages." + name, "not a folder: " + dir);
+      spec.packages[name] = dir;
+    }
+  }
+  stack.robot = buildAt(node, "robot", [&] { return plugin.build(spec, params); });
+  RobotState nominal;  // base at the world origin, every joint at zero: where contacts start
+  nominal.joint_positions = VectorXd::Zero(stack.robot->numJoints());
+  nominal.joint_velocities = VectorXd::Zero(stack.robot->numJoints());
+  stack.robot->setState(nominal);
+  char mass[32];
+  std::snprintf(mass, sizeof mass, "%.2f", stack.robot->totalMass());
+  description << "robot " << spec.urdf << ": " << plugin.name << ", " << stack.robot->numJoints()
+              << " joints, " << stack.robot->linkNames().size() << " links, " << mass << " kg\n";
+}
+
+ContactAttachment Loader::attach(const YAML::Node& node, const std::string& path, const std::string& link,
+                                 const Robot& robot) const {
+  ContactAttachment a;
+  a.link = robot.findLink(link);
+  if (a.link < 0)
+    fail(node["link"], path + ".link", "the robot has no link '" + link + "'; links are: " + joinNames(robot.linkNames()));
+  if (const YAML::Node offset = node["offset"]; offset && !offset.IsNull()) {
+    requireMap(offset, path + ".offset");
+    std::vector<ParamSpec> specs = {optionalParam("position", ParamType::vec3, "in the link frame, m"),
+                                    optionalParam("rpy", ParamType::vec3, "rad, relative to the link frame")};
+    for (ParamSpec& spec : specs) spec.default_value = Vector3d(Vector3d::Zero());
+    const Params params = readParams(offset, specs, path + ".offset");
+    a.offset = Pose::fromRpy(params.vec3("position"), params.vec3("rpy"));
+  }
+  return a;
+}
+
+Vector3d Loader::jointEffortPoint(const YAML::Node& node, const std::string& path,
+                                  const ContactAttachment& attachment, const Robot& robot) const {
+  const Params params = readParams(node, {requiredParam("joint", ParamType::string, "a joint of the robot")}, path);
+  const std::string name = params.string("joint");
+  const int joint = robot.findJoint(name);
+  if (joint < 0)
+    fail(node["joint"], path + ".joint", "the robot has no joint '" + name + "'; joints are: " + joinNames(robot.jointNames()));
+  // The joint's origin in the contact frame, at the nominal state (fixed while
+  // the joint's child is the contact's link or rigidly attached to it).
+  const Pose contact = robot.linkPose(attachment.link) * attachment.offset;
+  const Pose frame = robot.linkPose(robot.jointChildLink(joint)) * robot.jointFrameInChild(joint);
+  return contact.rotation.transpose() * (frame.position - contact.position);
+}
+
 Stack Loader::load(const YAML::Node& root) {
   requireMap(root, "");
-  checkKeys(root, {"reference_point", "contacts", "objectives", "solver", "plugins", "wrenches"}, "");
+  checkKeys(root, {"reference_point", "contacts", "objectives", "solver", "plugins", "wrenches", "robot", "motion"}, "");
   Stack stack;
   stack.source = source_;
   std::ostringstream description;
@@ -267,6 +352,13 @@ Stack Loader::load(const YAML::Node& root) {
     if (!wrenches.IsScalar()) fail(wrenches, "wrenches", "expected a CSV file path");
     stack.wrenches_path = resolve(wrenches.Scalar());
   }
+  if (const YAML::Node robot = root["robot"]; robot && !robot.IsNull()) loadRobot(robot, stack, description);
+  if (const YAML::Node motion = root["motion"]; motion && !motion.IsNull()) {
+    if (!motion.IsScalar()) fail(motion, "motion", "expected a CSV file path");
+    if (!stack.robot) fail(motion, "motion", "a motion series needs `robot:` in the stack");
+    stack.motion_path = resolve(motion.Scalar());
+  }
+  std::vector<ContactAttachment> attachments;
 
   // --- contacts ---
   const YAML::Node contacts = root["contacts"];
@@ -283,13 +375,32 @@ Stack Loader::load(const YAML::Node& root) {
     std::vector<ParamSpec> specs = commonContactParams();
     specs.insert(specs.end(), plugin.params.begin(), plugin.params.end());
     if (node["name"] && node["name"].IsScalar()) path += " (" + node["name"].Scalar() + ")";
-    const Params params = readParams(node, specs, path);
+    // `offset:` and `effort_point: {joint: …}` are maps: read here, not as parameters.
+    YAML::Node plain(YAML::NodeType::Map);
+    for (const auto& entry : node) {
+      const std::string key = entry.first.as<std::string>();
+      if (key == "offset" || (key == "effort_point" && entry.second.IsMap())) continue;
+      plain[entry.first] = entry.second;
+    }
+    const Params params = readParams(plain, specs, path, &node);
 
     ContactCommon common;
     common.name = params.string("name");
     if (!names.insert(common.name).second)
       fail(node["name"], path + ".name", "duplicate contact name '" + common.name + "'");
-    common.pose = Pose::fromRpy(params.vec3("position"), params.vec3("rpy"));
+    if (params.has("link")) {
+      if (!stack.robot) fail(node["link"], path + ".link", "a contact on a link needs `robot:` in the stack");
+      if (params.has("position")) fail(node["position"], path + ".position",
+                                       "give either `link` (with `offset`) or `position`, not both");
+      attachments.push_back(attach(node, path, params.string("link"), *stack.robot));
+      common.pose = stack.robot->linkPose(attachments.back().link) * attachments.back().offset;
+    } else {
+      if (stack.robot)
+        fail(node, path + ".link", "missing: with `robot:` every contact is fixed to a link (`link: NAME`)");
+      if (node["offset"]) fail(node["offset"], path + ".offset", "`offset` needs `link`");
+      if (!params.has("position")) fail(node, path + ".position", "missing (required: contact frame origin in world, m)");
+      common.pose = Pose::fromRpy(params.vec3("position"), params.vec3("rpy"));
+    }
     common.friction = params.number("friction");
     common.min_normal_force = params.number("min_normal_force");
     if (params.has("max_normal_force")) {
@@ -298,6 +409,11 @@ Stack Loader::load(const YAML::Node& root) {
         fail(node["max_normal_force"], path + ".max_normal_force", "must be ≥ min_normal_force");
     }
     if (params.has("effort_point")) common.effort_point = params.vec3("effort_point");
+    if (node["effort_point"] && node["effort_point"].IsMap()) {
+      if (attachments.empty() || !params.has("link"))
+        fail(node["effort_point"], path + ".effort_point", "{joint: …} needs the contact on a robot link");
+      common.effort_point = jointEffortPoint(node["effort_point"], path + ".effort_point", attachments.back(), *stack.robot);
+    }
     models.push_back(buildAt(node, path, [&] { return plugin.build(common, params); }));
     description << "contact " << common.name << ": " << type << ", " << models.back().numForces() << " force point(s)";
     for (const ContactExtras::Variable& extra : models.back().extras().variables) description << " + " << extra.name;
@@ -336,13 +452,15 @@ Stack Loader::load(const YAML::Node& root) {
   }
 
   try {
-    stack.program = std::make_unique<Program>(std::move(models), std::move(items));
+    stack.program = std::make_unique<Program>(std::move(models), std::move(items), stack.robot);
   } catch (const TermBindError& e) {
     const YAML::Node node = objectives[e.term()];
     const std::string path = "objectives[" + std::to_string(e.term()) + "]";
     const YAML::Node field = e.field().empty() ? YAML::Node() : node[e.field()];
     fail(field ? field : node, e.field().empty() ? path : childPath(path, e.field()), e.what());
   }
+
+  if (stack.robot) stack.binding = std::make_unique<RobotBinding>(stack.robot, std::move(attachments));
 
   // --- solver ---
   YAML::Node solver_node = root["solver"];

@@ -3,9 +3,12 @@
 #include <vector>
 
 #include "forcedist/contact_model.hpp"
+#include "forcedist/robot.hpp"
 #include "forcedist/types.hpp"
 
 namespace forcedist {
+
+class Program;
 
 enum class ConstraintSense { equal, less_equal };
 
@@ -16,6 +19,8 @@ class TermBinder {
  public:
   virtual ~TermBinder() = default;
   virtual const std::vector<ContactModel>& contacts() const = 0;
+  /// The stack's robot, or nullptr when the stack has none.
+  virtual const Robot* robot() const = 0;
   /// Index of the contact named `name`, or -1.
   int findContact(const std::string& name) const;
   /// Adds contact `index`'s variables to x_local: its forces (3 per force point,
@@ -66,6 +71,13 @@ class ObjectiveTerm {
   /// a solver can start where the term is well behaved. Default: leaves them.
   /// Real-time path: no allocation, no throw.
   virtual void startAuxiliaries(VectorXd& /*x_local*/) const {}
+
+  /// True for terms that read the robot's state (bind() fails without one).
+  virtual bool needsRobot() const { return false; }
+  /// Called by Program::instanceChanged() after the robot's numbers of a new
+  /// instance are in (Program::robotInstance()): a term caches what it derives
+  /// from them. Real-time path: no allocation, no throw.
+  virtual void updateInstance(const Program& /*program*/) noexcept {}
 
  protected:
   virtual void doBind(TermBinder& binder) = 0;

@@ -68,10 +68,19 @@ class TermBindError : public std::invalid_argument {
   std::string field_;
 };
 
+/// Per-instance numbers of a stack with a robot (written by RobotBinding,
+/// read by terms such as joint_torque).
+struct RobotInstance {
+  VectorXd tau;                               ///< τ̃ = H q̈ + C q̇ + G, Robot::numDofs()
+  std::vector<Matrix6Xd> contact_jacobians;   ///< per contact, at its frame origin (Robot::pointJacobian)
+};
+
 class Program {
  public:
   /// Binds every term (throws TermBindError) and builds A for the contacts' poses.
-  Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms);
+  /// `robot` (optional) is what terms that need one read at bind time.
+  Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms,
+          std::shared_ptr<const Robot> robot = nullptr);
 
   // --- structure (fixed after construction) ---
   int numVariables() const { return num_variables_; }
@@ -104,6 +113,13 @@ class Program {
   void setPose(int contact, const Pose& pose);
   const Pose& pose(int contact) const { return poses_[contact]; }
   const Wrench& wrench() const { return wrench_; }
+  /// The robot's numbers of this instance (sized at construction; empty without a robot).
+  RobotInstance& robotInstance() { return robot_instance_; }
+  const RobotInstance& robotInstance() const { return robot_instance_; }
+  const Robot* robot() const { return robot_.get(); }
+  /// Lets every term refresh what it derives from the instance (after
+  /// robotInstance() and the poses are written). Real-time path.
+  void instanceChanged() noexcept;
   /// True when the wrench and every pose are finite and every rotation is valid.
   bool instanceIsValid() const;
   /// A force scale F (N) of the current instance: max(1, |force|, |moment| /
@@ -158,6 +174,8 @@ class Program {
   int num_variables_ = 0;
   int num_force_variables_ = 0;
 
+  std::shared_ptr<const Robot> robot_;
+  RobotInstance robot_instance_;
   std::vector<Pose> poses_;
   Wrench wrench_;
   Vector3d moment_point_ = Vector3d::Zero();

@@ -10,6 +10,7 @@
 #include "forcedist/contact_model.hpp"
 #include "forcedist/objective_term.hpp"
 #include "forcedist/params.hpp"
+#include "forcedist/robot.hpp"
 #include "forcedist/solver.hpp"
 
 namespace forcedist {
@@ -48,15 +49,19 @@ class Registry {
 using ContactBuildFn = std::function<ContactModel(const ContactCommon&, const Params&)>;
 using TermBuildFn = std::function<std::shared_ptr<ObjectiveTerm>(const Params&)>;
 using SolverBuildFn = std::function<std::unique_ptr<Solver>(const Params&)>;
+/// Robot plugins load a model (`robot:` in a stack) into a Robot.
+using RobotBuildFn = std::function<std::shared_ptr<Robot>(const RobotSpec&, const Params&)>;
 using ContactPlugin = PluginInfo<ContactBuildFn>;
 using TermPlugin = PluginInfo<TermBuildFn>;
 using SolverPlugin = PluginInfo<SolverBuildFn>;
+using RobotPlugin = PluginInfo<RobotBuildFn>;
 
 /// The registries of every plugin kind, passed explicitly (no global state).
 struct Registries {
   Registry<ContactBuildFn> contacts{"contact model"};
   Registry<TermBuildFn> objectives{"objective term"};
   Registry<SolverBuildFn> solvers{"solver"};
+  Registry<RobotBuildFn> robots{"robot model"};
 };
 
 std::string joinNames(const std::vector<std::string>& names);

@@ -53,6 +53,9 @@ struct Solution {
   bool has_certificate = false;
 
   std::vector<ContactResult> contacts;
+  /// With a robot: the actuated joints' torques that realise the forces,
+  /// τ_a = S_a (τ̃ − J_cᵀ f_c), Robot::jointNames() order (N·m or N).
+  VectorXd joint_torques;
 };
 
 Solution makeSolution(const Program& program);

@@ -6,6 +6,7 @@
 
 #include "forcedist/program.hpp"
 #include "forcedist/registry.hpp"
+#include "forcedist/robot_binding.hpp"
 #include "forcedist/solver.hpp"
 
 namespace forcedist {
@@ -14,10 +15,13 @@ struct Stack {
   std::string source;                       ///< config file (or a name for in-memory text)
   Vector3d reference_point = Vector3d::Zero();  ///< world, m: default moment point of wrenches
   std::string wrenches_path;                ///< resolved against the config's folder; may be empty
+  std::string motion_path;                  ///< robot stacks: default motion series (resolved); may be empty
   std::string solver_type;
   std::unique_ptr<Program> program;
   std::unique_ptr<Solver> solver;           ///< already set up for `program`
   std::string description;                  ///< the composed stack, every value resolved
+  std::shared_ptr<Robot> robot;             ///< `robot:`; null without one
+  std::unique_ptr<RobotBinding> binding;    ///< the contacts on the robot's links (with a robot)
 };
 
 /// Loads, validates and assembles a stack. Plugins listed under `plugins:` are

@@ -9,6 +9,8 @@ TermPlugin ankleEffortPlugin();
 TermPlugin copMarginPlugin();
 /// Σ ||f||² over the chosen contacts' forces.
 TermPlugin forceNormPlugin();
+/// ‖W τ_a‖² over the actuated joints of the stack's robot.
+TermPlugin jointTorquePlugin();
 void registerBuiltins(Registries& registries);
 
 }  // namespace forcedist::objectives
