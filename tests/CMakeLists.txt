@@ -39,6 +39,8 @@ forcedist_test(test_cop_margin_motion)
 forcedist_test(test_surface)
 forcedist_test(test_analytic)
 forcedist_test(test_cli)
+forcedist_test(test_robot)
+target_link_libraries(test_robot PRIVATE forcedist_dart_robot dart)
 
 # Packaging: install to a scratch prefix, then build examples/plugin out of tree.
 add_test(NAME packaging_out_of_tree_plugin

@@ -82,6 +82,8 @@ class DartRobot final : public Robot {
     return true;
   }
 
+  void generalizedVelocity(VectorXd& velocity) const noexcept override { velocity = velocities_; }
+
   Pose linkPose(int link) const noexcept override {
     const Eigen::Isometry3d& T = skeleton_->getBodyNode(static_cast<size_t>(link))->getWorldTransform();
     return Pose{T.linear(), T.translation()};

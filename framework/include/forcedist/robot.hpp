@@ -59,6 +59,9 @@ class Robot {
   /// Returns false (and keeps the previous state) on a non-finite or wrongly
   /// sized state.
   virtual bool setState(const RobotState& state) noexcept = 0;
+  /// The current state's generalized velocity (numDofs()), in the convention of
+  /// pointJacobian's columns: J v is the frame's velocity.
+  virtual void generalizedVelocity(VectorXd& velocity) const noexcept = 0;
   /// The link's frame in world.
   virtual Pose linkPose(int link) const noexcept = 0;
   /// 6 × numDofs() Jacobian of the frame at `point` (link frame, m) fixed to
