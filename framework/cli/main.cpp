@@ -13,6 +13,7 @@
 #include "cop_plot.hpp"
 #include "forcedist/error.hpp"
 #include "forcedist/plugin_loader.hpp"
+#include "forcedist/robot_series.hpp"
 #include "forcedist/series_summary.hpp"
 #include "forcedist/solution_writer.hpp"
 #include "forcedist/stack.hpp"
@@ -25,7 +26,7 @@ namespace {
 constexpr int kExitOk = 0, kExitInternal = 1, kExitBadInput = 2;
 
 struct SolveOptions {
-  std::string config, wrenches, out, format, plot;
+  std::string config, wrenches, motion, out, format, plot;
   bool quiet = false;
 };
 
@@ -53,10 +54,40 @@ int runSolve(const SolveOptions& opt) {
   Registries registries;
   registerAllBuiltins(registries);
   Stack stack = loadStack(opt.config, registries);
-  const std::string series_path = opt.wrenches.empty() ? stack.wrenches_path : opt.wrenches;
-  if (series_path.empty())
-    throw ConfigError(opt.config + ": no wrench series: give --wrenches CSV or `wrenches:` in the config");
-  const std::vector<WrenchRow> rows = readWrenchSeries(series_path, stack.reference_point);
+  // One row of input, whatever its kind: a wrench, or a robot state (robot stacks).
+  struct InputRow {
+    int line = 0;
+    double t = 0;
+    std::string error;
+  };
+  std::vector<InputRow> rows;
+  std::vector<WrenchRow> wrench_rows;
+  std::vector<RobotRow> robot_rows;
+  std::string series_path;
+  Program& program = *stack.program;
+  if (stack.binding) {
+    if (!opt.wrenches.empty())
+      throw ConfigError(opt.config + ": a stack with `robot:` takes a motion series (--motion CSV), not wrenches");
+    series_path = opt.motion.empty() ? stack.motion_path : opt.motion;
+    if (series_path.empty())
+      throw ConfigError(opt.config + ": no motion series: give --motion CSV or `motion:` in the config");
+    robot_rows = readRobotSeries(series_path, *stack.robot);
+    for (const RobotRow& r : robot_rows) rows.push_back({r.line, r.t, r.error});
+  } else {
+    if (!opt.motion.empty())
+      throw ConfigError(opt.config + ": --motion needs a stack with `robot:`");
+    series_path = opt.wrenches.empty() ? stack.wrenches_path : opt.wrenches;
+    if (series_path.empty())
+      throw ConfigError(opt.config + ": no wrench series: give --wrenches CSV or `wrenches:` in the config");
+    wrench_rows = readWrenchSeries(series_path, stack.reference_point);
+    for (const WrenchRow& r : wrench_rows) rows.push_back({r.line, r.t, r.error});
+  }
+  auto prepare = [&](size_t i) {
+    if (stack.binding)
+      stack.binding->apply(robot_rows[i].state, robot_rows[i].acceleration, stack.reference_point, program);
+    else
+      program.setWrench(wrench_rows[i].wrench);
+  };
 
   OutputFormat format = OutputFormat::jsonl;
   if (!opt.format.empty())
@@ -69,7 +100,6 @@ int runSolve(const SolveOptions& opt) {
     if (!file) throw ConfigError(opt.out + ": cannot open for writing");
   }
   std::ostream& out = opt.out.empty() ? std::cout : file;
-  Program& program = *stack.program;
   auto writer = makeSolutionWriter(format, out, program);
 
   Solution solution = makeSolution(program);
@@ -87,7 +117,7 @@ int runSolve(const SolveOptions& opt) {
   constexpr int kMessagesPerReason = 3;
 
   for (size_t i = 0; i < rows.size(); ++i) {
-    const WrenchRow& row = rows[i];
+    const InputRow& row = rows[i];
     trace.t.push_back(row.t);
     if (!row.error.empty()) {
       std::cerr << series_path << ':' << row.error << '\n';
@@ -101,7 +131,7 @@ int runSolve(const SolveOptions& opt) {
       progress.update(i + 1);
       continue;
     }
-    program.setWrench(row.wrench);
+    prepare(i);
     const Status status = solveInstance(program, *stack.solver, solution);
     ++counts[status];
     writer->write(row.t, row.line, solution);
@@ -187,6 +217,17 @@ int runCheck(const std::string& config) {
               << " unreadable)\n";
     if (bad) return kExitBadInput;
   }
+  if (!stack.motion_path.empty()) {
+    const auto rows = readRobotSeries(stack.motion_path, *stack.robot);
+    int bad = 0;
+    for (const RobotRow& row : rows)
+      if (!row.error.empty()) {
+        ++bad;
+        std::cout << stack.motion_path << ':' << row.error << '\n';
+      }
+    std::cout << "motion: " << stack.motion_path << " (" << rows.size() << " rows, " << bad << " unreadable)\n";
+    if (bad) return kExitBadInput;
+  }
   return kExitOk;
 }
 
@@ -222,6 +263,9 @@ int runPlugins(const std::vector<std::string>& libraries) {
   printKind(registries.objectives);
   std::cout << "\nsolvers:\n";
   printKind(registries.solvers);
+  std::cout << "\nrobot models (`robot:`; every robot also takes):\n";
+  printParams(commonRobotParams());
+  printKind(registries.robots);
   return kExitOk;
 }
 
@@ -235,9 +279,13 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "forcedist 0.1.0");
 
   SolveOptions solve;
-  auto* solve_cmd = app.add_subcommand("solve", "solve a wrench series with a stack config");
+  auto* solve_cmd = app.add_subcommand(
+      "solve", "solve a wrench series (or, with `robot:`, a motion series) with a stack config");
   solve_cmd->add_option("config", solve.config, "stack config (YAML)")->required()->check(CLI::ExistingFile);
   solve_cmd->add_option("--wrenches", solve.wrenches, "wrench series CSV (default: the config's `wrenches:`)")
+      ->check(CLI::ExistingFile);
+  solve_cmd->add_option("--motion", solve.motion,
+                        "robot motion series CSV, for a stack with `robot:` (default: the config's `motion:`)")
       ->check(CLI::ExistingFile);
   solve_cmd->add_option("--out", solve.out, "solutions file (default: stdout)");
   solve_cmd->add_option("--format", solve.format, "jsonl or csv (default: from --out's extension, else jsonl)")

@@ -56,6 +56,26 @@ const std::vector<ParamSpec>& commonTermParams() {
   return specs;
 }
 
+const std::vector<ParamSpec>& commonRobotParams() {
+  static const std::vector<ParamSpec> specs = [] {
+    std::vector<ParamSpec> s;
+    ParamSpec type = optionalParam("type", ParamType::string, "robot plugin");
+    type.default_value = std::string("dart");
+    s.push_back(type);
+    s.push_back(requiredParam("urdf", ParamType::string, "the robot's URDF, relative to the config file"));
+    ParamSpec gravity = optionalParam("gravity", ParamType::vec3, "m/s², world frame");
+    gravity.default_value = RobotSpec().gravity;
+    s.push_back(gravity);
+    s.push_back(nonNegativeNumber("default_link_mass", RobotSpec().default_link_mass,
+                                  "kg of a URDF link without <inertial>"));
+    // `packages: {NAME: FOLDER}` is a map, read by the loader: listed here for `forcedist plugins`.
+    s.push_back(optionalParam("packages", ParamType::string_list,
+                              "map NAME: FOLDER resolving package://NAME/ URIs, relative to the config file"));
+    return s;
+  }();
+  return specs;
+}
+
 namespace {
 
 std::string childPath(const std::string& parent, const std::string& key) {
@@ -254,13 +274,9 @@ void Loader::describeParams(std::ostream& out, const std::vector<ParamSpec>& spe
 void Loader::loadRobot(const YAML::Node& node, Stack& stack, std::ostream& description) {
   requireMap(node, "robot");
   const auto& plugin = pluginFor(node, "robot", registries_.robots, "dart");
-  std::vector<ParamSpec> specs = {
-      optionalParam("type", ParamType::string, "robot plugin"),
-      requiredParam("urdf", ParamType::string, "the robot's URDF, relative to this file"),
-      optionalParam("gravity", ParamType::vec3, "m/s², world frame"),
-      nonNegativeNumber("default_link_mass", RobotSpec().default_link_mass,
-                        "kg of a URDF link without <inertial>")};
-  specs[2].default_value = RobotSpec().gravity;
+  std::vector<ParamSpec> specs;
+  for (const ParamSpec& spec : commonRobotParams())
+    if (spec.name != "packages") specs.push_back(spec);
   specs.insert(specs.end(), plugin.params.begin(), plugin.params.end());
   YAML::Node plain(YAML::NodeType::Map);
   for (const auto& entry : node)

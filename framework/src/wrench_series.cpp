@@ -8,32 +8,11 @@
 #include <map>
 #include <sstream>
 
+#include "csv_fields.hpp"
 #include "forcedist/error.hpp"
 
 namespace forcedist {
-namespace {
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, ',')) {
-    const auto first = field.find_first_not_of(" \t\r");
-    const auto last = field.find_last_not_of(" \t\r");
-    fields.push_back(first == std::string::npos ? "" : field.substr(first, last - first + 1));
-  }
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
-
-bool parseNumber(const std::string& text, double& value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size();
-}
-
-}  // namespace
+using csv::parseNumber;
 
 std::vector<WrenchRow> parseWrenchSeries(const std::string& text, const std::string& source,
                                          const Vector3d& default_reference) {
@@ -44,8 +23,8 @@ std::vector<WrenchRow> parseWrenchSeries(const std::string& text, const std::str
   std::vector<std::string> header;
   while (std::getline(in, line)) {
     ++line_number;
-    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
-    header = splitCsv(line);
+    if (csv::isBlankOrComment(line)) continue;
+    header = csv::splitFields(line);
     break;
   }
   if (header.empty()) throw ConfigError(source + ": empty wrench series (a header is required)");
@@ -70,12 +49,12 @@ std::vector<WrenchRow> parseWrenchSeries(const std::string& text, const std::str
   std::vector<WrenchRow> rows;
   while (std::getline(in, line)) {
     ++line_number;
-    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
+    if (csv::isBlankOrComment(line)) continue;
     WrenchRow row;
     row.line = line_number;
     row.t = std::numeric_limits<double>::quiet_NaN();
     row.wrench.reference_point = default_reference;
-    const std::vector<std::string> fields = splitCsv(line);
+    const std::vector<std::string> fields = csv::splitFields(line);
     auto read = [&](const char* name, double& out) {
       const int index = column.at(name);
       if (index >= static_cast<int>(fields.size())) {

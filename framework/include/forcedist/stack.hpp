@@ -34,6 +34,8 @@ Stack loadStackFromString(const std::string& yaml_text, const std::string& sourc
 
 /// Parameters shared by every contact, handled by the framework.
 const std::vector<ParamSpec>& commonContactParams();
+/// Parameters of `robot:` handled by the framework (a robot plugin adds its own).
+const std::vector<ParamSpec>& commonRobotParams();
 /// Parameters shared by every objective term, handled by the framework.
 const std::vector<ParamSpec>& commonTermParams();
 

@@ -1,0 +1,170 @@
+#include "forcedist/robot_series.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "csv_fields.hpp"
+#include "forcedist/error.hpp"
+
+namespace forcedist {
+namespace {
+
+const char* const kBasePosition[] = {"base.x", "base.y", "base.z"};
+const char* const kBaseOrientation[] = {"base.qw", "base.qx", "base.qy", "base.qz"};
+const char* const kBaseVelocity[] = {"base.vx", "base.vy", "base.vz", "base.wx", "base.wy", "base.wz"};
+const char* const kBaseAcceleration[] = {"base.ax", "base.ay", "base.az", "base.dwx", "base.dwy", "base.dwz"};
+/// How far from 1 a quaternion's norm may be (it is normalised); beyond, the row is refused.
+constexpr double kQuaternionNormTolerance = 1e-6;
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
+}  // namespace
+
+std::vector<RobotRow> parseRobotSeries(const std::string& text, const std::string& source,
+                                       const Robot& robot) {
+  std::istringstream in(text);
+  std::string line;
+  int line_number = 0;
+  std::vector<std::string> header;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (csv::isBlankOrComment(line)) continue;
+    header = csv::splitFields(line);
+    break;
+  }
+  const std::string at = source + ":" + std::to_string(line_number) + ": ";
+  if (header.empty()) throw ConfigError(source + ": empty motion series (a header is required)");
+  std::map<std::string, int> column;
+  for (size_t i = 0; i < header.size(); ++i) {
+    if (column.count(header[i])) throw ConfigError(at + "column '" + header[i] + "' appears twice");
+    column[header[i]] = static_cast<int>(i);
+    for (const char* prefix : {"q.", "dq.", "ddq."}) {
+      const std::string p = prefix;
+      if (header[i].rfind(p, 0) == 0 && robot.findJoint(header[i].substr(p.size())) < 0)
+        throw ConfigError(at + "column '" + header[i] + "': the robot has no joint '" +
+                          header[i].substr(p.size()) + "'");
+    }
+  }
+  auto require = [&](const std::string& name) {
+    if (!column.count(name)) throw ConfigError(at + "header lacks column '" + name + "'");
+  };
+  require("t");
+  for (const char* name : kBasePosition) require(name);
+  for (const std::string& joint : robot.jointNames()) require("q." + joint);
+  int orientation = 0;
+  for (const char* name : kBaseOrientation) orientation += static_cast<int>(column.count(name));
+  if (orientation != 0 && orientation != 4)
+    throw ConfigError(at + "give all of base.qw,base.qx,base.qy,base.qz or none of them");
+
+  const int nj = robot.numJoints();
+  // Column of each value, or -1 for "0 by default".
+  auto indexOf = [&](const std::string& name) { return column.count(name) ? column.at(name) : -1; };
+  std::vector<int> q(nj), dq(nj), ddq(nj);
+  for (int j = 0; j < nj; ++j) {
+    q[j] = indexOf("q." + robot.jointNames()[j]);
+    dq[j] = indexOf("dq." + robot.jointNames()[j]);
+    ddq[j] = indexOf("ddq." + robot.jointNames()[j]);
+  }
+
+  std::vector<RobotRow> rows;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (csv::isBlankOrComment(line)) continue;
+    RobotRow row;
+    row.line = line_number;
+    row.t = std::numeric_limits<double>::quiet_NaN();
+    row.state.joint_positions = VectorXd::Zero(nj);
+    row.state.joint_velocities = VectorXd::Zero(nj);
+    row.acceleration.joints = VectorXd::Zero(nj);
+    const std::vector<std::string> fields = csv::splitFields(line);
+    const std::string where = "line " + std::to_string(line_number) + ": ";
+    auto read = [&](int index, const std::string& name, double& out) {
+      if (index < 0) return true;  // optional column, absent: keeps its default
+      if (index >= static_cast<int>(fields.size())) {
+        row.error = where + "missing value for '" + name + "'";
+        return false;
+      }
+      if (!csv::parseNumber(fields[index], out) || !std::isfinite(out)) {
+        row.error = where + "'" + fields[index] + "' is not a finite number (column '" + name + "')";
+        return false;
+      }
+      return true;
+    };
+    if (fields.size() != header.size()) {
+      row.error = where + std::to_string(fields.size()) + " fields, the header has " + std::to_string(header.size());
+      double t = 0;
+      if (column.at("t") < static_cast<int>(fields.size()) && csv::parseNumber(fields[column.at("t")], t)) row.t = t;
+      rows.push_back(row);
+      continue;
+    }
+    bool ok = read(column.at("t"), "t", row.t);
+    for (int k = 0; ok && k < 3; ++k) ok = read(column.at(kBasePosition[k]), kBasePosition[k], row.state.base.position[k]);
+    double quaternion[4] = {1, 0, 0, 0};
+    for (int k = 0; ok && k < 4; ++k) ok = read(indexOf(kBaseOrientation[k]), kBaseOrientation[k], quaternion[k]);
+    Vector6d velocity = Vector6d::Zero(), acceleration = Vector6d::Zero();
+    for (int k = 0; ok && k < 6; ++k) ok = read(indexOf(kBaseVelocity[k]), kBaseVelocity[k], velocity[k]);
+    for (int k = 0; ok && k < 6; ++k) ok = read(indexOf(kBaseAcceleration[k]), kBaseAcceleration[k], acceleration[k]);
+    for (int j = 0; ok && j < nj; ++j) {
+      const std::string& name = robot.jointNames()[j];
+      ok = read(q[j], "q." + name, row.state.joint_positions[j]) &&
+           read(dq[j], "dq." + name, row.state.joint_velocities[j]) &&
+           read(ddq[j], "ddq." + name, row.acceleration.joints[j]);
+    }
+    if (ok) {
+      const Eigen::Quaterniond rotation(quaternion[0], quaternion[1], quaternion[2], quaternion[3]);
+      if (std::abs(rotation.norm() - 1) > kQuaternionNormTolerance)
+        row.error = where + "the base quaternion's norm is " + number(rotation.norm()) + ", not 1";
+      else
+        row.state.base.rotation = rotation.normalized().toRotationMatrix();
+    }
+    row.state.base_linear_velocity = velocity.head<3>();
+    row.state.base_angular_velocity = velocity.tail<3>();
+    row.acceleration.base_linear = acceleration.head<3>();
+    row.acceleration.base_angular = acceleration.tail<3>();
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::vector<RobotRow> readRobotSeries(const std::string& path, const Robot& robot) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open the motion series");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseRobotSeries(text.str(), path, robot);
+}
+
+std::string robotSeriesHeader(const Robot& robot) {
+  std::string h = "t";
+  for (const char* name : kBasePosition) h += std::string(",") + name;
+  for (const char* name : kBaseOrientation) h += std::string(",") + name;
+  for (const char* name : kBaseVelocity) h += std::string(",") + name;
+  for (const char* name : kBaseAcceleration) h += std::string(",") + name;
+  for (const char* prefix : {"q.", "dq.", "ddq."})
+    for (const std::string& joint : robot.jointNames()) h += "," + std::string(prefix) + joint;
+  return h;
+}
+
+std::string robotSeriesRow(double t, const RobotState& s, const RobotAcceleration& a) {
+  std::string o = number(t);
+  for (int k = 0; k < 3; ++k) o += "," + number(s.base.position[k]);
+  const Eigen::Quaterniond q(s.base.rotation);
+  for (double v : {q.w(), q.x(), q.y(), q.z()}) o += "," + number(v);
+  for (int k = 0; k < 3; ++k) o += "," + number(s.base_linear_velocity[k]);
+  for (int k = 0; k < 3; ++k) o += "," + number(s.base_angular_velocity[k]);
+  for (int k = 0; k < 3; ++k) o += "," + number(a.base_linear[k]);
+  for (int k = 0; k < 3; ++k) o += "," + number(a.base_angular[k]);
+  for (const VectorXd* v : {&s.joint_positions, &s.joint_velocities, &a.joints})
+    for (Eigen::Index j = 0; j < v->size(); ++j) o += "," + number((*v)[j]);
+  return o;
+}
+
+}  // namespace forcedist
