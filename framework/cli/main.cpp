@@ -11,6 +11,7 @@
 #include "builtins.hpp"
 #include "compare.hpp"
 #include "cop_plot.hpp"
+#include "simulate.hpp"
 #include "forcedist/error.hpp"
 #include "forcedist/plugin_loader.hpp"
 #include "forcedist/robot_series.hpp"
@@ -312,6 +313,16 @@ int main(int argc, char** argv) {
   auto* check_cmd = app.add_subcommand("check", "validate a stack config and print the composed stack");
   check_cmd->add_option("config", check_config, "stack config (YAML)")->required()->check(CLI::ExistingFile);
 
+  SimulateOptions simulate;
+  auto* simulate_cmd = app.add_subcommand(
+      "simulate", "run a scenario in DART: track its motion with the stack's distribution and check the measured "
+                  "contact forces against the plan (exit 0 pass, 3 a criterion failed)");
+  simulate_cmd->add_option("scenario", simulate.scenario, "scenario (YAML)")->required()->check(CLI::ExistingFile);
+  simulate_cmd->add_option("--log", simulate.log, "write a JSONL record every log_interval (planned and measured)");
+  simulate_cmd->add_option("--plot", simulate.plot, "write an SVG of planned and measured normal force per contact");
+  simulate_cmd->add_option("--duration", simulate.duration, "simulated seconds (default: the scenario's)")
+      ->check(CLI::NonNegativeNumber);
+
   std::vector<std::string> libraries;
   auto* plugins_cmd = app.add_subcommand("plugins", "list registered plugins and their parameters");
   plugins_cmd->add_option("--load", libraries, "also load these plugin libraries")->check(CLI::ExistingFile);
@@ -326,6 +337,7 @@ int main(int argc, char** argv) {
     if (*solve_cmd) return runSolve(solve);
     if (*compare_cmd) return runCompare(compare);
     if (*check_cmd) return runCheck(check_config);
+    if (*simulate_cmd) return runSimulate(simulate);
     if (*plugins_cmd) return runPlugins(libraries);
   } catch (const forcedist::ConfigError& e) {
     std::cerr << "error: " << e.what() << '\n';

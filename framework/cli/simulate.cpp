@@ -1,0 +1,59 @@
+#include "simulate.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "builtins.hpp"
+#include "forcedist/error.hpp"
+#include "forcedist/simulation/simulation.hpp"
+
+namespace forcedist::cli {
+
+int runSimulate(const SimulateOptions& opt) {
+  constexpr int kExitOk = 0, kExitFailedCriterion = 3;
+  Registries registries;
+  registerAllBuiltins(registries);
+  simulation::Scenario scenario = simulation::loadScenario(opt.scenario, registries);
+  if (opt.duration >= 0) scenario.duration = opt.duration;
+  std::ofstream log;
+  if (!opt.log.empty()) {
+    log.open(opt.log);
+    if (!log) throw ConfigError(opt.log + ": cannot open for writing");
+  }
+  std::ofstream svg;
+  if (!opt.plot.empty()) {
+    svg.open(opt.plot);
+    if (!svg) throw ConfigError(opt.plot + ": cannot open for writing");
+  }
+  const bool bar = isatty(STDERR_FILENO);
+  auto progress = [&](double t) {
+    if (!bar) return;
+    const int width = 40, filled = static_cast<int>(width * t / scenario.duration);
+    std::cerr << "\r[" << std::string(static_cast<size_t>(filled), '#') << std::string(static_cast<size_t>(width - filled), '.')
+              << "] " << static_cast<int>(t * 10) / 10.0 << " s" << std::flush;
+  };
+  const simulation::SimulationResult result = simulation::simulate(scenario, opt.log.empty() ? nullptr : &log, progress);
+  if (bar) std::cerr << "\r" << std::string(60, ' ') << "\r";
+  if (!opt.plot.empty()) svg << simulation::normalForcePlotSvg(scenario, result);
+
+  char line[512];
+  std::printf("%s: %.2f of %.2f s simulated in %.2f s (real-time factor %.2f); controller %.1f us median, %.1f us max per tick\n",
+              opt.scenario.c_str(), result.simulated_time, scenario.duration, result.wall_time,
+              result.wall_time > 0 ? result.simulated_time / result.wall_time : 0.0, result.tick_us_median,
+              result.tick_us_max);
+  if (!result.failure.empty()) std::printf("run ended early: %s\n", result.failure.c_str());
+  for (const simulation::CriterionResult& c : result.criteria) {
+    std::snprintf(line, sizeof line, "  %-4s %-34s %12.6g  (≤ %g %s)\n", c.passed ? "pass" : "FAIL", c.name.c_str(),
+                  c.value, c.threshold, c.unit.c_str());
+    std::fputs(line, stdout);
+  }
+  std::printf("%s\n", result.passed() ? "PASS" : "FAIL");
+  if (!opt.log.empty()) std::printf("log: %s\n", opt.log.c_str());
+  if (!opt.plot.empty()) std::printf("plot: %s\n", opt.plot.c_str());
+  return result.passed() ? kExitOk : kExitFailedCriterion;
+}
+
+}  // namespace forcedist::cli
