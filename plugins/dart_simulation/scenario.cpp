@@ -11,18 +11,23 @@
 namespace forcedist::simulation {
 namespace fs = std::filesystem;
 
+// The ramps are quintic (smootherstep): position, velocity and acceleration
+// all start and end continuous, so a window never steps the contact forces.
 Vector3d Window::at(double t) const {
-  constexpr double kPi = 3.14159265358979323846;
+  auto smooth = [](double u) { return u * u * u * (u * (6 * u - 15) + 10); };
   double s = 0;
   if (t > start && t < end) {
     s = 1;
-    if (ramp > 0 && t < start + ramp) s = 0.5 - 0.5 * std::cos(kPi * (t - start) / ramp);
-    if (ramp > 0 && t > end - ramp) s = 0.5 - 0.5 * std::cos(kPi * (end - t) / ramp);
+    if (ramp > 0 && t < start + ramp) s = smooth((t - start) / ramp);
+    if (ramp > 0 && t > end - ramp) s = smooth((end - t) / ramp);
   }
   return s * offset;
 }
 
 namespace {
+
+/// A contact whose normal is within ~30° of vertical stands on the ground.
+constexpr double kGroundNormalCosine = 0.866;
 
 class Reader {
  public:
@@ -164,7 +169,7 @@ Scenario loadScenario(const std::string& path, Registries& registries) {
 
   const YAML::Node initial = root["initial"];
   if (!initial) r.fail(root, "initial", "missing: where the contacts start (initial.contacts)");
-  r.keys(initial, "initial", {"posture", "contacts"});
+  r.keys(initial, "initial", {"posture", "contacts", "com"});
   if (const YAML::Node posture = initial["posture"]) {
     if (!posture.IsMap()) r.fail(posture, "initial.posture", "expected a map of joint: angle");
     for (const auto& entry : posture) {
@@ -187,6 +192,16 @@ Scenario loadScenario(const std::string& path, Registries& registries) {
     const YAML::Node n = contacts[c.name()];
     if (!n) r.fail(contacts, "initial.contacts." + c.name(), "missing: every contact of the stack starts somewhere");
     s.contact_start.push_back(r.pose(n, "initial.contacts." + c.name()));
+  }
+  if (const YAML::Node com = initial["com"]) {
+    if (!com.IsSequence() || com.size() != 2) r.fail(com, "initial.com", "expected [x, y] (world, m)");
+    s.com_start = Vector2d(r.number(com[0], "initial.com[0]"), r.number(com[1], "initial.com[1]"));
+  } else {
+    int ground = 0;
+    for (const Pose& p : s.contact_start)
+      if (p.rotation.col(2).z() > kGroundNormalCosine) s.com_start += p.position.head<2>(), ++ground;
+    if (ground == 0) r.fail(initial, "initial.com", "missing: no contact faces up, so give where the CoM starts");
+    s.com_start /= ground;
   }
 
   if (const YAML::Node motion = root["motion"]) {

@@ -66,13 +66,9 @@ class Run {
 
   SimulationResult go(std::ostream* log, const std::function<void(double)>& progress) {
     SimulationResult result;
-    try {
-      w_ = buildWorld(s_);
-    } catch (const std::exception& e) {
-      result.failure = e.what();
-      return result;
-    }
     const auto& attachments = s_.stack.binding->attachments();
+    result.contacts.assign(attachments.size(), {});
+    w_ = buildWorld(s_);  // a scenario the robot cannot start in is bad input: ConfigError
     std::vector<std::pair<int, Pose>> contacts;
     for (const ContactAttachment& a : attachments) contacts.emplace_back(a.link, a.offset);
     Tracker tracker(s_, w_.robot, contacts);
@@ -83,7 +79,6 @@ class Run {
     acc_.assign(attachments.size(), {});
     for (size_t c = 0; c < attachments.size(); ++c)
       acc_[c].start = worldPose(w_.robot->getBodyNode(static_cast<size_t>(attachments[c].link)), attachments[c].offset);
-    result.contacts.assign(attachments.size(), {});
 
     Solution solution = makeSolution(program_);
     VectorXd torques = VectorXd::Zero(w_.robot->getNumDofs());
@@ -265,7 +260,12 @@ class Run {
       if (program_.contacts()[c].polygon())
         o += ",\"planned_cop\":" + vec(p.cop) + ",\"measured_cop\":" +
              vec(measured_[c].force.z() > 0 ? copOf(measured_[c]) : Vector2d::Constant(NAN));
-      o += ",\"slip\":" + num(acc_[c].slip) + "}";
+      const auto& a = s_.stack.binding->attachments()[c];
+      const Pose frame = worldPose(w_.robot->getBodyNode(static_cast<size_t>(a.link)), a.offset);
+      const double yaw = std::atan2((acc_[c].start.rotation.transpose() * frame.rotation)(1, 0),
+                                    (acc_[c].start.rotation.transpose() * frame.rotation)(0, 0));
+      o += ",\"planned_moment\":" + vec(p.moment) + ",\"measured_moment\":" + vec(measured_[c].moment) +
+           ",\"position\":" + vec(frame.position) + ",\"yaw\":" + num(yaw) + ",\"slip\":" + num(acc_[c].slip) + "}";
     }
     log << o << "}}\n";
   }

@@ -2,6 +2,7 @@
 
 #include <dart/collision/ode/OdeCollisionDetector.hpp>
 #include <dart/constraint/ConstraintSolver.hpp>
+#include <dart/constraint/ContactConstraint.hpp>
 #include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/BoxShape.hpp>
 #include <dart/dynamics/ShapeNode.hpp>
@@ -19,9 +20,15 @@ namespace dd = dart::dynamics;
 constexpr double kRobotFriction = 10.0;
 constexpr double kGroundSize = 20.0, kGroundDepth = 1.0;  ///< m
 constexpr int kPlacementIterations = 200;
-constexpr double kPlacementTolerance = 1e-9;   ///< on the IK step (rad, m)
+/// Contacts start this far inside their surfaces and DART leaves penetrations up
+/// to kContactAllowance uncorrected: a contact resting at zero depth would
+/// flicker in and out of detection, and every step it is out the body moves freely.
+constexpr double kInitialPenetration = 5e-4;  ///< m
+constexpr double kContactAllowance = 1e-3;    ///< m
+constexpr double kPlacementTolerance = 1e-10;  ///< pose error at which the IK stops (m, rad)
 constexpr double kPlacementResidual = 1e-6;    ///< largest accepted pose error of a contact (m, rad)
-constexpr double kPlacementPostureWeight = 1e-4;  ///< keeps redundant joints near the posture
+constexpr double kPlacementDamping = 1e-8;     ///< of the pseudo-inverse, near singular poses
+constexpr double kPlacementPostureGain = 0.2;  ///< share of the posture error corrected per step
 
 dd::SkeletonPtr makeBox(const WorldBox& box) {
   auto skeleton = dd::Skeleton::create(box.name);
@@ -58,26 +65,34 @@ void place(const Scenario& scenario, dd::Skeleton& robot) {
   q.segment<3>(3) = centroid + Vector3d(0, 0, 1.0);
   robot.setPositions(q);
   const auto& attachments = scenario.stack.binding->attachments();
+  // Damped Gauss–Newton on the contacts' pose errors, with the posture pulled
+  // towards in the contacts' null space (so it never trades against them).
+  const int m = 6 * static_cast<int>(attachments.size()) + 2;  // + the CoM over the ground
+  MatrixXd J(m, n);
+  VectorXd e(m);
   double worst = 0;
   for (int iteration = 0; iteration < kPlacementIterations; ++iteration) {
-    MatrixXd normal = kPlacementPostureWeight * MatrixXd::Identity(n, n);
-    VectorXd rhs = VectorXd::Zero(n);
-    rhs.tail(n - 6) = kPlacementPostureWeight * (posture - robot.getPositions()).tail(n - 6);
     worst = 0;
     for (size_t c = 0; c < attachments.size(); ++c) {
       const dd::BodyNode* body = robot.getBodyNode(static_cast<size_t>(attachments[c].link));
       const Eigen::Isometry3d T = body->getWorldTransform();
       const Pose frame = Pose{T.linear(), T.translation()} * attachments[c].offset;
-      const Vector6d e = poseError(scenario.contact_start[c], frame);
-      worst = std::max(worst, e.cwiseAbs().maxCoeff());
-      const MatrixXd J = robot.getWorldJacobian(body, attachments[c].offset.position);
-      normal += J.transpose() * J;
-      rhs += J.transpose() * e;
+      Pose target = scenario.contact_start[c];
+      target.position -= kInitialPenetration * target.rotation.col(2);
+      e.segment<6>(6 * static_cast<Eigen::Index>(c)) = poseError(target, frame);
+      J.middleRows<6>(6 * static_cast<Eigen::Index>(c)) = robot.getWorldJacobian(body, attachments[c].offset.position);
     }
-    const VectorXd step = normal.ldlt().solve(rhs);
+    e.tail<2>() = scenario.com_start - robot.getCOM().head<2>();
+    J.bottomRows<2>() = robot.getCOMLinearJacobian().topRows<2>();
+    worst = e.cwiseAbs().maxCoeff();
+    const MatrixXd pinv =
+        J.transpose() * (J * J.transpose() + kPlacementDamping * MatrixXd::Identity(m, m)).ldlt().solve(MatrixXd::Identity(m, m));
+    VectorXd pull = VectorXd::Zero(n);
+    pull.tail(n - 6) = kPlacementPostureGain * (posture - robot.getPositions()).tail(n - 6);
+    const VectorXd step = pinv * e + (pull - pinv * (J * pull));
     robot.setVelocities(step);
     robot.integratePositions(1.0);
-    if (step.norm() < kPlacementTolerance) break;
+    if (worst < kPlacementTolerance) break;
   }
   robot.setVelocities(VectorXd::Zero(n));
   if (worst > kPlacementResidual)
@@ -93,6 +108,7 @@ SimulationWorld buildWorld(const Scenario& scenario) {
   w.world->setTimeStep(scenario.step);
   w.world->setGravity(Vector3d(0, 0, -9.81));
   w.world->getConstraintSolver()->setCollisionDetector(dart::collision::OdeCollisionDetector::create());
+  dart::constraint::ContactConstraint::setErrorAllowance(kContactAllowance);
 
   WorldBox ground;
   ground.name = "ground";

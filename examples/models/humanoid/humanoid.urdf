@@ -513,8 +513,8 @@
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.085" rpy="0 0 0"/>
-      <geometry><box size="0.09 0.07 0.03"/></geometry>
+      <origin xyz="0 0 -0.065" rpy="0 0 0"/>
+      <geometry><sphere radius="0.035"/></geometry>
     </collision>
   </link>
   <joint name="right_shoulder_pitch" type="revolute">
@@ -658,8 +658,8 @@
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.085" rpy="0 0 0"/>
-      <geometry><box size="0.09 0.07 0.03"/></geometry>
+      <origin xyz="0 0 -0.065" rpy="0 0 0"/>
+      <geometry><sphere radius="0.035"/></geometry>
     </collision>
   </link>
 </robot>

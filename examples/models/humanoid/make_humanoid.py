@@ -4,7 +4,7 @@
 A 31-DoF, ~62 kg biped written for this project: 6-DoF legs (hip yaw, roll,
 pitch; knee; ankle pitch, roll), a 3-DoF waist, a 2-DoF neck and 7-DoF arms
 long enough to reach a table in front of it. Every link has an inertial from
-its primitive shape and mass; collisions are primitives (box feet and palms),
+its primitive shape and mass; collisions are primitives (box feet, a sphere under each palm),
 so any DART collision detector takes it. The pelvis is the root: the loader
 gives it a floating joint.
 
@@ -94,6 +94,7 @@ FOOT_FORWARD = 0.035
 SHOULDER_Y, SHOULDER_Z = 0.19, 0.38
 UPPER_ARM, FOREARM = 0.28, 0.26
 PALM = (0.09, 0.07, 0.03)
+PALM_SPHERE = 0.035
 
 out.append('<?xml version="1.0"?>')
 out.append('<robot name="forcedist_humanoid">')
@@ -163,9 +164,12 @@ for side, sign in (("left", 1), ("right", -1)):
           -70 * deg, 70 * deg, 20, 10)
     small_link(s + "wrist_pitch_link", 0.3, 0.03)
     joint(s + "wrist_roll", s + "wrist_pitch_link", s + "hand", (0, 0, 0), X, -70 * deg, 70 * deg, 20, 10)
+    # The palm touches through one sphere whose lowest point is the palm's
+    # centre (link z = -0.1): a single contact point, as a point contact
+    # in a stack models it.
     palm_centre = (0, 0, -0.05)
     link(s + "hand", 0.5, palm_centre, box_inertia(0.5, *PALM), (palm_centre, box(PALM[0], PALM[1], 0.1)),
-         ((0, 0, -0.1 + PALM[2] / 2), box(*PALM)))
+         ((0, 0, -0.1 + PALM_SPHERE), sphere(PALM_SPHERE)))
 
 out.append("</robot>")
 print("\n".join(out))

@@ -18,7 +18,8 @@ struct WorldBox {
   double friction = 1.0;             ///< Coulomb coefficient of its surface
 };
 
-/// A smooth offset: 0 before `start`, `offset` over [start + ramp, end − ramp], 0 after `end`.
+/// A smooth offset: 0 before `start`, `offset` over [start + ramp, end − ramp], 0 after
+/// `end`, with quintic ramps (continuous up to the acceleration).
 struct Window {
   Vector3d offset = Vector3d::Zero();
   double start = 0, end = 0, ramp = 0;
@@ -68,6 +69,9 @@ struct Scenario {
   std::vector<WorldBox> boxes;     ///< besides the ground (top face at z = 0)
   std::map<std::string, double> posture;  ///< initial joint angles (rad); unnamed joints start at 0
   std::vector<Pose> contact_start;        ///< per stack contact: where its frame starts (world)
+  /// Where the CoM starts, horizontally (world x, y): `initial.com`, by default
+  /// the mean of the contacts whose normal points up (the robot over its feet).
+  Vector2d com_start = Vector2d::Zero();
   std::vector<Window> com;                ///< CoM offsets from where it starts
   std::vector<PointTarget> points;
   TrackerSettings tracker;

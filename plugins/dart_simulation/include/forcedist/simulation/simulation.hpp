@@ -41,7 +41,8 @@ struct SimulationResult {
 
 /// Runs the scenario. `log` (optional) receives a JSONL record every
 /// scenario.log_interval; `progress` (optional) is called with the simulated
-/// time now and then. Never throws for what happens during the run: a
+/// time now and then. Throws ConfigError when the robot cannot be placed at
+/// the contacts' start poses; never for what happens during the run: a
 /// diverging or falling robot ends the run as a failed result with its reason.
 SimulationResult simulate(Scenario& scenario, std::ostream* log,
                           const std::function<void(double)>& progress = nullptr);
