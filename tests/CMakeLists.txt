@@ -57,3 +57,10 @@ add_executable(forcedist_bench bench/forcedist_bench.cpp)
 target_link_libraries(forcedist_bench PRIVATE forcedist_builtins forcedist_warnings)
 target_compile_definitions(forcedist_bench PRIVATE FORCEDIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(forcedist_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# The per-tick benchmark of a robot stack (docs/performance.md); built, not run by ctest.
+add_executable(forcedist_robot_tick_bench bench/robot_tick_bench.cpp)
+target_link_libraries(forcedist_robot_tick_bench PRIVATE forcedist_builtins forcedist_warnings)
+target_compile_definitions(forcedist_robot_tick_bench PRIVATE
+  FORCEDIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FORCEDIST_BINARY_DIR="${PROJECT_BINARY_DIR}")
+set_target_properties(forcedist_robot_tick_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

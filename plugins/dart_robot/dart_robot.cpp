@@ -117,8 +117,11 @@ class DartRobot final : public Robot {
     accelerations_.head<3>() = Rt * a.base_angular;
     accelerations_.segment<3>(3) = Rt * (a.base_linear - base_angular_velocity_.cross(base_linear_velocity_));
     accelerations_.tail(nj) = a.joints;
-    tau.noalias() = skeleton_->getMassMatrix() * accelerations_;
-    tau += skeleton_->getCoriolisAndGravityForces();
+    // One recursive Newton–Euler pass (O(n)); H q̈ + C q̇ + G through DART's
+    // mass matrix would cost one pass per DoF.
+    skeleton_->setAccelerations(accelerations_);
+    skeleton_->computeInverseDynamics(false, false, false);
+    tau = skeleton_->getForces();
     return tau.allFinite();
   }
 
