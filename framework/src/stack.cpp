@@ -406,8 +406,8 @@ Stack Loader::load(const YAML::Node& root) {
       fail(node["name"], path + ".name", "duplicate contact name '" + common.name + "'");
     if (params.has("link")) {
       if (!stack.robot) fail(node["link"], path + ".link", "a contact on a link needs `robot:` in the stack");
-      if (params.has("position")) fail(node["position"], path + ".position",
-                                       "give either `link` (with `offset`) or `position`, not both");
+      for (const char* key : {"position", "rpy"})
+        if (node[key]) fail(node[key], path + "." + key, std::string("give either `link` (with `offset: {position, rpy}`) or `") + key + "`, not both");
       attachments.push_back(attach(node, path, params.string("link"), *stack.robot));
       common.pose = stack.robot->linkPose(attachments.back().link) * attachments.back().offset;
     } else {
@@ -434,7 +434,15 @@ Stack Loader::load(const YAML::Node& root) {
     description << "contact " << common.name << ": " << type << ", " << models.back().numForces() << " force point(s)";
     for (const ContactExtras::Variable& extra : models.back().extras().variables) description << " + " << extra.name;
     description << ';';
-    describeParams(description, specs, params, {"name", "type"});
+    if (params.has("link")) {
+      describeParams(description, specs, params, {"name", "type", "rpy", "effort_point"});
+      const Pose& offset = attachments.back().offset;
+      const Eigen::IOFormat list(Eigen::StreamPrecision, Eigen::DontAlignCols, ", ", ", ", "", "", "[", "]");
+      description << " offset.position=" << offset.position.transpose().format(list);
+      if (common.effort_point) description << " effort_point=" << common.effort_point->transpose().format(list);
+    } else {
+      describeParams(description, specs, params, {"name", "type"});
+    }
     description << '\n';
   }
 
