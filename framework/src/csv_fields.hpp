@@ -1,9 +1,13 @@
 #pragma once
 // The two pieces of CSV reading every series shares (internal to the framework).
 #include <cstdlib>
+#include <istream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "forcedist/error.hpp"
 
 namespace forcedist::csv {
 
@@ -32,6 +36,35 @@ inline bool parseNumber(const std::string& text, double& value) {
 /// True for a line that carries no data: blank or a # comment.
 inline bool isBlankOrComment(const std::string& line) {
   return line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#';
+}
+
+/// A series' header: its columns by name, and the line it stood on.
+struct Header {
+  std::vector<std::string> names;
+  std::map<std::string, int> column;
+  int line = 0;
+};
+
+/// Reads lines up to the first that carries data and takes it as the header
+/// (`line_number` counts what was read). Throws ConfigError on an empty
+/// series or a column named twice; `what` names the series in the message.
+inline Header readHeader(std::istream& in, int& line_number, const std::string& source, const std::string& what) {
+  Header header;
+  std::string line;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (isBlankOrComment(line)) continue;
+    header.names = splitFields(line);
+    break;
+  }
+  header.line = line_number;
+  if (header.names.empty()) throw ConfigError(source + ": empty " + what + " (a header is required)");
+  for (size_t i = 0; i < header.names.size(); ++i) {
+    if (header.column.count(header.names[i]))
+      throw ConfigError(source + ":" + std::to_string(line_number) + ": column '" + header.names[i] + "' appears twice");
+    header.column[header.names[i]] = static_cast<int>(i);
+  }
+  return header;
 }
 
 }  // namespace forcedist::csv

@@ -33,19 +33,11 @@ std::vector<RobotRow> parseRobotSeries(const std::string& text, const std::strin
   std::istringstream in(text);
   std::string line;
   int line_number = 0;
-  std::vector<std::string> header;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (csv::isBlankOrComment(line)) continue;
-    header = csv::splitFields(line);
-    break;
-  }
+  const csv::Header parsed = csv::readHeader(in, line_number, source, "motion series");
+  const std::vector<std::string>& header = parsed.names;
+  const std::map<std::string, int>& column = parsed.column;
   const std::string at = source + ":" + std::to_string(line_number) + ": ";
-  if (header.empty()) throw ConfigError(source + ": empty motion series (a header is required)");
-  std::map<std::string, int> column;
   for (size_t i = 0; i < header.size(); ++i) {
-    if (column.count(header[i])) throw ConfigError(at + "column '" + header[i] + "' appears twice");
-    column[header[i]] = static_cast<int>(i);
     for (const char* prefix : {"q.", "dq.", "ddq."}) {
       const std::string p = prefix;
       if (header[i].rfind(p, 0) == 0 && robot.findJoint(header[i].substr(p.size())) < 0)

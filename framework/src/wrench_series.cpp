@@ -19,22 +19,9 @@ std::vector<WrenchRow> parseWrenchSeries(const std::string& text, const std::str
   std::istringstream in(text);
   std::string line;
   int line_number = 0;
-  // Header: first non-empty, non-comment line.
-  std::vector<std::string> header;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (csv::isBlankOrComment(line)) continue;
-    header = csv::splitFields(line);
-    break;
-  }
-  if (header.empty()) throw ConfigError(source + ": empty wrench series (a header is required)");
-  std::map<std::string, int> column;
-  for (size_t i = 0; i < header.size(); ++i) {
-    if (column.count(header[i]))
-      throw ConfigError(source + ":" + std::to_string(line_number) + ": column '" + header[i] +
-                        "' appears twice");
-    column[header[i]] = static_cast<int>(i);
-  }
+  const csv::Header parsed = csv::readHeader(in, line_number, source, "wrench series");
+  const std::vector<std::string>& header = parsed.names;
+  const std::map<std::string, int>& column = parsed.column;
   const std::array<const char*, 7> required = {"t", "fx", "fy", "fz", "nx", "ny", "nz"};
   for (const char* name : required)
     if (!column.count(name))
