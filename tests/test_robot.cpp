@@ -283,3 +283,28 @@ TEST(Robot, JointNamedEffortPointIsTheJointOrigin) {
   const Vector3d p = *stack.program->contacts()[0].effortPoint();
   EXPECT_LT((p - Vector3d(-0.035, 0, 0.08)).norm(), 1e-12) << p.transpose();
 }
+
+// A second humanoid: other names, four spheres under each sole, mimic joints,
+// sensor frames without inertials on fixed joints.
+TEST(Robot, AnotherHumanoidWithMimicJointsAndBareLinksLoadsAndBalances) {
+  RobotSpec spec;
+  spec.urdf = test::sourcePath("tests/data/robots/variant_humanoid.urdf");
+  const auto robot = plugins::loadDartRobot(spec);
+  EXPECT_EQ(robot->numJoints(), 35);  // 31 + a mimicking two-finger gripper per hand
+  EXPECT_GE(robot->findJoint("h2_left_finger_b"), 0);
+  EXPECT_GE(robot->findLink("h2_imu"), 0);
+  // The bare frames weigh default_link_mass each, not DART's 1 kg.
+  EXPECT_NEAR(robot->totalMass(), 62.6 + 4 * 0.05 + 2 * spec.default_link_mass, 1e-9);
+  const auto skeleton = plugins::dartSkeletonOf(*robot);
+  std::mt19937 rng(21);
+  VectorXd tau(robot->numDofs());
+  for (int trial = 0; trial < 5; ++trial) {
+    ASSERT_TRUE(robot->setState(test::randomRobotState(*robot, rng)));
+    const RobotAcceleration a = randomAcceleration(*robot, rng);
+    ASSERT_TRUE(robot->inverseDynamics(a, tau));
+    skeleton->setForces(tau);
+    skeleton->computeForwardDynamics();
+    EXPECT_LT((skeleton->getAccelerations().tail(robot->numJoints()) - a.joints).cwiseAbs().maxCoeff(),
+              1e-8 * (1 + a.joints.cwiseAbs().maxCoeff()));
+  }
+}

@@ -138,3 +138,11 @@ TEST(Simulation, CliExitCodesAndOutputs) {
   EXPECT_EQ(cli("simulate " + test::sourcePath("examples/scenarios/hand_on_table_reaching.yaml") + " --duration 0.5"), 0);
   EXPECT_EQ(cli("simulate " + test::sourcePath("examples/stacks/humanoid/double_support.yaml")), 2);  // a stack, not a scenario
 }
+
+TEST(Simulation, AnotherHumanoidOnSphereSolesAgreesWithThePlan) {
+  Registries registries = test::builtinRegistries();
+  Scenario scenario = loadScenario(test::sourcePath("tests/data/robots/variant_reaching.yaml"), registries);
+  const SimulationResult r = simulate(scenario, nullptr);
+  ASSERT_TRUE(r.completed) << r.failure;
+  for (const CriterionResult& c : r.criteria) EXPECT_TRUE(c.passed) << c.name << " = " << c.value << " > " << c.threshold;
+}

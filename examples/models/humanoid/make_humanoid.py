@@ -9,9 +9,21 @@ so any DART collision detector takes it. The pelvis is the root: the loader
 gives it a floating joint.
 
     python3 examples/models/humanoid/make_humanoid.py > examples/models/humanoid/humanoid.urdf
+
+With --variant it writes the test suite's other humanoid instead
+(tests/data/robots/variant_humanoid.urdf): every name prefixed with "h2_",
+each foot touching through four small spheres under the sole's corners, a
+gripper on each hand whose second finger is a mimic joint, and two sensor
+frames (IMU, camera) without <inertial> on fixed joints.
 """
 
+import argparse
 import math
+
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("--variant", action="store_true", help="write the test suite's variant humanoid")
+VARIANT = parser.parse_args().variant
+PREFIX = "h2_" if VARIANT else ""
 
 
 def box_inertia(m, x, y, z):
@@ -35,9 +47,9 @@ def fmt(*values):
 out = []
 
 
-def link(name, mass, com, inertia, visual=None, collision=None):
+def link(name, mass, com, inertia, visual=None, collision=None, extra_collisions=()):
     ixx, iyy, izz = inertia
-    out.append(f'  <link name="{name}">')
+    out.append(f'  <link name="{PREFIX}{name}">')
     out.append("    <inertial>")
     out.append(f'      <origin xyz="{fmt(*com)}" rpy="0 0 0"/>')
     out.append(f'      <mass value="{mass:.6g}"/>')
@@ -53,16 +65,36 @@ def link(name, mass, com, inertia, visual=None, collision=None):
         if tag == "visual":
             out.append('      <material name="grey"/>')
         out.append(f"    </{tag}>")
+    for origin, geometry in extra_collisions:
+        out.append("    <collision>")
+        out.append(f'      <origin xyz="{fmt(*origin)}" rpy="0 0 0"/>')
+        out.append(f"      <geometry>{geometry}</geometry>")
+        out.append("    </collision>")
     out.append("  </link>")
 
 
-def joint(name, parent, child, origin, axis, lower, upper, effort, velocity):
-    out.append(f'  <joint name="{name}" type="revolute">')
-    out.append(f'    <parent link="{parent}"/>')
-    out.append(f'    <child link="{child}"/>')
+def bare_link(name):
+    """A frame without <inertial> (a sensor): the loader gives it a token mass."""
+    out.append(f'  <link name="{PREFIX}{name}"/>')
+
+
+def fixed_joint(name, parent, child, origin):
+    out.append(f'  <joint name="{PREFIX}{name}" type="fixed">')
+    out.append(f'    <parent link="{PREFIX}{parent}"/>')
+    out.append(f'    <child link="{PREFIX}{child}"/>')
+    out.append(f'    <origin xyz="{fmt(*origin)}" rpy="0 0 0"/>')
+    out.append("  </joint>")
+
+
+def joint(name, parent, child, origin, axis, lower, upper, effort, velocity, mimic=None):
+    out.append(f'  <joint name="{PREFIX}{name}" type="revolute">')
+    out.append(f'    <parent link="{PREFIX}{parent}"/>')
+    out.append(f'    <child link="{PREFIX}{child}"/>')
     out.append(f'    <origin xyz="{fmt(*origin)}" rpy="0 0 0"/>')
     out.append(f'    <axis xyz="{fmt(*axis)}"/>')
     out.append(f'    <limit lower="{lower:.6g}" upper="{upper:.6g}" effort="{effort:.6g}" velocity="{velocity:.6g}"/>')
+    if mimic:
+        out.append(f'    <mimic joint="{PREFIX}{mimic}" multiplier="1" offset="0"/>')
     out.append("  </joint>")
 
 
@@ -95,9 +127,11 @@ SHOULDER_Y, SHOULDER_Z = 0.19, 0.38
 UPPER_ARM, FOREARM = 0.28, 0.26
 PALM = (0.09, 0.07, 0.03)
 PALM_SPHERE = 0.035
+SOLE_SPHERE = 0.01
+FINGER = 0.06
 
 out.append('<?xml version="1.0"?>')
-out.append('<robot name="forcedist_humanoid">')
+out.append(f'<robot name="{PREFIX}forcedist_humanoid">')
 out.append('  <material name="grey"><color rgba="0.6 0.6 0.65 1"/></material>')
 
 pelvis = (0.18, 0.26, 0.14)
@@ -122,8 +156,13 @@ for side, sign in (("left", 1), ("right", -1)):
     small_link(s + "ankle_link", 0.5, 0.035)
     joint(s + "ankle_roll", s + "ankle_link", s + "foot", (0, 0, 0), X, -30 * deg, 30 * deg, 100, 10)
     foot_centre = (FOOT_FORWARD, 0, -ANKLE_HEIGHT + FOOT[2] / 2)
-    link(s + "foot", 1.2, foot_centre, box_inertia(1.2, *FOOT), (foot_centre, box(*FOOT)),
-         (foot_centre, box(*FOOT)))
+    if VARIANT:  # four spheres whose lowest points are the sole's corners
+        spheres = [((FOOT_FORWARD + sx * FOOT[0] / 2, sy * FOOT[1] / 2, -ANKLE_HEIGHT + SOLE_SPHERE), sphere(SOLE_SPHERE))
+                   for sx in (-1, 1) for sy in (-1, 1)]
+        link(s + "foot", 1.2, foot_centre, box_inertia(1.2, *FOOT), (foot_centre, box(*FOOT)), None, spheres)
+    else:
+        link(s + "foot", 1.2, foot_centre, box_inertia(1.2, *FOOT), (foot_centre, box(*FOOT)),
+             (foot_centre, box(*FOOT)))
 
 joint("waist_yaw", "pelvis", "waist_yaw_link", (0, 0, 0.1), Z, -60 * deg, 60 * deg, 150, 6)
 small_link("waist_yaw_link", 1.0, 0.05)
@@ -170,6 +209,18 @@ for side, sign in (("left", 1), ("right", -1)):
     palm_centre = (0, 0, -0.05)
     link(s + "hand", 0.5, palm_centre, box_inertia(0.5, *PALM), (palm_centre, box(PALM[0], PALM[1], 0.1)),
          ((0, 0, -0.1 + PALM_SPHERE), sphere(PALM_SPHERE)))
+    if VARIANT:  # a two-finger gripper: the second finger mimics the first
+        for finger, mimic in (("finger_a", None), ("finger_b", s + "finger_a")):
+            joint(s + finger, s + "hand", s + finger + "_link", (0.03 if mimic is None else -0.03, 0, -0.08), Y,
+                  -0.5, 0.5, 5, 2, mimic)
+            link(s + finger + "_link", 0.05, (0, 0, -FINGER / 2), cylinder_inertia(0.05, 0.008, FINGER),
+                 ((0, 0, -FINGER / 2), cylinder(0.008, FINGER)))
+
+if VARIANT:
+    bare_link("imu")
+    fixed_joint("imu_mount", "torso", "imu", (0, 0, 0.2))
+    bare_link("camera")
+    fixed_joint("camera_mount", "head", "camera", (0.08, 0, 0.1))
 
 out.append("</robot>")
 print("\n".join(out))
