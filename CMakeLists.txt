@@ -22,6 +22,7 @@ add_subdirectory(framework)
 add_subdirectory(contacts)
 add_subdirectory(objectives)
 add_subdirectory(plugins)
+add_subdirectory(transports/fastdds)
 add_subdirectory(framework/cli)
 add_subdirectory(examples)
 

@@ -24,6 +24,12 @@ forcedist_require(DART_FOUND "libdart-utils-urdf-dev libdart-collision-ode-dev" 
 pkg_check_modules(TINYXML2 QUIET IMPORTED_TARGET tinyxml2)
 forcedist_require(TINYXML2_FOUND libtinyxml2-dev "tinyxml2")
 
+find_package(fastcdr QUIET)
+find_package(fastrtps 2.9 QUIET)
+forcedist_require(fastrtps_FOUND libfastrtps-dev "Fast DDS 2.9")
+find_program(FASTDDSGEN fastddsgen)
+forcedist_require(FASTDDSGEN fastddsgen "fastddsgen (the IDL code generator)")
+
 if(FORCEDIST_BUILD_TESTS)
   find_package(GTest QUIET)
   forcedist_require(GTest_FOUND libgtest-dev "GoogleTest")

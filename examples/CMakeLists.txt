@@ -18,3 +18,9 @@ add_custom_command(OUTPUT ${FORCEDIST_HUMANOID_MOTION}
   DEPENDS forcedist_generate_robot_motion motions/humanoid_reaching.yaml models/humanoid/humanoid.urdf
   COMMENT "Generating the humanoid's reaching motion")
 add_custom_target(forcedist_motions ALL DEPENDS ${FORCEDIST_HUMANOID_MOTION})
+
+# The example DDS controller (its own process; see its header comment).
+add_executable(forcedist_dds_controller dds_controller/controller.cpp)
+target_link_libraries(forcedist_dds_controller PRIVATE forcedist_fastdds CLI11::CLI11 forcedist_warnings)
+target_compile_definitions(forcedist_dds_controller PRIVATE FORCEDIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(forcedist_dds_controller PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -9,4 +9,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   build-essential cmake pkg-config \
   libeigen3-dev libyaml-cpp-dev libcli11-dev coinor-libipopt-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
-  libdart-utils-urdf-dev libdart-collision-ode-dev libtinyxml2-dev >/dev/null
+  libdart-utils-urdf-dev libdart-collision-ode-dev libtinyxml2-dev \
+  libfastrtps-dev libfastcdr-dev fastddsgen >/dev/null

@@ -11,6 +11,7 @@
 #include "builtins.hpp"
 #include "compare.hpp"
 #include "cop_plot.hpp"
+#include "serve.hpp"
 #include "simulate.hpp"
 #include "forcedist/error.hpp"
 #include "forcedist/plugin_loader.hpp"
@@ -323,6 +324,14 @@ int main(int argc, char** argv) {
   simulate_cmd->add_option("--duration", simulate.duration, "simulated seconds (default: the scenario's)")
       ->check(CLI::NonNegativeNumber);
 
+  std::string serve_config, serve_transport = "udp";
+  forcedist::transports::DdsSettings serve_settings;
+  auto* serve_cmd = app.add_subcommand(
+      "serve", "answer DDS requests with the stack's solutions, one per request, until SIGINT/SIGTERM "
+               "(docs/dds.md)");
+  serve_cmd->add_option("config", serve_config, "stack config (YAML)")->required()->check(CLI::ExistingFile);
+  addDdsOptions(*serve_cmd, serve_settings, serve_transport);
+
   std::vector<std::string> libraries;
   auto* plugins_cmd = app.add_subcommand("plugins", "list registered plugins and their parameters");
   plugins_cmd->add_option("--load", libraries, "also load these plugin libraries")->check(CLI::ExistingFile);
@@ -338,6 +347,10 @@ int main(int argc, char** argv) {
     if (*compare_cmd) return runCompare(compare);
     if (*check_cmd) return runCheck(check_config);
     if (*simulate_cmd) return runSimulate(simulate);
+    if (*serve_cmd) {
+      applyTransport(serve_transport, serve_settings);
+      return runServe(serve_config, serve_settings);
+    }
     if (*plugins_cmd) return runPlugins(libraries);
   } catch (const forcedist::ConfigError& e) {
     std::cerr << "error: " << e.what() << '\n';

@@ -1,0 +1,58 @@
+#include "serve.hpp"
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <thread>
+
+#include "builtins.hpp"
+#include "forcedist/transports/distribution_node.hpp"
+
+namespace forcedist::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void onSignal(int) { g_stop = true; }
+
+}  // namespace
+
+void addDdsOptions(CLI::App& command, transports::DdsSettings& s, std::string& transport) {
+  command.add_option("--domain", s.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  command.add_option("--prefix", s.topic_prefix, "topic prefix: PREFIX + requests, PREFIX + solutions")->capture_default_str();
+  command.add_option("--partition", s.partition, "DDS partition (one per robot on a shared domain)");
+  command.add_option("--transport", transport, "udp or shm (shared memory; discovery stays on UDP loopback)")
+      ->check(CLI::IsMember({"udp", "shm"}));
+  command.add_flag("--allow-remote", [&s](std::int64_t) { s.loopback_only = false; },
+                   "use every network interface (default: loopback only)");
+  command.add_flag("--ros2", s.ros2_naming, "ROS 2 naming: rt/ topics, forcedist::msg::dds_::*_ types");
+  command.add_option("--deadline-ms", s.deadline_ms, "solution deadline offered to consumers (0: none)")
+      ->check(CLI::NonNegativeNumber);
+  command.add_option("--liveliness-ms", s.liveliness_ms, "liveliness lease: a dead node is noticed within it")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+void applyTransport(const std::string& transport, transports::DdsSettings& s) {
+  s.transport = transport == "shm" ? transports::DdsTransport::shared_memory : transports::DdsTransport::udp;
+}
+
+int runServe(const std::string& config, const transports::DdsSettings& settings) {
+  Registries registries;
+  registerAllBuiltins(registries);
+  Stack stack = loadStack(config, registries);
+  transports::DistributionNode node(stack, settings);
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  std::cerr << "serving " << config << " on DDS domain " << settings.domain << ": requests on "
+            << settings.requestTopic() << ", solutions on " << settings.solutionTopic()
+            << (settings.partition.empty() ? "" : ", partition " + settings.partition)
+            << (settings.loopback_only ? " (loopback only)" : "") << "; Ctrl-C stops" << std::endl;
+  node.run(g_stop);
+  const transports::NodeCounters c = node.counters();
+  std::cerr << "stopped: " << c.requests << " requests, " << c.answered << " answered, " << c.invalid
+            << " invalid_input" << std::endl;
+  return 0;
+}
+
+}  // namespace forcedist::cli

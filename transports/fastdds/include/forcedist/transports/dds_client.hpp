@@ -1,0 +1,43 @@
+#pragma once
+// The controller's side of the node: write requests, read solutions. Used by
+// the example controller and the tests; a controller in another language or
+// DDS implementation does the same with the IDL (transports/fastdds/forcedist.idl).
+#include <chrono>
+#include <memory>
+
+#include "forcedist/transports/dds_settings.hpp"
+#include "forcedistPubSubTypes.h"
+
+namespace forcedist::transports {
+
+class DistributionClient {
+ public:
+  explicit DistributionClient(const DdsSettings& settings);
+  ~DistributionClient();
+
+  /// Waits until a node's reader and writer have matched ours (false on timeout).
+  bool waitForNode(std::chrono::milliseconds timeout);
+  bool send(const forcedist::msg::Request& request);
+  /// The next solution, waiting up to `timeout` (false when none came).
+  bool receive(forcedist::msg::Solution& solution, std::chrono::microseconds timeout);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Publishes solutions of a batch run (`forcedist solve --publish`).
+class SolutionPublisher {
+ public:
+  explicit SolutionPublisher(const DdsSettings& settings);
+  ~SolutionPublisher();
+  /// Waits up to `timeout` for a subscriber; false when none matched.
+  bool waitForSubscriber(std::chrono::milliseconds timeout);
+  bool publish(const forcedist::msg::Solution& solution);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace forcedist::transports

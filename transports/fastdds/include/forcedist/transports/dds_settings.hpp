@@ -1,0 +1,30 @@
+#pragma once
+// How forcedist's DDS participants are set up: domain, topics, partition,
+// transport, QoS. The same settings on both sides make a node and its
+// controllers meet.
+#include <string>
+
+namespace forcedist::transports {
+
+enum class DdsTransport { udp, shared_memory };
+
+struct DdsSettings {
+  int domain = 0;
+  std::string topic_prefix = "forcedist/";  ///< topics: PREFIX + "requests", PREFIX + "solutions"
+  std::string partition;                    ///< e.g. one per robot on a shared domain; empty: the default partition
+  DdsTransport transport = DdsTransport::udp;
+  bool loopback_only = true;   ///< UDP on 127.0.0.1 only, unicast discovery to local peers
+  /// ROS 2 naming: topics under "rt/", types forcedist::msg::dds_::Request_ and
+  /// Solution_, so that ROS 2 tools see them.
+  bool ros2_naming = false;
+  int history_depth = 1000;    ///< reliable, keep-all, at most this many samples queued per topic
+  double deadline_ms = 0;      ///< > 0: the node promises a solution at least this often (consumers notice a gap)
+  double liveliness_ms = 1000; ///< lease of the automatic liveliness: a dead node is noticed within it
+
+  std::string requestTopic() const { return (ros2_naming ? "rt/" : "") + topic_prefix + "requests"; }
+  std::string solutionTopic() const { return (ros2_naming ? "rt/" : "") + topic_prefix + "solutions"; }
+  std::string requestType() const { return ros2_naming ? "forcedist::msg::dds_::Request_" : "forcedist::msg::Request"; }
+  std::string solutionType() const { return ros2_naming ? "forcedist::msg::dds_::Solution_" : "forcedist::msg::Solution"; }
+};
+
+}  // namespace forcedist::transports
