@@ -45,6 +45,8 @@ forcedist_test(test_robot_stack)
 target_link_libraries(test_robot_stack PRIVATE yaml-cpp)
 add_dependencies(test_robot_stack forcedist_motions)
 forcedist_test(test_simulation)
+forcedist_test(test_dds)
+add_dependencies(test_dds forcedist_dds_controller)
 
 # Packaging: install to a scratch prefix, then build examples/plugin out of tree.
 add_test(NAME packaging_out_of_tree_plugin

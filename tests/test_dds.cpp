@@ -1,0 +1,204 @@
+// The DDS node in its own process, on loopback, as controllers use it: every
+// request answered exactly once, none lost at 1 kHz, malformed requests
+// answered invalid_input while the node keeps serving, partitions keep two
+// robots' nodes apart, a killed controller's replacement is served, and
+// SIGTERM stops the node cleanly.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <thread>
+
+#include "forcedist/transports/dds_client.hpp"
+#include "test_support.hpp"
+
+using namespace forcedist;
+using namespace std::chrono_literals;
+
+namespace {
+
+/// A `forcedist serve` child process, stopped (SIGTERM) and reaped on destruction.
+class Node {
+ public:
+  Node(const std::string& stack, const transports::DdsSettings& s) {
+    pid_ = fork();
+    if (pid_ == 0) {
+      const std::string domain = std::to_string(s.domain);
+      execl(FORCEDIST_CLI, FORCEDIST_CLI, "serve", stack.c_str(), "--domain", domain.c_str(), "--partition",
+            s.partition.c_str(), "--prefix", s.topic_prefix.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+  }
+  /// The exit status after SIGTERM.
+  int stop() {
+    if (pid_ <= 0) return -1;
+    kill(pid_, SIGTERM);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  ~Node() { stop(); }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+/// Settings no other test (or parallel test process) shares.
+transports::DdsSettings isolated(const std::string& name) {
+  transports::DdsSettings s;
+  s.domain = 40 + static_cast<int>(getpid() % 50);
+  s.partition = name + "_" + std::to_string(getpid());
+  return s;
+}
+
+const std::string kDoubleSupport = test::sourcePath("examples/stacks/double_support.yaml");
+
+forcedist::msg::Request standing(std::uint64_t sequence) {
+  forcedist::msg::Request r;
+  r.sequence_number(sequence);
+  r.stamp_ns(static_cast<std::int64_t>(sequence) * 1000);
+  r.force({0, 0, 588.6});
+  r.moment({0, -17.6, 0});
+  r.reference_point({0, 0, 0});
+  return r;
+}
+
+}  // namespace
+
+TEST(Dds, EveryRequestGetsExactlyOneMatchingSolutionAt1kHz) {
+  const transports::DdsSettings s = isolated("rate");
+  Node node(kDoubleSupport, s);
+  transports::DistributionClient client(s);
+  ASSERT_TRUE(client.waitForNode(20s));
+  constexpr std::uint64_t kRequests = 10000;  // 10 s at 1 kHz
+  std::set<std::uint64_t> answered;
+  std::uint64_t duplicates = 0, mismatched = 0;
+  forcedist::msg::Solution solution;
+  const auto start = std::chrono::steady_clock::now();
+  auto take = [&](std::chrono::microseconds wait) {
+    while (client.receive(solution, wait)) {
+      wait = 0us;
+      if (!answered.insert(solution.sequence_number()).second) ++duplicates;
+      if (solution.stamp_ns() != static_cast<std::int64_t>(solution.sequence_number()) * 1000) ++mismatched;
+      EXPECT_EQ(solution.status(), "optimal") << solution.reason();
+    }
+  };
+  for (std::uint64_t seq = 1; seq <= kRequests; ++seq) {
+    forcedist::msg::Request r = standing(seq);
+    r.moment()[1] = -17.6 + 5.0 * std::sin(0.001 * static_cast<double>(seq));
+    ASSERT_TRUE(client.send(r));
+    const auto next = start + std::chrono::microseconds(1000 * seq);
+    while (std::chrono::steady_clock::now() < next)
+      take(std::chrono::duration_cast<std::chrono::microseconds>(next - std::chrono::steady_clock::now()));
+  }
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (answered.size() < kRequests && std::chrono::steady_clock::now() < deadline) take(10ms);
+  EXPECT_EQ(answered.size(), kRequests);
+  EXPECT_EQ(*answered.begin(), 1u);
+  EXPECT_EQ(*answered.rbegin(), kRequests);
+  EXPECT_EQ(duplicates, 0u);
+  EXPECT_EQ(mismatched, 0u);
+  EXPECT_EQ(node.stop(), 0);  // SIGTERM: a clean shutdown
+}
+
+TEST(Dds, MalformedRequestsAreAnsweredInvalidAndTheNodeKeepsServing) {
+  const transports::DdsSettings s = isolated("malformed");
+  Node node(kDoubleSupport, s);
+  transports::DistributionClient client(s);
+  ASSERT_TRUE(client.waitForNode(20s));
+  forcedist::msg::Solution solution;
+  auto ask = [&](const forcedist::msg::Request& r) {
+    EXPECT_TRUE(client.send(r));
+    EXPECT_TRUE(client.receive(solution, 5s));
+    EXPECT_EQ(solution.sequence_number(), r.sequence_number());
+    return solution.status() + ": " + solution.reason();
+  };
+  EXPECT_EQ(ask(standing(1)).rfind("optimal", 0), 0u);
+  forcedist::msg::Request nan = standing(2);
+  nan.force()[2] = std::nan("");
+  EXPECT_NE(ask(nan).find("invalid_input: NaN or Inf in the wrench"), std::string::npos) << solution.reason();
+  forcedist::msg::Request unknown = standing(3);
+  unknown.contacts().resize(1);
+  unknown.contacts()[0].name("left_hand");
+  unknown.contacts()[0].active(true);
+  EXPECT_NE(ask(unknown).find("invalid_input: unknown contact 'left_hand'"), std::string::npos);
+  forcedist::msg::Request robot = standing(4);
+  robot.has_robot_state(true);
+  EXPECT_NE(ask(robot).find("invalid_input: this stack has no robot"), std::string::npos);
+  forcedist::msg::Request pose = standing(5);
+  pose.contacts().resize(1);
+  pose.contacts()[0].name("left_foot");
+  pose.contacts()[0].active(true);
+  pose.contacts()[0].rotation({2, 0, 0, 0, 1, 0, 0, 0, 1});
+  EXPECT_NE(ask(pose).find("invalid_input: contact 'left_foot': a pose with NaN or Inf, or a rotation"), std::string::npos);
+  EXPECT_EQ(ask(standing(6)).rfind("optimal", 0), 0u);
+  EXPECT_NE(ask(standing(6)).find("invalid_input: sequence_number does not increase (after 6)"), std::string::npos);
+  EXPECT_NE(ask(standing(3)).find("invalid_input: sequence_number does not increase"), std::string::npos);
+  EXPECT_EQ(ask(standing(7)).rfind("optimal", 0), 0u);  // still serving
+}
+
+TEST(Dds, RobotStackRequestsCarryTheStateAndGetJointTorques) {
+  const transports::DdsSettings s = isolated("robot");
+  Node node(test::sourcePath("examples/stacks/humanoid/double_support.yaml"), s);
+  transports::DistributionClient client(s);
+  ASSERT_TRUE(client.waitForNode(20s));
+  Registries registries = test::builtinRegistries();
+  const auto robot = test::bundledRobot(registries);
+  forcedist::msg::Request r;
+  r.sequence_number(1);
+  r.has_robot_state(true);
+  r.base_position({0, 0, 0.93});
+  r.base_orientation({1, 0, 0, 0});
+  r.joint_positions().assign(static_cast<size_t>(robot->numJoints()), 0.0);
+  r.joint_velocities().assign(static_cast<size_t>(robot->numJoints()), 0.0);
+  r.joint_accelerations().assign(static_cast<size_t>(robot->numJoints()) - 1, 0.0);  // one short
+  forcedist::msg::Solution solution;
+  ASSERT_TRUE(client.send(r));
+  ASSERT_TRUE(client.receive(solution, 5s));
+  EXPECT_EQ(solution.status(), "invalid_input");
+  EXPECT_NE(solution.reason().find("one entry per joint"), std::string::npos) << solution.reason();
+  r.sequence_number(2);
+  r.joint_accelerations().push_back(0.0);
+  ASSERT_TRUE(client.send(r));
+  ASSERT_TRUE(client.receive(solution, 5s));
+  EXPECT_EQ(solution.status(), "optimal") << solution.reason();
+  ASSERT_EQ(solution.joint_torques().size(), static_cast<size_t>(robot->numJoints()));
+  double total = 0;
+  for (const auto& contact : solution.contacts()) total += contact.force()[2];
+  EXPECT_NEAR(total, robot->totalMass() * 9.81, 1e-6 * total);  // standing still, straight legs: the weight
+}
+
+TEST(Dds, PartitionsKeepTwoRobotsNodesApart) {
+  transports::DdsSettings a = isolated("robot_a"), b = isolated("robot_b");
+  Node node_a(kDoubleSupport, a), node_b(kDoubleSupport, b);
+  transports::DistributionClient client(a);
+  ASSERT_TRUE(client.waitForNode(20s));
+  for (std::uint64_t seq = 1; seq <= 50; ++seq) ASSERT_TRUE(client.send(standing(seq)));
+  forcedist::msg::Solution solution;
+  int received = 0;
+  while (client.receive(solution, 2s)) ++received;
+  EXPECT_EQ(received, 50);  // node_b, in another partition, answered none of them
+}
+
+TEST(Dds, AKilledControllersReplacementIsServed) {
+  const transports::DdsSettings s = isolated("replaced");
+  Node node(kDoubleSupport, s);
+  const std::string controller = std::string(FORCEDIST_BINARY_DIR) + "/bin/forcedist_dds_controller";
+  const std::string args = " --domain " + std::to_string(s.domain) + " --partition " + s.partition;
+  const pid_t first = fork();
+  if (first == 0) {
+    execl("/bin/sh", "sh", "-c", (controller + args + " --seconds 30 >/dev/null 2>&1").c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::this_thread::sleep_for(3s);  // mid-stream
+  kill(first, SIGKILL);
+  waitpid(first, nullptr, 0);
+  const int code = std::system((controller + args + " --seconds 2 --wait 20").c_str());
+  EXPECT_EQ(WEXITSTATUS(code), 0);  // every request of the replacement answered, none duplicated
+  EXPECT_EQ(node.stop(), 0);
+}
