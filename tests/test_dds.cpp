@@ -202,3 +202,25 @@ TEST(Dds, AKilledControllersReplacementIsServed) {
   EXPECT_EQ(WEXITSTATUS(code), 0);  // every request of the replacement answered, none duplicated
   EXPECT_EQ(node.stop(), 0);
 }
+
+TEST(Dds, SolvePublishStreamsEveryRowsSolution) {
+  const transports::DdsSettings s = isolated("publish");
+  transports::DistributionClient subscriber(s);
+  // The first 300 rows of the reaching motion.
+  const std::string series = std::string(FORCEDIST_BINARY_DIR) + "/test_dds_publish_" + std::to_string(getpid()) + ".csv";
+  std::system(("head -301 " + test::sourcePath("examples/motions/reaching.csv") + " > " + series).c_str());
+  const std::string command = std::string(FORCEDIST_CLI) + " solve " + kDoubleSupport + " --wrenches " + series +
+                              " --out /dev/null --publish --domain " + std::to_string(s.domain) + " --partition " +
+                              s.partition + " 2>/dev/null";
+  std::thread solve([&] { EXPECT_EQ(WEXITSTATUS(std::system(command.c_str())), 0); });
+  forcedist::msg::Solution solution;
+  std::set<std::uint64_t> rows;
+  while (rows.size() < 300 && subscriber.receive(solution, 20s)) {
+    rows.insert(solution.sequence_number());
+    EXPECT_EQ(solution.status(), "optimal");
+    EXPECT_EQ(solution.contacts().size(), 2u);
+  }
+  solve.join();
+  EXPECT_EQ(rows.size(), 300u);
+  EXPECT_EQ(*rows.rbegin(), 300u);
+}

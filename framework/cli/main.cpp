@@ -20,6 +20,7 @@
 #include "forcedist/solution_writer.hpp"
 #include "forcedist/stack.hpp"
 #include "forcedist/timing_stats.hpp"
+#include "forcedist/transports/dds_client.hpp"
 #include "forcedist/wrench_series.hpp"
 
 namespace forcedist::cli {
@@ -30,6 +31,10 @@ constexpr int kExitOk = 0, kExitInternal = 1, kExitBadInput = 2;
 struct SolveOptions {
   std::string config, wrenches, motion, out, format, plot;
   bool quiet = false;
+  bool publish = false;
+  double publish_wait_s = 5;
+  std::string transport = "udp";
+  transports::DdsSettings dds;
 };
 
 class ProgressBar {
@@ -105,6 +110,14 @@ int runSolve(const SolveOptions& opt) {
   auto writer = makeSolutionWriter(format, out, program);
 
   Solution solution = makeSolution(program);
+  std::unique_ptr<transports::SolutionPublisher> publisher;
+  if (opt.publish) {
+    transports::DdsSettings dds = opt.dds;
+    applyTransport(opt.transport, dds);
+    publisher = std::make_unique<transports::SolutionPublisher>(dds, program);
+    if (!publisher->waitForSubscriber(std::chrono::milliseconds(static_cast<int>(opt.publish_wait_s * 1000))))
+      std::cerr << "publishing on " << dds.solutionTopic() << " with no subscriber yet\n";
+  }
   std::map<Status, int> counts;
   int bad_rows = 0;
   std::vector<double> times, iterations;
@@ -137,6 +150,7 @@ int runSolve(const SolveOptions& opt) {
     const Status status = solveInstance(program, *stack.solver, solution);
     ++counts[status];
     writer->write(row.t, row.line, solution);
+    if (publisher) publisher->publish(solution, i + 1, static_cast<std::int64_t>(std::llround(row.t * 1e9)));
     if (status != Status::optimal && !opt.quiet) {
       // The first few rows of each status and reason in full; the rest counted at the end.
       const std::string what =
@@ -294,6 +308,11 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"jsonl", "csv"}));
   solve_cmd->add_option("--plot", solve.plot, "write an SVG of each polygon's CoP trace and the normal forces");
   solve_cmd->add_flag("--quiet", solve.quiet, "do not report each non-optimal row on stderr");
+  solve_cmd->add_flag("--publish", solve.publish, "also publish every solution on the DDS solution topic (docs/dds.md)");
+  solve_cmd->add_option("--publish-wait", solve.publish_wait_s, "seconds to wait for a subscriber before the first row")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  addDdsOptions(*solve_cmd, solve.dds, solve.transport);
 
   CompareOptions compare;
   auto* compare_cmd = app.add_subcommand(

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "dds_endpoints.hpp"
+#include "message_conversion.hpp"
 
 namespace forcedist::transports {
 namespace dds = eprosima::fastdds::dds;
@@ -71,12 +72,18 @@ bool DistributionClient::receive(forcedist::msg::Solution& solution, std::chrono
 }
 
 struct SolutionPublisher::Impl {
-  explicit Impl(const DdsSettings& s) : endpoints(s) { writer = endpoints.solutionWriter(); }
+  Impl(const DdsSettings& s, const Program& p) : endpoints(s), program(p) {
+    writer = endpoints.solutionWriter();
+    prepareSolutionMessage(program, message);
+  }
   DdsEndpoints endpoints;
+  const Program& program;
   dds::DataWriter* writer = nullptr;
+  forcedist::msg::Solution message;
 };
 
-SolutionPublisher::SolutionPublisher(const DdsSettings& settings) : impl_(std::make_unique<Impl>(settings)) {}
+SolutionPublisher::SolutionPublisher(const DdsSettings& settings, const Program& program)
+    : impl_(std::make_unique<Impl>(settings, program)) {}
 SolutionPublisher::~SolutionPublisher() = default;
 
 bool SolutionPublisher::waitForSubscriber(std::chrono::milliseconds timeout) {
@@ -87,8 +94,11 @@ bool SolutionPublisher::waitForSubscriber(std::chrono::milliseconds timeout) {
   });
 }
 
-bool SolutionPublisher::publish(const forcedist::msg::Solution& solution) {
-  return impl_->writer->write(const_cast<forcedist::msg::Solution*>(&solution));
+bool SolutionPublisher::publish(const Solution& solution, std::uint64_t sequence_number, std::int64_t stamp_ns) {
+  toMessage(impl_->program, solution, impl_->message);
+  impl_->message.sequence_number(sequence_number);
+  impl_->message.stamp_ns(stamp_ns);
+  return impl_->writer->write(&impl_->message);
 }
 
 }  // namespace forcedist::transports

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <memory>
 
+#include "forcedist/solution.hpp"
 #include "forcedist/transports/dds_settings.hpp"
 #include "forcedistPubSubTypes.h"
 
@@ -26,14 +27,15 @@ class DistributionClient {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Publishes solutions of a batch run (`forcedist solve --publish`).
+/// Publishes a program's solutions on the solution topic (`forcedist solve --publish`).
 class SolutionPublisher {
  public:
-  explicit SolutionPublisher(const DdsSettings& settings);
+  SolutionPublisher(const DdsSettings& settings, const Program& program);
   ~SolutionPublisher();
   /// Waits up to `timeout` for a subscriber; false when none matched.
   bool waitForSubscriber(std::chrono::milliseconds timeout);
-  bool publish(const forcedist::msg::Solution& solution);
+  /// `solution` of the program given at construction, as solution `sequence_number`.
+  bool publish(const Solution& solution, std::uint64_t sequence_number, std::int64_t stamp_ns);
 
  private:
   struct Impl;
