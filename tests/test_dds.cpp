@@ -12,6 +12,7 @@
 #include <cmath>
 #include <set>
 #include <thread>
+#include <vector>
 
 #include "forcedist/transports/dds_client.hpp"
 #include "test_support.hpp"
@@ -25,11 +26,16 @@ namespace {
 class Node {
  public:
   Node(const std::string& stack, const transports::DdsSettings& s) {
+    std::vector<std::string> args = {FORCEDIST_CLI, "serve", stack, "--domain", std::to_string(s.domain),
+                                     "--partition", s.partition, "--prefix", s.topic_prefix};
+    if (s.ros2_naming) args.push_back("--ros2");
+    if (s.transport == transports::DdsTransport::shared_memory) args.insert(args.end(), {"--transport", "shm"});
     pid_ = fork();
     if (pid_ == 0) {
-      const std::string domain = std::to_string(s.domain);
-      execl(FORCEDIST_CLI, FORCEDIST_CLI, "serve", stack.c_str(), "--domain", domain.c_str(), "--partition",
-            s.partition.c_str(), "--prefix", s.topic_prefix.c_str(), static_cast<char*>(nullptr));
+      std::vector<char*> argv;
+      for (std::string& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(FORCEDIST_CLI, argv.data());
       _exit(127);
     }
   }
@@ -223,4 +229,21 @@ TEST(Dds, SolvePublishStreamsEveryRowsSolution) {
   solve.join();
   EXPECT_EQ(rows.size(), 300u);
   EXPECT_EQ(*rows.rbegin(), 300u);
+}
+
+TEST(Dds, Ros2NamingAndSharedMemoryStillMeet) {
+  for (const bool shm : {false, true}) {
+    SCOPED_TRACE(shm ? "shared memory, ROS 2 naming" : "udp, ROS 2 naming");
+    transports::DdsSettings s = isolated(shm ? "ros2_shm" : "ros2_udp");
+    s.ros2_naming = true;
+    if (shm) s.transport = transports::DdsTransport::shared_memory;
+    EXPECT_EQ(s.solutionTopic(), "rt/forcedist/solutions");
+    Node node(kDoubleSupport, s);
+    transports::DistributionClient client(s);
+    ASSERT_TRUE(client.waitForNode(20s));
+    forcedist::msg::Solution solution;
+    ASSERT_TRUE(client.send(standing(1)));
+    ASSERT_TRUE(client.receive(solution, 5s));
+    EXPECT_EQ(solution.status(), "optimal");
+  }
 }

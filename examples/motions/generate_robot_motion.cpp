@@ -2,8 +2,7 @@
 // series (framework/include/forcedist/robot_series.hpp) with the net contact
 // wrench it needs appended (t,…,fx,fy,fz,nx,ny,nz,px,py,pz):
 //
-//   forcedist_generate_robot_motion examples/motions/humanoid_reaching.yaml \
-//       > examples/motions/humanoid_reaching.csv
+//   forcedist_generate_robot_motion examples/motions/humanoid_reaching.yaml > build/motions/humanoid_reaching.csv
 //
 // The spec (YAML) names the robot, its feet, its standing posture, the root
 // link's sway, lean, squat and twist, and the hands' reaches. Per sample, the
