@@ -308,3 +308,30 @@ TEST(Robot, AnotherHumanoidWithMimicJointsAndBareLinksLoadsAndBalances) {
               1e-8 * (1 + a.joints.cwiseAbs().maxCoeff()));
   }
 }
+
+TEST(Robot, PackageUrisResolveThroughTheStacksPackages) {
+  Registries registries = test::builtinRegistries();
+  const std::string robot = "robot: {urdf: tests/data/robots/package_mesh.urdf, packages: {test_pkg: PKG}}\n";
+  const std::string rest = "contacts: [{name: palm, type: point, friction: 0.5, link: arm}]\n"
+                           "objectives: [{type: force_norm}]\n";
+  auto load = [&](const std::string& pkg) {
+    std::string text = robot;
+    text.replace(text.find("PKG"), 3, pkg);
+    return test::stackFromYaml(text + rest, registries);
+  };
+  const Stack stack = load("tests/data/robots/test_pkg");  // relative to the config's folder
+  EXPECT_EQ(stack.robot->numJoints(), 1);
+  try {
+    load("tests/data/robots");
+    ADD_FAILURE() << "found a mesh in the wrong folder";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("<mesh>: mesh 'package://test_pkg/meshes/plate.stl' not found"), std::string::npos)
+        << e.what();
+  }
+  try {
+    load("no/such/folder");
+    ADD_FAILURE();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("robot.packages.test_pkg: not a folder"), std::string::npos) << e.what();
+  }
+}

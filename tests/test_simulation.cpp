@@ -76,10 +76,13 @@ TEST(Simulation, WithoutTheHandTheDistributionFailsAndSaysSo) {
 }
 
 TEST(Simulation, ASlipperyTableMakesThePalmSlip) {
-  const SimulationResult r = run("examples/scenarios/negative_controls/slippery_table.yaml", kShortRun);
+  // The palm slides off at once; in the first 0.3 s the feet still hold, so
+  // the criterion that fails first names the fault: the hand's.
+  const SimulationResult r = run("examples/scenarios/negative_controls/slippery_table.yaml", 0.3);
   EXPECT_FALSE(r.passed());
   EXPECT_FALSE(criterion(r, "right_hand.slip").passed);
-  EXPECT_TRUE(criterion(r, "left_foot.slip").passed);  // the feet hold: the fault is the hand's
+  EXPECT_TRUE(criterion(r, "left_foot.slip").passed);
+  EXPECT_TRUE(criterion(r, "right_foot.slip").passed);
 }
 
 TEST(Simulation, BadScenariosNameTheirFileLineAndField) {

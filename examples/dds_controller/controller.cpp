@@ -88,7 +88,9 @@ int main(int argc, char** argv) {
       }
     };
     const auto start = Clock::now();
-    for (std::uint64_t seq = 1; seq <= total; ++seq) {
+    const auto stop_sending = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+    std::uint64_t sent = 0, refused = 0;
+    for (std::uint64_t seq = 1; seq <= total && Clock::now() < stop_sending; ++seq) {
       const WrenchRow& row = rows[(seq - 1) % rows.size()];
       request.sequence_number(seq);
       for (int k = 0; k < 3; ++k) {
@@ -97,20 +99,28 @@ int main(int argc, char** argv) {
         request.reference_point()[static_cast<size_t>(k)] = row.wrench.reference_point[k];
       }
       request.stamp_ns(nowNs());
-      client.send(request);
+      if (client.send(request))
+        ++sent;
+      else
+        ++refused;  // the writer's queue stayed full: the node is not keeping up
+      drain(std::chrono::microseconds(0));  // keep up even when the schedule slips
       const auto next = start + std::chrono::duration_cast<Clock::duration>(period * static_cast<double>(seq));
       while (Clock::now() < next) drain(std::chrono::duration_cast<std::chrono::microseconds>(next - Clock::now()));
     }
     const auto end = Clock::now() + kDrain;
-    while (received < total && Clock::now() < end) drain(std::chrono::microseconds(10000));
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    const double send_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    while (received < sent && Clock::now() < end) drain(std::chrono::microseconds(10000));
+    if (sent < total)
+      std::printf("could not keep %.0f Hz: %llu of %llu requests sent in %.1f s (%.0f Hz), %llu refused by a full queue\n",
+                  rate, static_cast<unsigned long long>(sent), static_cast<unsigned long long>(total), send_seconds,
+                  static_cast<double>(sent) / send_seconds, static_cast<unsigned long long>(refused));
     std::printf("%llu requests at %.0f Hz over %.1f s: %llu answered, %llu lost, %llu duplicated, %llu not optimal\n",
-                static_cast<unsigned long long>(total), rate, elapsed, static_cast<unsigned long long>(received),
-                static_cast<unsigned long long>(total - received), static_cast<unsigned long long>(duplicates),
+                static_cast<unsigned long long>(sent), rate, send_seconds, static_cast<unsigned long long>(received),
+                static_cast<unsigned long long>(sent - received), static_cast<unsigned long long>(duplicates),
                 static_cast<unsigned long long>(not_optimal));
     std::printf("round trip: median %.1f us, p99 %.1f us, max %.1f us; solve: median %.1f us\n",
                 percentile(rtt_us, 0.5), percentile(rtt_us, 0.99), percentile(rtt_us, 1.0), percentile(solve_us, 0.5));
-    return received == total && duplicates == 0 ? 0 : 1;
+    return sent == total && received == total && duplicates == 0 ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

@@ -239,7 +239,7 @@ Scenario loadScenario(const std::string& path, Registries& registries) {
   }
 
   if (const YAML::Node criteria = root["criteria"]) {
-    r.keys(criteria, "criteria", {"normal_force_rms", "cop_rms", "slip", "tilt_deg", "min_height", "effort", "warmup"});
+    r.keys(criteria, "criteria", {"normal_force_rms", "cop_rms", "slip", "tilt_deg", "min_height", "effort", "com_tracking", "warmup"});
     Criteria& c = s.criteria;
     c.normal_force_rms = r.number(criteria, "normal_force_rms", "criteria", c.normal_force_rms, 0);
     c.cop_rms = r.number(criteria, "cop_rms", "criteria", c.cop_rms, 0);
@@ -247,6 +247,7 @@ Scenario loadScenario(const std::string& path, Registries& registries) {
     c.tilt_deg = r.number(criteria, "tilt_deg", "criteria", c.tilt_deg, 0);
     c.min_height = r.number(criteria, "min_height", "criteria", c.min_height, 0);
     c.effort = r.number(criteria, "effort", "criteria", c.effort, 0);
+    c.com_tracking = r.number(criteria, "com_tracking", "criteria", c.com_tracking, 0);
     c.warmup = r.number(criteria, "warmup", "criteria", c.warmup, 0);
   }
   return s;

@@ -149,6 +149,7 @@ class Run {
         result.contacts[c].measured_normal.push_back(measured_[c].force.z());
       }
       accumulate(t, solution, isFeasible(status));
+      worst_com_error_ = std::max(worst_com_error_, (w_.robot->getCOM() - tracker.comReference(t + s_.step)).norm());
       if (log && t + 1e-12 >= next_log) {
         writeLog(*log, t, status, solution, tracker);
         next_log += s_.log_interval;
@@ -245,6 +246,7 @@ class Run {
       add(name + ".tilt", a.tilt * 180 / kPi, k.tilt_deg, "deg");
     }
     add("joint_effort", worst_effort, k.effort, "of the URDF limit");
+    add("com_tracking", worst_com_error_, k.com_tracking, "m from the reference");
     for (CriterionResult& c : result.criteria)
       if (!std::isfinite(c.value)) c.passed = false;
   }
@@ -275,7 +277,7 @@ class Run {
   SimulationWorld w_;
   std::vector<Measured> measured_;
   std::vector<Accumulator> acc_;
-  double weight_ = 0, height0_ = 0, unplanned_force_ = 0;
+  double weight_ = 0, height0_ = 0, unplanned_force_ = 0, worst_com_error_ = 0;
   std::string first_unsolved_;
 };
 

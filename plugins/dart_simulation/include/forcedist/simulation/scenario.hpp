@@ -40,7 +40,7 @@ struct Gains {
 };
 
 struct TrackerSettings {
-  Gains com{60, 16, 10};         ///< CoM position
+  Gains com{60, 16, 100};        ///< CoM position
   Gains posture{40, 13, 0.05};   ///< every joint toward its initial angle
   Gains points{80, 18, 1};       ///< the motion's link points (a hand that reaches)
   Gains orientation{60, 16, 1};  ///< `upright_link`'s orientation kept as it starts
@@ -57,6 +57,7 @@ struct Criteria {
   double tilt_deg = 0.5;           ///< deg, of any contact frame from its start
   double min_height = 0.7;         ///< fraction of the root's initial height; below it the robot fell
   double effort = 1.0;             ///< fraction of each joint's URDF effort limit
+  double com_tracking = 0.05;      ///< m, largest distance of the CoM from its reference
   double warmup = 0.1;             ///< s at the start left out of the RMS errors (contacts settle)
 };
 
