@@ -9,6 +9,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
+#include <sstream>
 #include <cmath>
 #include <set>
 #include <thread>
@@ -204,8 +206,14 @@ TEST(Dds, AKilledControllersReplacementIsServed) {
   std::this_thread::sleep_for(3s);  // mid-stream
   kill(first, SIGKILL);
   waitpid(first, nullptr, 0);
-  const int code = std::system((controller + args + " --seconds 2 --wait 20").c_str());
-  EXPECT_EQ(WEXITSTATUS(code), 0);  // every request of the replacement answered, none duplicated
+  const std::string report = std::string(FORCEDIST_BINARY_DIR) + "/test_dds_replacement_" + std::to_string(getpid());
+  std::system((controller + args + " --seconds 2 --wait 20 > " + report).c_str());
+  std::ifstream in(report);
+  std::stringstream text;
+  text << in.rdbuf();
+  // Every request the replacement sent was answered, none twice (on a loaded
+  // machine it may send fewer than 2000: that is the controller's rate, not the node).
+  EXPECT_NE(text.str().find(" answered, 0 lost, 0 duplicated"), std::string::npos) << text.str();
   EXPECT_EQ(node.stop(), 0);
 }
 

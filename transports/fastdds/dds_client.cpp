@@ -16,6 +16,8 @@ namespace {
 
 /// How often the matching waits look again.
 constexpr std::chrono::milliseconds kMatchPoll(10);
+/// How long a publisher that is going away waits for its samples to be acknowledged.
+constexpr std::chrono::milliseconds kFlushTimeout(5000);
 
 template <class Ready>
 bool waitUntil(std::chrono::milliseconds timeout, Ready ready) {
@@ -84,7 +86,11 @@ struct SolutionPublisher::Impl {
 
 SolutionPublisher::SolutionPublisher(const DdsSettings& settings, const Program& program)
     : impl_(std::make_unique<Impl>(settings, program)) {}
-SolutionPublisher::~SolutionPublisher() = default;
+SolutionPublisher::~SolutionPublisher() {
+  // A batch run ends right after its last row: let the subscribers acknowledge
+  // what is still in flight before the participant goes.
+  impl_->writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(kFlushTimeout.count() / 1000.0));
+}
 
 bool SolutionPublisher::waitForSubscriber(std::chrono::milliseconds timeout) {
   return waitUntil(timeout, [&] {

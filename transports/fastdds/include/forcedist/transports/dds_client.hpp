@@ -31,6 +31,7 @@ class DistributionClient {
 class SolutionPublisher {
  public:
   SolutionPublisher(const DdsSettings& settings, const Program& program);
+  /// Waits (up to 5 s) until every subscriber has acknowledged what was published.
   ~SolutionPublisher();
   /// Waits up to `timeout` for a subscriber; false when none matched.
   bool waitForSubscriber(std::chrono::milliseconds timeout);
