@@ -10,4 +10,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libeigen3-dev libyaml-cpp-dev libcli11-dev coinor-libipopt-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   libdart-utils-urdf-dev libdart-collision-ode-dev libtinyxml2-dev \
-  libfastrtps-dev libfastcdr-dev fastddsgen >/dev/null
+  libfastrtps-dev libfastcdr-dev fastddsgen \
+  cyclonedds-dev cyclonedds-tools >/dev/null

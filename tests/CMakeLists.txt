@@ -47,6 +47,11 @@ add_dependencies(test_robot_stack forcedist_motions)
 forcedist_test(test_simulation)
 forcedist_test(test_dds)
 add_dependencies(test_dds forcedist_dds_controller)
+add_subdirectory(interop)
+if(TARGET forcedist_cyclone_client)
+  target_compile_definitions(test_dds PRIVATE FORCEDIST_CYCLONE_CLIENT="$<TARGET_FILE:forcedist_cyclone_client>")
+  add_dependencies(test_dds forcedist_cyclone_client)
+endif()
 
 # Packaging: install to a scratch prefix, then build examples/plugin out of tree.
 add_test(NAME packaging_out_of_tree_plugin

@@ -255,3 +255,26 @@ TEST(Dds, Ros2NamingAndSharedMemoryStillMeet) {
     EXPECT_EQ(solution.status(), "optimal");
   }
 }
+
+#ifdef FORCEDIST_CYCLONE_CLIENT
+// Another DDS implementation, from the same IDL: Cyclone DDS's requests are
+// answered and its reader receives the node's solutions.
+TEST(Dds, ACycloneDdsControllerIsAnswered) {
+  const transports::DdsSettings s = isolated("cyclone");
+  Node node(kDoubleSupport, s);
+  // Cyclone on loopback with unicast discovery to the local peers, as the node runs.
+  const std::string uri =
+      "<CycloneDDS><Domain id=\"any\"><General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"
+      "<AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex>"
+      "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>";
+  const std::string report = std::string(FORCEDIST_BINARY_DIR) + "/test_dds_cyclone_" + std::to_string(getpid());
+  const std::string command = "CYCLONEDDS_URI='" + uri + "' " + FORCEDIST_CYCLONE_CLIENT + " " +
+                              std::to_string(s.domain) + " " + s.partition + " 200 > " + report + " 2>&1";
+  const int code = std::system(command.c_str());
+  std::ifstream in(report);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(WEXITSTATUS(code), 0) << text.str();
+  EXPECT_NE(text.str().find("answered 200 of 200, optimal 200"), std::string::npos) << text.str();
+}
+#endif
