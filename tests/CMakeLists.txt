@@ -71,3 +71,11 @@ target_link_libraries(forcedist_robot_tick_bench PRIVATE forcedist_builtins forc
 target_compile_definitions(forcedist_robot_tick_bench PRIVATE
   FORCEDIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FORCEDIST_BINARY_DIR="${PROJECT_BINARY_DIR}")
 set_target_properties(forcedist_robot_tick_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# What the DDS node adds to a round trip against raw Fast DDS ping-pong (docs/performance.md); built, not run by ctest.
+add_executable(forcedist_dds_roundtrip_bench bench/dds_roundtrip_bench.cpp)
+target_link_libraries(forcedist_dds_roundtrip_bench PRIVATE forcedist_builtins forcedist_warnings)
+target_include_directories(forcedist_dds_roundtrip_bench PRIVATE ${PROJECT_SOURCE_DIR}/transports/fastdds)
+target_compile_definitions(forcedist_dds_roundtrip_bench PRIVATE
+  FORCEDIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FORCEDIST_CLI="$<TARGET_FILE:forcedist>")
+set_target_properties(forcedist_dds_roundtrip_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
