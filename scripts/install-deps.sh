@@ -11,4 +11,4 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libgtest-dev libgmock-dev libbenchmark-dev \
   libdart-utils-urdf-dev libdart-collision-ode-dev libtinyxml2-dev \
   libfastrtps-dev libfastcdr-dev fastddsgen \
-  cyclonedds-dev cyclonedds-tools >/dev/null
+  cyclonedds-dev cyclonedds-tools openssl >/dev/null

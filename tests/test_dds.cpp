@@ -278,3 +278,48 @@ TEST(Dds, ACycloneDdsControllerIsAnswered) {
   EXPECT_NE(text.str().find("answered 200 of 200, optimal 200"), std::string::npos) << text.str();
 }
 #endif
+
+// DDS Security: with credentials from the node's CA a controller is served;
+// without credentials, or with an identity from another CA, it neither
+// matches the node nor receives a solution.
+TEST(Dds, WithSecurityOnlyCredentialedControllersAreServed) {
+  const std::string dir = std::string(FORCEDIST_BINARY_DIR) + "/test_dds_security_" + std::to_string(getpid());
+  const std::string script = test::sourcePath("scripts/make-dds-security.sh");
+  ASSERT_EQ(std::system((script + " " + dir + "/ours node controller >/dev/null").c_str()), 0);
+  ASSERT_EQ(std::system((script + " " + dir + "/theirs intruder >/dev/null").c_str()), 0);
+  transports::DdsSettings s = isolated("secure");
+  s.security = dir + "/ours/node";
+  std::vector<std::string> args = {FORCEDIST_CLI, "serve", kDoubleSupport, "--domain", std::to_string(s.domain),
+                                   "--partition", s.partition, "--security", s.security};
+  const pid_t node = fork();
+  if (node == 0) {
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(FORCEDIST_CLI, argv.data());
+    _exit(127);
+  }
+  forcedist::msg::Solution solution;
+  {
+    transports::DdsSettings ours = s;
+    ours.security = dir + "/ours/controller";
+    transports::DistributionClient client(ours);
+    ASSERT_TRUE(client.waitForNode(20s));
+    ASSERT_TRUE(client.send(standing(1)));
+    ASSERT_TRUE(client.receive(solution, 5s));
+    EXPECT_EQ(solution.status(), "optimal");
+  }
+  for (const std::string& who : {std::string(), dir + "/theirs/intruder"}) {
+    SCOPED_TRACE(who.empty() ? "no credentials" : "another CA's identity");
+    transports::DdsSettings stranger = s;
+    stranger.security = who;
+    transports::DistributionClient client(stranger);
+    EXPECT_FALSE(client.waitForNode(3s));
+    client.send(standing(1));
+    EXPECT_FALSE(client.receive(solution, 2s));
+  }
+  kill(node, SIGTERM);
+  int status = 0;
+  waitpid(node, &status, 0);
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+}

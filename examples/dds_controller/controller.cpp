@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   app.add_option("--partition", settings.partition, "DDS partition");
   app.add_option("--transport", transport, "udp or shm")->check(CLI::IsMember({"udp", "shm"}));
   app.add_flag("--ros2", settings.ros2_naming, "ROS 2 naming");
+  app.add_option("--security", settings.security, "DDS Security credentials DIR/NAME");
   CLI11_PARSE(app, argc, argv);
   settings.transport = transport == "shm" ? transports::DdsTransport::shared_memory : transports::DdsTransport::udp;
 

@@ -28,6 +28,9 @@ void addDdsOptions(CLI::App& command, transports::DdsSettings& s, std::string& t
   command.add_flag("--ros2", s.ros2_naming, "ROS 2 naming: rt/ topics, forcedist::msg::dds_::*_ types");
   command.add_option("--deadline-ms", s.deadline_ms, "solution deadline offered to consumers (0: none)")
       ->check(CLI::NonNegativeNumber);
+  command.add_option("--security", s.security,
+                     "DDS Security credentials DIR/NAME (scripts/make-dds-security.sh): authenticate, "
+                     "check permissions, encrypt");
   command.add_option("--liveliness-ms", s.liveliness_ms, "liveliness lease: a dead node is noticed within it")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -5,8 +5,10 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include <filesystem>
 #include <stdexcept>
 
+#include "forcedist/error.hpp"
 #include "forcedistPubSubTypes.h"
 
 namespace forcedist::transports {
@@ -38,11 +40,36 @@ void reliableKeepAll(Qos& qos, const DdsSettings& s) {
   qos.liveliness().announcement_period = eprosima::fastrtps::Duration_t(s.liveliness_ms / 3000.0);
 }
 
+/// The builtin plugins of DDS Security, with the credentials DdsSettings::security names.
+void addSecurity(dds::DomainParticipantQos& pqos, const std::string& credentials) {
+  namespace fs = std::filesystem;
+  const fs::path base(credentials);
+  const fs::path dir = base.parent_path().empty() ? fs::path(".") : base.parent_path();
+  const std::string name = base.filename().string();
+  const fs::path files[] = {dir / "ca.pem", dir / "governance.smime", dir / (name + ".pem"), dir / (name + ".key"),
+                            dir / (name + "_permissions.smime")};
+  for (const fs::path& f : files)
+    if (!fs::is_regular_file(f))
+      throw ConfigError("DDS Security: " + f.string() + " not found (make it with scripts/make-dds-security.sh)");
+  auto uri = [](const fs::path& f) { return "file://" + fs::absolute(f).lexically_normal().string(); };
+  auto& p = pqos.properties().properties();
+  p.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", uri(files[0]));
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", uri(files[2]));
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", uri(files[3]));
+  p.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", uri(files[0]));
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", uri(files[1]));
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", uri(files[4]));
+  p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 }  // namespace
 
 DdsEndpoints::DdsEndpoints(const DdsSettings& settings) : settings_(settings) {
   dds::DomainParticipantQos pqos;
   pqos.name("forcedist");
+  if (!settings.security.empty()) addSecurity(pqos, settings.security);
   if (settings.loopback_only || settings.transport == DdsTransport::shared_memory) {
     pqos.transport().use_builtin_transports = false;
     if (settings.transport == DdsTransport::shared_memory) {
@@ -60,7 +87,9 @@ DdsEndpoints::DdsEndpoints(const DdsSettings& settings) : settings_(settings) {
   }
   participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
       static_cast<dds::DomainId_t>(settings.domain), pqos);
-  if (!participant_) throw std::runtime_error("DDS: cannot create a participant on domain " + std::to_string(settings.domain));
+  if (!participant_)
+    throw std::runtime_error("DDS: cannot create a participant on domain " + std::to_string(settings.domain) +
+                             (settings.security.empty() ? "" : " (check the DDS Security credentials " + settings.security + ")"));
   dds::TypeSupport request_type = typeNamed(new forcedist::msg::RequestPubSubType(), settings.requestType());
   dds::TypeSupport solution_type = typeNamed(new forcedist::msg::SolutionPubSubType(), settings.solutionType());
   if (request_type.register_type(participant_) != ReturnCode_t::RETCODE_OK ||

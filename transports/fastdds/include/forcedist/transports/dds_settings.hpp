@@ -20,6 +20,11 @@ struct DdsSettings {
   int history_depth = 1000;    ///< reliable, keep-all, at most this many samples queued per topic
   double deadline_ms = 0;      ///< > 0: the node promises a solution at least this often (consumers notice a gap)
   double liveliness_ms = 1000; ///< lease of the automatic liveliness: a dead node is noticed within it
+  /// DDS Security (authentication, access control, encryption) from "DIR/NAME":
+  /// DIR/ca.pem (the identity and permissions CA), DIR/governance.smime, and
+  /// DIR/NAME.pem, DIR/NAME.key, DIR/NAME_permissions.smime, as
+  /// scripts/make-dds-security.sh makes them. Empty: no security.
+  std::string security;
 
   std::string requestTopic() const { return (ros2_naming ? "rt/" : "") + topic_prefix + "requests"; }
   std::string solutionTopic() const { return (ros2_naming ? "rt/" : "") + topic_prefix + "solutions"; }
