@@ -304,7 +304,8 @@ void Loader::loadRobot(const YAML::Node& node, Stack& stack, std::ostream& descr
   char mass[32];
   std::snprintf(mass, sizeof mass, "%.2f", stack.robot->totalMass());
   description << "robot " << spec.urdf << ": " << plugin.name << ", " << stack.robot->numJoints()
-              << " joints, " << stack.robot->linkNames().size() << " links, " << mass << " kg\n";
+              << " joints, " << stack.robot->linkNames().size() << " links, " << mass << " kg\n"
+              << "robot joints, in state and torque order: " << joinNames(stack.robot->jointNames()) << '\n';
 }
 
 ContactAttachment Loader::attach(const YAML::Node& node, const std::string& path, const std::string& link,
