@@ -32,6 +32,7 @@ class Node {
                                      "--partition", s.partition, "--prefix", s.topic_prefix};
     if (s.ros2_naming) args.push_back("--ros2");
     if (s.transport == transports::DdsTransport::shared_memory) args.insert(args.end(), {"--transport", "shm"});
+    if (!s.security.empty()) args.insert(args.end(), {"--security", s.security});
     pid_ = fork();
     if (pid_ == 0) {
       std::vector<char*> argv;
@@ -289,16 +290,7 @@ TEST(Dds, WithSecurityOnlyCredentialedControllersAreServed) {
   ASSERT_EQ(std::system((script + " " + dir + "/theirs intruder >/dev/null").c_str()), 0);
   transports::DdsSettings s = isolated("secure");
   s.security = dir + "/ours/node";
-  std::vector<std::string> args = {FORCEDIST_CLI, "serve", kDoubleSupport, "--domain", std::to_string(s.domain),
-                                   "--partition", s.partition, "--security", s.security};
-  const pid_t node = fork();
-  if (node == 0) {
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(FORCEDIST_CLI, argv.data());
-    _exit(127);
-  }
+  Node node(kDoubleSupport, s);
   forcedist::msg::Solution solution;
   {
     transports::DdsSettings ours = s;
@@ -318,8 +310,5 @@ TEST(Dds, WithSecurityOnlyCredentialedControllersAreServed) {
     client.send(standing(1));
     EXPECT_FALSE(client.receive(solution, 2s));
   }
-  kill(node, SIGTERM);
-  int status = 0;
-  waitpid(node, &status, 0);
-  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_EQ(node.stop(), 0);
 }
