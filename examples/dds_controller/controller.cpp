@@ -7,12 +7,12 @@
 //   forcedist_dds_controller --wrenches examples/motions/reaching.csv --rate 1000 --seconds 10
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <thread>
 #include <vector>
 
+#include "forcedist/timing_stats.hpp"
 #include "forcedist/transports/dds_client.hpp"
 #include "forcedist/wrench_series.hpp"
 
@@ -26,12 +26,6 @@ constexpr std::chrono::milliseconds kDrain(1000);
 
 std::int64_t nowNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size() - 1) + 0.5))];
 }
 
 }  // namespace
@@ -119,8 +113,9 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(sent), rate, send_seconds, static_cast<unsigned long long>(received),
                 static_cast<unsigned long long>(sent - received), static_cast<unsigned long long>(duplicates),
                 static_cast<unsigned long long>(not_optimal));
-    std::printf("round trip: median %.1f us, p99 %.1f us, max %.1f us; solve: median %.1f us\n",
-                percentile(rtt_us, 0.5), percentile(rtt_us, 0.99), percentile(rtt_us, 1.0), percentile(solve_us, 0.5));
+    const TimingStats rtt = timingStats(rtt_us);
+    std::printf("round trip: median %.1f us, p99 %.1f us, max %.1f us; solve: median %.1f us\n", rtt.median, rtt.p99,
+                rtt.max, timingStats(solve_us).median);
     return sent == total && received == total && duplicates == 0 ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

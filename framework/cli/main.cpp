@@ -1,5 +1,4 @@
-// The `forcedist` command: solve | compare | check | plugins.
-#include <unistd.h>
+// The `forcedist` command: solve | compare | check | plugins | simulate | serve.
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -11,6 +10,7 @@
 #include "builtins.hpp"
 #include "compare.hpp"
 #include "cop_plot.hpp"
+#include "progress_bar.hpp"
 #include "serve.hpp"
 #include "simulate.hpp"
 #include "forcedist/error.hpp"
@@ -35,26 +35,6 @@ struct SolveOptions {
   double publish_wait_s = 5;
   std::string transport = "udp";
   transports::DdsSettings dds;
-};
-
-class ProgressBar {
- public:
-  explicit ProgressBar(size_t total) : total_(total), enabled_(isatty(STDERR_FILENO) && total > 0) {}
-  void update(size_t done) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (done != total_ && now - last_ < std::chrono::milliseconds(100)) return;
-    last_ = now;
-    const int width = 40, filled = static_cast<int>(width * done / total_);
-    std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] "
-              << done << '/' << total_ << std::flush;
-    if (done == total_) std::cerr << "\r" << std::string(width + 24, ' ') << "\r" << std::flush;
-  }
-
- private:
-  size_t total_;
-  bool enabled_;
-  std::chrono::steady_clock::time_point last_{};
 };
 
 int runSolve(const SolveOptions& opt) {

@@ -1,12 +1,12 @@
 #include "simulate.hpp"
 
-#include <unistd.h>
-
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 
 #include "builtins.hpp"
+#include "progress_bar.hpp"
 #include "forcedist/error.hpp"
 #include "forcedist/simulation/simulation.hpp"
 
@@ -28,15 +28,12 @@ int runSimulate(const SimulateOptions& opt) {
     svg.open(opt.plot);
     if (!svg) throw ConfigError(opt.plot + ": cannot open for writing");
   }
-  const bool bar = isatty(STDERR_FILENO);
-  auto progress = [&](double t) {
-    if (!bar) return;
-    const int width = 40, filled = static_cast<int>(width * t / scenario.duration);
-    std::cerr << "\r[" << std::string(static_cast<size_t>(filled), '#') << std::string(static_cast<size_t>(width - filled), '.')
-              << "] " << static_cast<int>(t * 10) / 10.0 << " s" << std::flush;
-  };
+  // One tick of the bar per control step.
+  const auto steps = static_cast<size_t>(std::lround(scenario.duration / scenario.step));
+  ProgressBar bar(steps);
+  auto progress = [&](double t) { bar.update(static_cast<size_t>(std::lround(t / scenario.step))); };
   const simulation::SimulationResult result = simulation::simulate(scenario, opt.log.empty() ? nullptr : &log, progress);
-  if (bar) std::cerr << "\r" << std::string(60, ' ') << "\r";
+  bar.update(steps);  // clears the bar, also after a run that ended early
   if (!opt.plot.empty()) svg << simulation::normalForcePlotSvg(scenario, result);
 
   char line[512];

@@ -1,5 +1,7 @@
 #include "forcedist/pose.hpp"
 
+#include <cmath>
+
 namespace forcedist {
 
 Matrix3d rotationFromRpy(const Vector3d& rpy) {
@@ -17,6 +19,13 @@ bool Pose::isRotationValid(double tolerance) const {
   if (!rotation.allFinite()) return false;
   const double orthogonality = (rotation.transpose() * rotation - Matrix3d::Identity()).cwiseAbs().maxCoeff();
   return orthogonality <= tolerance && std::abs(rotation.determinant() - 1.0) <= tolerance;
+}
+
+bool rotationFromQuaternion(double w, double x, double y, double z, double tolerance, Matrix3d& rotation) {
+  const Eigen::Quaterniond q(w, x, y, z);
+  if (!q.coeffs().allFinite() || std::abs(q.norm() - 1) > tolerance) return false;
+  rotation = q.normalized().toRotationMatrix();
+  return true;
 }
 
 }  // namespace forcedist

@@ -110,13 +110,10 @@ std::vector<RobotRow> parseRobotSeries(const std::string& text, const std::strin
            read(dq[j], "dq." + name, row.state.joint_velocities[j]) &&
            read(ddq[j], "ddq." + name, row.acceleration.joints[j]);
     }
-    if (ok) {
-      const Eigen::Quaterniond rotation(quaternion[0], quaternion[1], quaternion[2], quaternion[3]);
-      if (std::abs(rotation.norm() - 1) > kQuaternionNormTolerance)
-        row.error = where + "the base quaternion's norm is " + number(rotation.norm()) + ", not 1";
-      else
-        row.state.base.rotation = rotation.normalized().toRotationMatrix();
-    }
+    if (ok && !rotationFromQuaternion(quaternion[0], quaternion[1], quaternion[2], quaternion[3],
+                                      kQuaternionNormTolerance, row.state.base.rotation))
+      row.error = where + "the base quaternion's norm is " +
+                  number(Eigen::Vector4d(quaternion[0], quaternion[1], quaternion[2], quaternion[3]).norm()) + ", not 1";
     row.state.base_linear_velocity = velocity.head<3>();
     row.state.base_angular_velocity = velocity.tail<3>();
     row.acceleration.base_linear = acceleration.head<3>();

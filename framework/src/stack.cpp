@@ -122,6 +122,16 @@ class Loader {
   /// `where`: the node a missing parameter is reported at (default: `map`).
   Params readParams(const YAML::Node& map, const std::vector<ParamSpec>& specs,
                     const std::string& path, const YAML::Node* where = nullptr) const;
+  /// readParams over `map` without the entries `skip` takes (fields read by
+  /// hand: maps such as `offset:`); errors still point into `map`.
+  template <class Skip>
+  Params readParamsExcept(const YAML::Node& map, const std::vector<ParamSpec>& specs, const std::string& path,
+                          Skip skip) const {
+    YAML::Node plain(YAML::NodeType::Map);
+    for (const auto& entry : map)
+      if (!skip(entry.first.as<std::string>(), entry.second)) plain[entry.first] = entry.second;
+    return readParams(plain, specs, path, &map);
+  }
   static void describeParams(std::ostream& out, const std::vector<ParamSpec>& specs,
                              const Params& params, const std::set<std::string>& skip);
 
@@ -278,10 +288,9 @@ void Loader::loadRobot(const YAML::Node& node, Stack& stack, std::ostream& descr
   for (const ParamSpec& spec : commonRobotParams())
     if (spec.name != "packages") specs.push_back(spec);
   specs.insert(specs.end(), plugin.params.begin(), plugin.params.end());
-  YAML::Node plain(YAML::NodeType::Map);
-  for (const auto& entry : node)
-    if (entry.first.as<std::string>() != "packages") plain[entry.first] = entry.second;
-  const Params params = readParams(plain, specs, "robot", &node);
+  const Params params = readParamsExcept(node, specs, "robot", [](const std::string& key, const YAML::Node&) {
+    return key == "packages";
+  });
   RobotSpec spec;
   spec.urdf = fs::absolute(resolve(params.string("urdf"))).lexically_normal().string();
   spec.gravity = params.vec3("gravity");
@@ -393,13 +402,9 @@ Stack Loader::load(const YAML::Node& root) {
     specs.insert(specs.end(), plugin.params.begin(), plugin.params.end());
     if (node["name"] && node["name"].IsScalar()) path += " (" + node["name"].Scalar() + ")";
     // `offset:` and `effort_point: {joint: …}` are maps: read here, not as parameters.
-    YAML::Node plain(YAML::NodeType::Map);
-    for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
-      if (key == "offset" || (key == "effort_point" && entry.second.IsMap())) continue;
-      plain[entry.first] = entry.second;
-    }
-    const Params params = readParams(plain, specs, path, &node);
+    const Params params = readParamsExcept(node, specs, path, [](const std::string& key, const YAML::Node& value) {
+      return key == "offset" || (key == "effort_point" && value.IsMap());
+    });
 
     ContactCommon common;
     common.name = params.string("name");

@@ -142,6 +142,7 @@ class Run {
       w_.robot->setForces(torques);
       w_.world->step();
 
+      updateFrames();
       measure();
       result.t.push_back(t);
       for (size_t c = 0; c < measured_.size(); ++c) {
@@ -168,6 +169,14 @@ class Run {
   }
 
  private:
+  /// Every contact frame where the step left it: what measure, accumulate and the log read.
+  void updateFrames() {
+    const auto& attachments = s_.stack.binding->attachments();
+    frames_.resize(attachments.size());
+    for (size_t c = 0; c < attachments.size(); ++c)
+      frames_[c] = worldPose(w_.robot->getBodyNode(static_cast<size_t>(attachments[c].link)), attachments[c].offset);
+  }
+
   void measure() {
     const auto& attachments = s_.stack.binding->attachments();
     measured_.assign(attachments.size(), Measured());
@@ -186,21 +195,16 @@ class Run {
       double best_distance = HUGE_VAL;
       for (size_t c = 0; c < attachments.size(); ++c) {
         if (attachments[c].link != static_cast<int>(body->getIndexInSkeleton())) continue;
-        const double d = (worldPose(body, attachments[c].offset).position - contact.point).norm();
+        const double d = (frames_[c].position - contact.point).norm();
         if (d < best_distance) best = static_cast<int>(c), best_distance = d;
       }
-      if (best < 0) {
-        unplanned_force_ = std::max(unplanned_force_, f.norm());
-        continue;
-      }
-      const Pose frame = worldPose(body, attachments[static_cast<size_t>(best)].offset);
+      if (best < 0) continue;  // a link the stack has no contact on
       world_force[static_cast<size_t>(best)] += f;
-      world_moment[static_cast<size_t>(best)] += (contact.point - frame.position).cross(f);
+      world_moment[static_cast<size_t>(best)] += (contact.point - frames_[static_cast<size_t>(best)].position).cross(f);
     }
     for (size_t c = 0; c < attachments.size(); ++c) {
-      const Pose frame = worldPose(w_.robot->getBodyNode(static_cast<size_t>(attachments[c].link)), attachments[c].offset);
-      measured_[c].force = frame.rotation.transpose() * world_force[c];
-      measured_[c].moment = frame.rotation.transpose() * world_moment[c];
+      measured_[c].force = frames_[c].rotation.transpose() * world_force[c];
+      measured_[c].moment = frames_[c].rotation.transpose() * world_moment[c];
     }
   }
 
@@ -210,7 +214,7 @@ class Run {
     const auto& attachments = s_.stack.binding->attachments();
     for (size_t c = 0; c < attachments.size(); ++c) {
       Accumulator& a = acc_[c];
-      const Pose frame = worldPose(w_.robot->getBodyNode(static_cast<size_t>(attachments[c].link)), attachments[c].offset);
+      const Pose& frame = frames_[c];
       const Vector3d normal0 = a.start.rotation.col(2);
       const Vector3d moved = frame.position - a.start.position;
       a.slip = std::max(a.slip, (moved - moved.dot(normal0) * normal0).norm());
@@ -262,8 +266,7 @@ class Run {
       if (program_.contacts()[c].polygon())
         o += ",\"planned_cop\":" + vec(p.cop) + ",\"measured_cop\":" +
              vec(measured_[c].force.z() > 0 ? copOf(measured_[c]) : Vector2d::Constant(NAN));
-      const auto& a = s_.stack.binding->attachments()[c];
-      const Pose frame = worldPose(w_.robot->getBodyNode(static_cast<size_t>(a.link)), a.offset);
+      const Pose& frame = frames_[c];
       const double yaw = std::atan2((acc_[c].start.rotation.transpose() * frame.rotation)(1, 0),
                                     (acc_[c].start.rotation.transpose() * frame.rotation)(0, 0));
       o += ",\"planned_moment\":" + vec(p.moment) + ",\"measured_moment\":" + vec(measured_[c].moment) +
@@ -275,9 +278,10 @@ class Run {
   Scenario& s_;
   Program& program_;
   SimulationWorld w_;
+  std::vector<Pose> frames_;  ///< per contact, after the last step
   std::vector<Measured> measured_;
   std::vector<Accumulator> acc_;
-  double weight_ = 0, height0_ = 0, unplanned_force_ = 0, worst_com_error_ = 0;
+  double weight_ = 0, height0_ = 0, worst_com_error_ = 0;
   std::string first_unsolved_;
 };
 

@@ -104,12 +104,10 @@ bool RequestApplier::apply(const forcedist::msg::Request& r, std::string& reason
       return false;
     }
     const auto& q = r.base_orientation();
-    const Eigen::Quaterniond rotation(q[0], q[1], q[2], q[3]);
-    if (!finite(q) || std::abs(rotation.norm() - 1) > kUnitTolerance) {
+    if (!rotationFromQuaternion(q[0], q[1], q[2], q[3], kUnitTolerance, state_.base.rotation)) {
       reason = "base_orientation is not a unit quaternion";
       return false;
     }
-    state_.base.rotation = rotation.normalized().toRotationMatrix();
     state_.base.position = vec3(r.base_position());
     state_.base_linear_velocity = vec3(r.base_linear_velocity());
     state_.base_angular_velocity = vec3(r.base_angular_velocity());

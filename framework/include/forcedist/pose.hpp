@@ -20,6 +20,10 @@ struct Pose {
 };
 
 Matrix3d rotationFromRpy(const Vector3d& rpy);
+/// The rotation of the quaternion (w, x, y, z), normalised; false (and
+/// `rotation` untouched) when it is not finite or its norm is more than
+/// `tolerance` from 1.
+bool rotationFromQuaternion(double w, double x, double y, double z, double tolerance, Matrix3d& rotation);
 
 /// skew(p) * r == p.cross(r) (paper eq. 15).
 inline Matrix3d skew(const Vector3d& p) {
