@@ -1051,7 +1051,8 @@ bool InteriorPointSolver::polishActiveSet(const Program& program, std::chrono::s
   const double dual_scale = dualScale();
   // Both sides of a pair on their boundaries: relative margins ≤ 1e-6 first
   // (measured on hands and feet: 4560 rows of 4580 within 1e-8, 4503 with
-  // 1e-4), then ≤ 1e-4 (battery trial 1038: a loaded force near its apex).
+  // 1e-4), then ≤ 1e-4 (a loaded force near its cone's apex has margins on
+  // both sides of 1e-6).
   const bool ambiguous = classifyForPolish(dual_scale, kBoundaryMargin);
   bool kept = polishFrom(program, start);
   if (ambiguous && best_merit_ > o_.tolerance) {
