@@ -1,6 +1,7 @@
 #pragma once
 // The two pieces of CSV reading every series shares (internal to the framework).
 #include <cstdlib>
+#include <fstream>
 #include <istream>
 #include <map>
 #include <sstream>
@@ -36,6 +37,15 @@ inline bool parseNumber(const std::string& text, double& value) {
 /// True for a line that carries no data: blank or a # comment.
 inline bool isBlankOrComment(const std::string& line) {
   return line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#';
+}
+
+/// The whole file as text; ConfigError "PATH: cannot open the WHAT" when it cannot be read.
+inline std::string readFile(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open the " + what);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 /// A series' header: its columns by name, and the line it stood on.

@@ -124,11 +124,7 @@ std::vector<RobotRow> parseRobotSeries(const std::string& text, const std::strin
 }
 
 std::vector<RobotRow> readRobotSeries(const std::string& path, const Robot& robot) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open the motion series");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseRobotSeries(text.str(), path, robot);
+  return parseRobotSeries(csv::readFile(path, "motion series"), path, robot);
 }
 
 std::string robotSeriesHeader(const Robot& robot) {

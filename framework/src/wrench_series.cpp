@@ -75,11 +75,7 @@ std::vector<WrenchRow> parseWrenchSeries(const std::string& text, const std::str
 }
 
 std::vector<WrenchRow> readWrenchSeries(const std::string& path, const Vector3d& default_reference) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open the wrench series");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseWrenchSeries(text.str(), path, default_reference);
+  return parseWrenchSeries(csv::readFile(path, "wrench series"), path, default_reference);
 }
 
 }  // namespace forcedist
