@@ -1,7 +1,11 @@
 #pragma once
-// Counts every heap allocation of the test process while `counting` is on.
+// Counts every heap allocation of the test process while `counting` is on;
+// with `countOnlyThisThread()` called, only that thread's (the process's other
+// threads, e.g. DDS's own, keep allocating as they please).
 // malloc is wrapped too: Eigen allocates with malloc, not operator new.
 // Include it in exactly one translation unit of a test executable.
+#include <pthread.h>
+
 #include <atomic>
 #include <cerrno>
 #include <cstdlib>
@@ -10,6 +14,17 @@
 namespace {
 std::atomic<bool> counting{false};
 std::atomic<long> allocations{0};
+std::atomic<bool> one_thread{false};
+std::atomic<pthread_t> counted_thread{};
+
+[[maybe_unused]] void countOnlyThisThread() {
+  counted_thread = pthread_self();
+  one_thread = true;
+}
+
+inline void countAllocation() {
+  if (counting && (!one_thread || pthread_equal(pthread_self(), counted_thread.load()))) ++allocations;
+}
 }  // namespace
 
 extern "C" void* __libc_malloc(size_t);
@@ -18,29 +33,29 @@ extern "C" void* __libc_realloc(void*, size_t);
 extern "C" void* __libc_memalign(size_t, size_t);
 extern "C" {
 void* malloc(size_t size) {
-  if (counting) ++allocations;
+  countAllocation();
   return __libc_malloc(size);
 }
 void* calloc(size_t n, size_t size) {
-  if (counting) ++allocations;
+  countAllocation();
   return __libc_calloc(n, size);
 }
 void* realloc(void* p, size_t size) {
-  if (counting) ++allocations;
+  countAllocation();
   return __libc_realloc(p, size);
 }
 int posix_memalign(void** out, size_t alignment, size_t size) {
-  if (counting) ++allocations;
+  countAllocation();
   *out = __libc_memalign(alignment, size);
   return *out ? 0 : ENOMEM;
 }
 void* aligned_alloc(size_t alignment, size_t size) {
-  if (counting) ++allocations;
+  countAllocation();
   return __libc_memalign(alignment, size);
 }
 }
 void* operator new(size_t size) {
-  if (counting) ++allocations;
+  countAllocation();
   if (void* p = __libc_malloc(size ? size : 1)) return p;
   throw std::bad_alloc();
 }

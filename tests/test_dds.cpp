@@ -16,54 +16,16 @@
 #include <thread>
 #include <vector>
 
+#include "dds_test_support.hpp"
 #include "forcedist/transports/dds_client.hpp"
 #include "test_support.hpp"
 
 using namespace forcedist;
 using namespace std::chrono_literals;
+using test::isolated;
+using test::Node;
 
 namespace {
-
-/// A `forcedist serve` child process, stopped (SIGTERM) and reaped on destruction.
-class Node {
- public:
-  Node(const std::string& stack, const transports::DdsSettings& s) {
-    std::vector<std::string> args = {FORCEDIST_CLI, "serve", stack, "--domain", std::to_string(s.domain),
-                                     "--partition", s.partition, "--prefix", s.topic_prefix};
-    if (s.ros2_naming) args.push_back("--ros2");
-    if (s.transport == transports::DdsTransport::shared_memory) args.insert(args.end(), {"--transport", "shm"});
-    if (!s.security.empty()) args.insert(args.end(), {"--security", s.security});
-    pid_ = fork();
-    if (pid_ == 0) {
-      std::vector<char*> argv;
-      for (std::string& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      execv(FORCEDIST_CLI, argv.data());
-      _exit(127);
-    }
-  }
-  /// The exit status after SIGTERM.
-  int stop() {
-    if (pid_ <= 0) return -1;
-    kill(pid_, SIGTERM);
-    int status = 0;
-    waitpid(pid_, &status, 0);
-    pid_ = -1;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  }
-  ~Node() { stop(); }
-
- private:
-  pid_t pid_ = -1;
-};
-
-/// Settings no other test (or parallel test process) shares.
-transports::DdsSettings isolated(const std::string& name) {
-  transports::DdsSettings s;
-  s.domain = 40 + static_cast<int>(getpid() % 50);
-  s.partition = name + "_" + std::to_string(getpid());
-  return s;
-}
 
 const std::string kDoubleSupport = test::sourcePath("examples/stacks/double_support.yaml");
 

@@ -54,7 +54,10 @@ int runServe(const std::string& config, const transports::DdsSettings& settings)
   node.run(g_stop);
   const transports::NodeCounters c = node.counters();
   std::cerr << "stopped: " << c.requests << " requests, " << c.answered << " answered, " << c.invalid
-            << " invalid_input" << std::endl;
+            << " invalid_input";
+  if (c.write_retries > 0) std::cerr << ", " << c.write_retries << " writes retried (a consumer fell behind)";
+  if (c.unsent > 0) std::cerr << ", " << c.unsent << " unsent at the stop";
+  std::cerr << std::endl;
   return 0;
 }
 

@@ -18,6 +18,11 @@ using eprosima::fastrtps::rtps::Locator_t;
 
 namespace {
 
+/// Loopback-only discovery pings this many participant ports on 127.0.0.1:
+/// how many DDS participants (nodes, controllers, tools) one machine may run
+/// and still find each other (Fast DDS's default is 4).
+constexpr std::uint32_t kLocalParticipants = 32;
+
 dds::TypeSupport typeNamed(dds::TopicDataType* type, const std::string& name) {
   // No type information on the wire: other DDS implementations then match on
   // the type name alone, as the types are @final with plain CDR.
@@ -79,6 +84,7 @@ DdsEndpoints::DdsEndpoints(const DdsSettings& settings) : settings_(settings) {
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
     if (settings.loopback_only) {
       udp->interfaceWhiteList.push_back("127.0.0.1");
+      udp->maxInitialPeersRange = kLocalParticipants;
       Locator_t peer;
       IPLocator::setIPv4(peer, 127, 0, 0, 1);  // port 0: every local participant's well-known port
       pqos.wire_protocol().builtin.initialPeersList.push_back(peer);
@@ -118,9 +124,15 @@ DdsEndpoints::~DdsEndpoints() {
 
 namespace {
 
+/// How often a writer asks its readers to acknowledge. Keep-all history holds
+/// every sample until acknowledged, so at 10 kHz Fast DDS's default of 3 s would
+/// fill the history and block the writer; 10 ms keeps ~100 samples in flight.
+constexpr double kHeartbeatPeriodS = 0.002;
+
 dds::DataWriterQos writerQos(dds::Publisher* publisher, const DdsSettings& s, bool with_deadline) {
   dds::DataWriterQos qos = publisher->get_default_datawriter_qos();
   reliableKeepAll(qos, s);
+  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(kHeartbeatPeriodS);
   if (with_deadline && s.deadline_ms > 0) qos.deadline().period = eprosima::fastrtps::Duration_t(s.deadline_ms / 1000.0);
   return qos;
 }

@@ -20,7 +20,7 @@ struct DistributionNode::Impl {
     reason.reserve(256);
   }
 
-  void handle() {
+  void handle(const std::atomic<bool>& stop) {
     ++counters.requests;
     message.sequence_number(request.sequence_number());
     message.stamp_ns(request.stamp_ns());
@@ -47,7 +47,15 @@ struct DistributionNode::Impl {
       message.solve_us(0);
       message.has_certificate(false);
     }
-    writer->write(&message);
+    // A write fails when the keep-all history stayed full for max_blocking_time
+    // (the consumer is behind): try again rather than lose the answer.
+    while (!writer->write(&message)) {
+      ++counters.write_retries;
+      if (stop) {
+        ++counters.unsent;
+        return;
+      }
+    }
     ++counters.answered;
   }
 
@@ -78,7 +86,7 @@ void DistributionNode::run(const std::atomic<bool>& stop, int poll_ms) {
     while (!stop && impl_->reader->take_next_sample(&impl_->request, &impl_->info) == ReturnCode_t::RETCODE_OK) {
       if (!impl_->info.valid_data) continue;  // a controller went away: nothing to answer
       std::lock_guard<std::mutex> lock(impl_->counters_mutex);
-      impl_->handle();
+      impl_->handle(stop);
     }
   }
 }

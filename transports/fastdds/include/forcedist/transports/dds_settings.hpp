@@ -17,7 +17,7 @@ struct DdsSettings {
   /// ROS 2 naming: topics under "rt/", types forcedist::msg::dds_::Request_ and
   /// Solution_, so that ROS 2 tools see them.
   bool ros2_naming = false;
-  int history_depth = 1000;    ///< reliable, keep-all, at most this many samples queued per topic
+  int history_depth = 500;     ///< reliable, keep-all, at most this many samples queued per topic
   double deadline_ms = 0;      ///< > 0: the node promises a solution at least this often (consumers notice a gap)
   double liveliness_ms = 1000; ///< lease of the automatic liveliness: a dead node is noticed within it
   /// DDS Security (authentication, access control, encryption) from "DIR/NAME":

@@ -17,6 +17,8 @@ struct NodeCounters {
   std::uint64_t requests = 0;  ///< taken from the topic
   std::uint64_t answered = 0;  ///< solutions written (one per request)
   std::uint64_t invalid = 0;   ///< of them, invalid_input
+  std::uint64_t write_retries = 0;  ///< writes tried again: the solution history stayed full (a slow consumer)
+  std::uint64_t unsent = 0;    ///< answers still unwritten when the node was stopped
 };
 
 class DistributionNode {
