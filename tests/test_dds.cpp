@@ -41,6 +41,40 @@ forcedist::msg::Request standing(std::uint64_t sequence) {
 
 }  // namespace
 
+TEST(Dds, AStacksDdsSectionGivesTheSettingsAndItsDefaultsAreTheSettingsDefaults) {
+  Registries registries = test::builtinRegistries();
+  const transports::DdsSettings plain = transports::ddsSettingsFrom(loadStack(kDoubleSupport, registries).dds);
+  const transports::DdsSettings defaults;
+  EXPECT_EQ(plain.domain, defaults.domain);
+  EXPECT_EQ(plain.topic_prefix, defaults.topic_prefix);
+  EXPECT_EQ(plain.partition, defaults.partition);
+  EXPECT_EQ(plain.transport, defaults.transport);
+  EXPECT_EQ(plain.loopback_only, defaults.loopback_only);
+  EXPECT_EQ(plain.ros2_naming, defaults.ros2_naming);
+  EXPECT_EQ(plain.deadline_ms, defaults.deadline_ms);
+  EXPECT_EQ(plain.liveliness_ms, defaults.liveliness_ms);
+  EXPECT_EQ(plain.security, defaults.security);
+
+  const Stack stack = test::stackFromYaml(R"(
+contacts:
+  - {name: hand, type: point, position: [0, 0, 1], friction: 0.5}
+objectives:
+  - {type: force_norm}
+dds: {domain: 7, prefix: robot_a/, partition: left_arm, transport: shm, allow_remote: true, ros2: true,
+      deadline_ms: 5, liveliness_ms: 200, security: certs/node}
+)", registries);
+  const transports::DdsSettings s = transports::ddsSettingsFrom(stack.dds);
+  EXPECT_EQ(s.domain, 7);
+  EXPECT_EQ(s.topic_prefix, "robot_a/");
+  EXPECT_EQ(s.partition, "left_arm");
+  EXPECT_EQ(s.transport, transports::DdsTransport::shared_memory);
+  EXPECT_FALSE(s.loopback_only);
+  EXPECT_TRUE(s.ros2_naming);
+  EXPECT_EQ(s.deadline_ms, 5);
+  EXPECT_EQ(s.liveliness_ms, 200);
+  EXPECT_EQ(s.security, test::sourcePath("certs/node"));  // relative to the stack's folder
+}
+
 TEST(Dds, EveryRequestGetsExactlyOneMatchingSolutionAt1kHz) {
   const transports::DdsSettings s = isolated("rate");
   Node node(kDoubleSupport, s);
@@ -251,8 +285,16 @@ TEST(Dds, WithSecurityOnlyCredentialedControllersAreServed) {
   ASSERT_EQ(std::system((script + " " + dir + "/ours node controller >/dev/null").c_str()), 0);
   ASSERT_EQ(std::system((script + " " + dir + "/theirs intruder >/dev/null").c_str()), 0);
   transports::DdsSettings s = isolated("secure");
+  // The node's credentials come from its stack (`dds: {security: …}`,
+  // relative to the stack file), not the command line.
+  const std::string stack = dir + "/secured_stack.yaml";
+  {
+    std::ifstream in(kDoubleSupport);
+    std::ofstream out(stack);
+    out << in.rdbuf() << "\ndds:\n  security: ours/node\n";
+  }
+  Node node(stack, s);
   s.security = dir + "/ours/node";
-  Node node(kDoubleSupport, s);
   forcedist::msg::Solution solution;
   {
     transports::DdsSettings ours = s;

@@ -200,7 +200,9 @@ TEST(FootCops, IpoptAnswersAreFeasibleKktPointsReportedAsLocalOptima) {
     ++solved;
     for (int c = 0; c < 2; ++c) {
       const auto v = s.x.segment<6>(p.contactOffset(c));
-      if (v[2] > 1e-3 * p.forceScale()) EXPECT_NEAR(s.contacts[c].cop.x(), v[3], 1e-9);  // reported CoP = the variable
+      if (v[2] > 1e-3 * p.forceScale()) {  // reported CoP = the variable
+        EXPECT_NEAR(s.contacts[c].cop.x(), v[3], 1e-9);
+      }
     }
     Program::Workspace ws = p.makeWorkspace();
     VectorXd scratch;

@@ -33,8 +33,7 @@ struct SolveOptions {
   bool quiet = false;
   bool publish = false;
   double publish_wait_s = 5;
-  std::string transport = "udp";
-  transports::DdsSettings dds;
+  DdsOptions dds;
 };
 
 int runSolve(const SolveOptions& opt) {
@@ -92,8 +91,7 @@ int runSolve(const SolveOptions& opt) {
   Solution solution = makeSolution(program);
   std::unique_ptr<transports::SolutionPublisher> publisher;
   if (opt.publish) {
-    transports::DdsSettings dds = opt.dds;
-    applyTransport(opt.transport, dds);
+    const transports::DdsSettings dds = opt.dds.resolve(stack);
     publisher = std::make_unique<transports::SolutionPublisher>(dds, program);
     if (!publisher->waitForSubscriber(std::chrono::milliseconds(static_cast<int>(opt.publish_wait_s * 1000))))
       std::cerr << "publishing on " << dds.solutionTopic() << " with no subscriber yet\n";
@@ -262,6 +260,8 @@ int runPlugins(const std::vector<std::string>& libraries) {
   std::cout << "\nrobot models (`robot:`; every robot also takes):\n";
   printParams(commonRobotParams());
   printKind(registries.robots);
+  std::cout << "\nDDS (`dds:`, for serve and solve --publish; command-line options override it):\n";
+  printParams(commonDdsParams());
   return kExitOk;
 }
 
@@ -292,7 +292,7 @@ int main(int argc, char** argv) {
   solve_cmd->add_option("--publish-wait", solve.publish_wait_s, "seconds to wait for a subscriber before the first row")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  addDdsOptions(*solve_cmd, solve.dds, solve.transport);
+  solve.dds.addTo(*solve_cmd);
 
   CompareOptions compare;
   auto* compare_cmd = app.add_subcommand(
@@ -323,13 +323,13 @@ int main(int argc, char** argv) {
   simulate_cmd->add_option("--duration", simulate.duration, "simulated seconds (default: the scenario's)")
       ->check(CLI::NonNegativeNumber);
 
-  std::string serve_config, serve_transport = "udp";
-  forcedist::transports::DdsSettings serve_settings;
+  std::string serve_config;
+  DdsOptions serve_dds;
   auto* serve_cmd = app.add_subcommand(
       "serve", "answer DDS requests with the stack's solutions, one per request, until SIGINT/SIGTERM "
                "(docs/dds.md)");
   serve_cmd->add_option("config", serve_config, "stack config (YAML)")->required()->check(CLI::ExistingFile);
-  addDdsOptions(*serve_cmd, serve_settings, serve_transport);
+  serve_dds.addTo(*serve_cmd);
 
   std::vector<std::string> libraries;
   auto* plugins_cmd = app.add_subcommand("plugins", "list registered plugins and their parameters");
@@ -346,10 +346,7 @@ int main(int argc, char** argv) {
     if (*compare_cmd) return runCompare(compare);
     if (*check_cmd) return runCheck(check_config);
     if (*simulate_cmd) return runSimulate(simulate);
-    if (*serve_cmd) {
-      applyTransport(serve_transport, serve_settings);
-      return runServe(serve_config, serve_settings);
-    }
+    if (*serve_cmd) return runServe(serve_config, serve_dds);
     if (*plugins_cmd) return runPlugins(libraries);
   } catch (const forcedist::ConfigError& e) {
     std::cerr << "error: " << e.what() << '\n';

@@ -17,11 +17,13 @@ extern "C" void onSignal(int) { g_stop = true; }
 
 }  // namespace
 
-void addDdsOptions(CLI::App& command, transports::DdsSettings& s, std::string& transport) {
-  command.add_option("--domain", s.domain, "DDS domain id")->check(CLI::Range(0, 232));
-  command.add_option("--prefix", s.topic_prefix, "topic prefix: PREFIX + requests, PREFIX + solutions")->capture_default_str();
+void DdsOptions::addTo(CLI::App& command) {
+  command_ = &command;
+  transports::DdsSettings& s = given_;
+  command.add_option("--domain", s.domain, "DDS domain id (default: the stack's dds.domain, else 0)")->check(CLI::Range(0, 232));
+  command.add_option("--prefix", s.topic_prefix, "topic prefix: PREFIX + requests, PREFIX + solutions (default: forcedist/)");
   command.add_option("--partition", s.partition, "DDS partition (one per robot on a shared domain)");
-  command.add_option("--transport", transport, "udp or shm (shared memory; discovery stays on UDP loopback)")
+  command.add_option("--transport", transport_, "udp or shm (shared memory; discovery stays on UDP loopback)")
       ->check(CLI::IsMember({"udp", "shm"}));
   command.add_flag("--allow-remote", [&s](std::int64_t) { s.loopback_only = false; },
                    "use every network interface (default: loopback only)");
@@ -31,19 +33,31 @@ void addDdsOptions(CLI::App& command, transports::DdsSettings& s, std::string& t
   command.add_option("--security", s.security,
                      "DDS Security credentials DIR/NAME (scripts/make-dds-security.sh): authenticate, "
                      "check permissions, encrypt");
-  command.add_option("--liveliness-ms", s.liveliness_ms, "liveliness lease: a dead node is noticed within it")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  command.add_option("--liveliness-ms", s.liveliness_ms, "liveliness lease: a dead node is noticed within it (default 1000)")
+      ->check(CLI::PositiveNumber);
 }
 
-void applyTransport(const std::string& transport, transports::DdsSettings& s) {
-  s.transport = transport == "shm" ? transports::DdsTransport::shared_memory : transports::DdsTransport::udp;
+transports::DdsSettings DdsOptions::resolve(const Stack& stack) const {
+  transports::DdsSettings s = transports::ddsSettingsFrom(stack.dds);
+  auto given = [this](const char* name) { return command_ && command_->get_option(name)->count() > 0; };
+  if (given("--domain")) s.domain = given_.domain;
+  if (given("--prefix")) s.topic_prefix = given_.topic_prefix;
+  if (given("--partition")) s.partition = given_.partition;
+  if (given("--transport"))
+    s.transport = transport_ == "shm" ? transports::DdsTransport::shared_memory : transports::DdsTransport::udp;
+  if (given("--allow-remote")) s.loopback_only = false;
+  if (given("--ros2")) s.ros2_naming = true;
+  if (given("--deadline-ms")) s.deadline_ms = given_.deadline_ms;
+  if (given("--liveliness-ms")) s.liveliness_ms = given_.liveliness_ms;
+  if (given("--security")) s.security = given_.security;
+  return s;
 }
 
-int runServe(const std::string& config, const transports::DdsSettings& settings) {
+int runServe(const std::string& config, const DdsOptions& options) {
   Registries registries;
   registerAllBuiltins(registries);
   Stack stack = loadStack(config, registries);
+  const transports::DdsSettings settings = options.resolve(stack);
   transports::DistributionNode node(stack, settings);
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);

@@ -3,6 +3,7 @@
 // command-line options every DDS verb shares.
 #include <string>
 
+#include "forcedist/stack.hpp"
 #include "forcedist/transports/dds_settings.hpp"
 
 namespace CLI {
@@ -11,12 +12,22 @@ class App;
 
 namespace forcedist::cli {
 
-/// Adds --domain, --prefix, --partition, --transport, --allow-remote, --ros2 to `command`.
-void addDdsOptions(CLI::App& command, transports::DdsSettings& settings, std::string& transport);
-/// Applies the --transport text (udp or shm) to `settings`.
-void applyTransport(const std::string& transport, transports::DdsSettings& settings);
+/// The DDS options of a verb (--domain, --prefix, --partition, --transport,
+/// --allow-remote, --ros2, --deadline-ms, --liveliness-ms, --security): each
+/// one given overrides the stack's `dds:` section.
+class DdsOptions {
+ public:
+  void addTo(CLI::App& command);
+  /// The stack's `dds:` settings with the options given on top.
+  transports::DdsSettings resolve(const Stack& stack) const;
+
+ private:
+  CLI::App* command_ = nullptr;
+  transports::DdsSettings given_;
+  std::string transport_;
+};
 
 /// Serves until SIGINT or SIGTERM; returns the exit code.
-int runServe(const std::string& config, const transports::DdsSettings& settings);
+int runServe(const std::string& config, const DdsOptions& options);
 
 }  // namespace forcedist::cli

@@ -56,6 +56,36 @@ const std::vector<ParamSpec>& commonTermParams() {
   return specs;
 }
 
+const std::vector<ParamSpec>& commonDdsParams() {
+  static const std::vector<ParamSpec> specs = [] {
+    std::vector<ParamSpec> s;
+    ParamSpec domain = intParam("domain", 0, "DDS domain id");
+    domain.min = 0;
+    domain.max = 232;
+    s.push_back(domain);
+    ParamSpec prefix = optionalParam("prefix", ParamType::string, "topic prefix: PREFIX + requests, PREFIX + solutions");
+    prefix.default_value = std::string("forcedist/");
+    s.push_back(prefix);
+    ParamSpec partition = optionalParam("partition", ParamType::string, "DDS partition, e.g. one per robot on a shared domain");
+    partition.default_value = std::string();
+    s.push_back(partition);
+    ParamSpec transport = optionalParam("transport", ParamType::string, "udp or shm (shared memory; discovery stays on UDP)");
+    transport.default_value = std::string("udp");
+    s.push_back(transport);
+    s.push_back(boolParam("allow_remote", false, "every network interface (default: loopback only)"));
+    s.push_back(boolParam("ros2", false, "ROS 2 naming: rt/ topics, forcedist::msg::dds_::*_ types"));
+    s.push_back(nonNegativeNumber("deadline_ms", 0, "solution deadline offered to consumers (0: none)"));
+    s.push_back(positiveNumber("liveliness_ms", 1000, "liveliness lease: a dead node is noticed within it"));
+    ParamSpec security = optionalParam("security", ParamType::string,
+                                       "DDS Security credentials DIR/NAME (scripts/make-dds-security.sh), "
+                                       "relative to the config file; none: no security");
+    security.default_value = std::string();
+    s.push_back(security);
+    return s;
+  }();
+  return specs;
+}
+
 const std::vector<ParamSpec>& commonRobotParams() {
   static const std::vector<ParamSpec> specs = [] {
     std::vector<ParamSpec> s;
@@ -90,6 +120,7 @@ class Loader {
   Stack load(const YAML::Node& root);
 
  private:
+  void loadDds(const YAML::Node& node, Stack& stack, std::ostream& description);
   void loadRobot(const YAML::Node& node, Stack& stack, std::ostream& description);
   /// A contact's frame on the robot from `link` and `offset:`, and a joint-named effort point.
   ContactAttachment attach(const YAML::Node& node, const std::string& path, const std::string& link,
@@ -281,6 +312,23 @@ void Loader::describeParams(std::ostream& out, const std::vector<ParamSpec>& spe
   }
 }
 
+void Loader::loadDds(const YAML::Node& node, Stack& stack, std::ostream& description) {
+  const bool given = node && !node.IsNull();
+  if (given) requireMap(node, "dds");
+  const YAML::Node empty(YAML::NodeType::Map);
+  stack.dds = readParams(given ? node : empty, commonDdsParams(), "dds");
+  const std::string& transport = stack.dds.string("transport");
+  if (transport != "udp" && transport != "shm")
+    fail(node["transport"], "dds.transport", "expected udp or shm, not '" + transport + "'");
+  if (!stack.dds.string("security").empty())
+    stack.dds.set("security", fs::absolute(resolve(stack.dds.string("security"))).lexically_normal().string());
+  if (given) {
+    description << "dds";
+    describeParams(description, commonDdsParams(), stack.dds, {});
+    description << '\n';
+  }
+}
+
 void Loader::loadRobot(const YAML::Node& node, Stack& stack, std::ostream& description) {
   requireMap(node, "robot");
   const auto& plugin = pluginFor(node, "robot", registries_.robots, "dart");
@@ -350,7 +398,7 @@ Vector3d Loader::jointEffortPoint(const YAML::Node& node, const std::string& pat
 
 Stack Loader::load(const YAML::Node& root) {
   requireMap(root, "");
-  checkKeys(root, {"reference_point", "contacts", "objectives", "solver", "plugins", "wrenches", "robot", "motion"}, "");
+  checkKeys(root, {"reference_point", "contacts", "objectives", "solver", "plugins", "wrenches", "robot", "motion", "dds"}, "");
   Stack stack;
   stack.source = source_;
   std::ostringstream description;
@@ -384,6 +432,7 @@ Stack Loader::load(const YAML::Node& root) {
     if (!stack.robot) fail(motion, "motion", "a motion series needs `robot:` in the stack");
     stack.motion_path = resolve(motion.Scalar());
   }
+  loadDds(root["dds"], stack, description);
   std::vector<ContactAttachment> attachments;
 
   // --- contacts ---

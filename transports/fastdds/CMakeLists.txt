@@ -9,7 +9,7 @@ add_custom_command(OUTPUT ${FORCEDIST_IDL_SOURCES} ${FORCEDIST_IDL_DIR}/forcedis
   COMMENT "Generating the DDS type support from forcedist.idl")
 
 forcedist_layer_library(forcedist_fastdds fastdds
-  SOURCES dds_endpoints.cpp message_conversion.cpp distribution_node.cpp dds_client.cpp ${FORCEDIST_IDL_SOURCES}
+  SOURCES dds_settings.cpp dds_endpoints.cpp message_conversion.cpp distribution_node.cpp dds_client.cpp ${FORCEDIST_IDL_SOURCES}
   PUBLIC_LINK forcedist_framework fastrtps fastcdr)
 target_include_directories(forcedist_fastdds PUBLIC $<BUILD_INTERFACE:${FORCEDIST_IDL_DIR}>)
 # The generated code is not ours: no project warnings on it.

@@ -126,7 +126,7 @@ namespace {
 
 /// How often a writer asks its readers to acknowledge. Keep-all history holds
 /// every sample until acknowledged, so at 10 kHz Fast DDS's default of 3 s would
-/// fill the history and block the writer; 10 ms keeps ~100 samples in flight.
+/// fill the history and block the writer; 2 ms keeps ~20 samples in flight.
 constexpr double kHeartbeatPeriodS = 0.002;
 
 dds::DataWriterQos writerQos(dds::Publisher* publisher, const DdsSettings& s, bool with_deadline) {

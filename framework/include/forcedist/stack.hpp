@@ -22,6 +22,11 @@ struct Stack {
   std::string description;                  ///< the composed stack, every value resolved
   std::shared_ptr<Robot> robot;             ///< `robot:`; null without one
   std::unique_ptr<RobotBinding> binding;    ///< the contacts on the robot's links (with a robot)
+  /// `dds:`: how `forcedist serve` and `solve --publish` meet their controllers
+  /// (transports/fastdds reads it; command-line options override it). Every
+  /// parameter of commonDdsParams() is set, defaulted when not given; a
+  /// `security` path is resolved against the config's folder.
+  Params dds;
 };
 
 /// Loads, validates and assembles a stack. Plugins listed under `plugins:` are
@@ -36,6 +41,8 @@ Stack loadStackFromString(const std::string& yaml_text, const std::string& sourc
 const std::vector<ParamSpec>& commonContactParams();
 /// Parameters of `robot:` handled by the framework (a robot plugin adds its own).
 const std::vector<ParamSpec>& commonRobotParams();
+/// Parameters of `dds:` (domain, topics, partition, transport, QoS, security).
+const std::vector<ParamSpec>& commonDdsParams();
 /// Parameters shared by every objective term, handled by the framework.
 const std::vector<ParamSpec>& commonTermParams();
 

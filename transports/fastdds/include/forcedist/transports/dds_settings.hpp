@@ -4,6 +4,8 @@
 // controllers meet.
 #include <string>
 
+#include "forcedist/params.hpp"
+
 namespace forcedist::transports {
 
 enum class DdsTransport { udp, shared_memory };
@@ -31,5 +33,8 @@ struct DdsSettings {
   std::string requestType() const { return ros2_naming ? "forcedist::msg::dds_::Request_" : "forcedist::msg::Request"; }
   std::string solutionType() const { return ros2_naming ? "forcedist::msg::dds_::Solution_" : "forcedist::msg::Solution"; }
 };
+
+/// The settings a stack's `dds:` section gives (Stack::dds, validated by the loader).
+DdsSettings ddsSettingsFrom(const Params& dds);
 
 }  // namespace forcedist::transports
