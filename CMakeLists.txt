@@ -10,13 +10,21 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(FORCEDIST_BUILD_TESTS "Build the GoogleTest suites and benchmarks" ON)
+option(FORCEDIST_WERROR "Treat the project's warnings as errors (CI builds with it)" OFF)
+option(FORCEDIST_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(FORCEDIST_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
 
-# One warning set for every target of the project.
+# One warning set for every target of the project (generated code and
+# third-party headers, included as system headers, are not ours).
 add_library(forcedist_warnings INTERFACE)
-target_compile_options(forcedist_warnings INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_options(forcedist_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       $<$<BOOL:${FORCEDIST_WERROR}>:-Werror>)
 
 add_subdirectory(framework)
 add_subdirectory(contacts)

@@ -27,6 +27,16 @@ inline void countAllocation() {
 }
 }  // namespace
 
+#if defined(__SANITIZE_ADDRESS__)
+// AddressSanitizer owns malloc and operator new: count through its allocation
+// hook instead of replacing them.
+#include <sanitizer/allocator_interface.h>
+namespace {
+void onAllocation(const volatile void*, size_t) { countAllocation(); }
+void onRelease(const volatile void*) {}
+[[maybe_unused]] const int hooks_installed = __sanitizer_install_malloc_and_free_hooks(onAllocation, onRelease);
+}  // namespace
+#else
 extern "C" void* __libc_malloc(size_t);
 extern "C" void* __libc_calloc(size_t, size_t);
 extern "C" void* __libc_realloc(void*, size_t);
@@ -67,3 +77,4 @@ void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, size_t) noexcept { std::free(p); }
 void operator delete[](void* p, size_t) noexcept { std::free(p); }
 
+#endif
