@@ -158,8 +158,8 @@ TEST(InteriorPoint, WarmStartTakesFewerIterationsOnTheReachingMotion) {
     cold_iterations += s.iterations;
   }
   EXPECT_LT(warm_iterations, cold_iterations);
-  RecordProperty("warm_iterations_mean", std::to_string(double(warm_iterations) / rows.size()));
-  RecordProperty("cold_iterations_mean", std::to_string(double(cold_iterations) / rows.size()));
+  RecordProperty("warm_iterations_mean", std::to_string(double(warm_iterations) / static_cast<double>(rows.size())));
+  RecordProperty("cold_iterations_mean", std::to_string(double(cold_iterations) / static_cast<double>(rows.size())));
 }
 
 // Hands and feet ends ~5 % of its rows in the endgame stall (an unloaded
@@ -181,7 +181,7 @@ TEST(InteriorPoint, ActiveSetPolishTakesStalledAnswersToTheTolerance) {
     EXPECT_LE(kkt.max(), 1e-7) << "line " << row.line;
     tight += kkt.max() <= 1e-8;
   }
-  EXPECT_GE(tight, 0.995 * rows.size());
+  EXPECT_GE(tight, 0.995 * static_cast<double>(rows.size()));
   RecordProperty("kkt_within_1e-8", tight);
 }
 

@@ -264,9 +264,9 @@ TEST(Robot, StacksNamingUnknownLinksOrJointsFailAtTheField) {
   try {
     test::stackFromYaml("robot: {urdf: no/such.urdf}\ncontacts: []\n", registries);
     ADD_FAILURE();
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("robot: "), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("no/such.urdf: URDF file not found"), std::string::npos) << e.what();
+  } catch (const ConfigError& missing) {
+    EXPECT_NE(std::string(missing.what()).find("robot: "), std::string::npos) << missing.what();
+    EXPECT_NE(std::string(missing.what()).find("no/such.urdf: URDF file not found"), std::string::npos) << missing.what();
   }
 }
 

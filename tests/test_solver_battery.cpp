@@ -535,4 +535,4 @@ std::vector<std::string> generalSolvers() {
 }
 
 INSTANTIATE_TEST_SUITE_P(EverySolver, SolverBattery, ::testing::ValuesIn(generalSolvers()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& param) { return param.param; });

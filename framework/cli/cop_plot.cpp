@@ -137,7 +137,7 @@ std::string copPlotSvg(const Program& program, const SeriesTrace& trace, const s
     const double span = 1.15 * std::max(xmax - xmin, ymax - ymin);
     const double cx = (xmin + xmax) / 2, cy = (ymin + ymax) / 2;
     // Plot with local x up and local y to the left, as a foot seen from above.
-    Frame f{margin + k * (panel + margin), 40, panel, panel, cy + span / 2, cy - span / 2,
+    Frame f{margin + static_cast<double>(k) * (panel + margin), 40, panel, panel, cy + span / 2, cy - span / 2,
             cx - span / 2, cx + span / 2};
     axes(svg, f, "local y (m)", "local x (m)", "%.2f");
     svg << "<text x='" << fmt(f.x0 + panel / 2) << "' y='" << fmt(f.y0 - 6)
@@ -168,7 +168,7 @@ std::string copPlotSvg(const Program& program, const SeriesTrace& trace, const s
       svg << (pen_down ? 'L' : 'M') << fmt(f.px(trace.t[i])) << ' ' << fmt(f.py(v));
       pen_down = true;
     }
-    svg << "'/>\n<text x='" << fmt(f.x0 + f.w + 10) << "' y='" << fmt(f.y0 + 14 + 16 * c)
+    svg << "'/>\n<text x='" << fmt(f.x0 + f.w + 10) << "' y='" << fmt(f.y0 + 14 + 16 * static_cast<double>(c))
         << "' font-size='11' fill='" << kColors[c % 8] << "'>" << escape(program.contacts()[c].name())
         << "</text>\n";
   }
@@ -209,9 +209,9 @@ std::string comparisonSvg(const std::vector<ComparisonPanel>& panels, const std:
     for (unsigned char ch : line) characters += (ch & 0xC0) != 0x80;  // UTF-8 lead bytes
     longest = std::max(longest, characters);
   }
-  const double width = std::max(margin + panels.size() * (panel + margin), 2 * margin + 6.7 * longest);
+  const double width = std::max(margin + static_cast<double>(panels.size()) * (panel + margin), 2 * margin + 6.7 * static_cast<double>(longest));
   const double table_top = 40 + panel + 60;
-  const double height = table_top + 16.0 * lines.size() + 30;
+  const double height = table_top + 16.0 * static_cast<double>(lines.size()) + 30;
   std::ostringstream svg;
   svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << fmt(std::max(width, 900.0)) << "' height='"
       << fmt(height) << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n";
@@ -220,7 +220,7 @@ std::string comparisonSvg(const std::vector<ComparisonPanel>& panels, const std:
   for (size_t k = 0; k < panels.size(); ++k) {
     const ComparisonPanel& p = panels[k];
     // Top view, world x (forward) up and world y (left) to the left.
-    Frame f{margin + k * (panel + margin), 40, panel, panel, cy + span / 2, cy - span / 2,
+    Frame f{margin + static_cast<double>(k) * (panel + margin), 40, panel, panel, cy + span / 2, cy - span / 2,
             cx - span / 2, cx + span / 2};
     axes(svg, f, "world y (m)", "world x (m)", "%.2f");
     const std::string clip = "panel" + std::to_string(k);
@@ -242,7 +242,7 @@ std::string comparisonSvg(const std::vector<ComparisonPanel>& panels, const std:
     }
   }
   for (size_t i = 0; i < lines.size(); ++i)
-    svg << "<text x='" << fmt(margin) << "' y='" << fmt(table_top + 16.0 * i)
+    svg << "<text x='" << fmt(margin) << "' y='" << fmt(table_top + 16.0 * static_cast<double>(i))
         << "' font-size='11' font-family='monospace' xml:space='preserve'>" << escape(lines[i]) << "</text>\n";
   svg << "</svg>\n";
   return svg.str();

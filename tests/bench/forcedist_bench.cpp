@@ -45,7 +45,7 @@ struct Figures {
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5))];
+  return v[std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size() - 1) + 0.5))];
 }
 
 std::string statusText(const Figures& f) {
@@ -61,7 +61,7 @@ void printRow(const std::string& name, const std::string& solver, const Figures&
     mean += it;
     max_it = std::max(max_it, it);
   }
-  mean /= std::max<size_t>(1, f.iterations.size());
+  mean /= static_cast<double>(std::max<size_t>(1, f.iterations.size()));
   std::printf("%-26s %-15s %6zu %10.1f %10.1f %10.1f %7.2f %5d   %s\n", name.c_str(), solver.c_str(), f.us.size(),
               percentile(f.us, 0.5), percentile(f.us, 0.99), percentile(f.us, 1.0), mean, max_it,
               statusText(f).c_str());
@@ -202,7 +202,7 @@ void runFootCops(const std::string& root, const std::vector<Wrench>& wrenches) {
   printRow("reaching/foot_cops", "ipopt", nlp);
   printRow("reaching/double_support", "interior_point", cv);
   std::printf("%-26s Foot CoPs mean %.0f us; ratio of medians ipopt (Foot CoPs) / interior_point (CV) = %.0fx\n", "",
-              total / std::max<size_t>(1, wrenches.size()), percentile(nlp.us, 0.5) / percentile(cv.us, 0.5));
+              total / static_cast<double>(std::max<size_t>(1, wrenches.size())), percentile(nlp.us, 0.5) / percentile(cv.us, 0.5));
 }
 
 /// The closed form's throughput: solver.solve() on the instances it answers,
@@ -229,7 +229,7 @@ void runAnalytic(const std::string& root, const std::vector<Wrench>& wrenches) {
       checksum += s.x[2];
     }
     const auto stop = std::chrono::steady_clock::now();
-    ns.push_back(std::chrono::duration<double, std::nano>(stop - start).count() / answered.size());
+    ns.push_back(std::chrono::duration<double, std::nano>(stop - start).count() / static_cast<double>(answered.size()));
   }
   // interior_point on the same instances, for the ratio.
   Solution v = makeSolution(*vertices.program);
