@@ -182,3 +182,41 @@ TEST(Cli, CompareTabulatesFormulationsAndTheAnalyticSolutionAnswersWhereItApplie
       << solve.err;
   EXPECT_NE(solve.err.find("2 suboptimal, 1 not_applicable"), std::string::npos) << solve.err;
 }
+
+TEST(Cli, OutputThatCannotBeWrittenIsAnErrorAndNoInputIsOverwritten) {
+  const std::string series = "t,fx,fy,fz,nx,ny,nz\n0,0,0,588.6,0,-17.6,0\n0.01,5,0,590,10,-40,1\n";
+  const std::string csv = scratch("integrity.csv", series);
+  const std::string solve = "solve " + kStack + " --wrenches " + csv;
+
+  CliRun r = run(solve + " --out /dev/full");  // a full disk
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("/dev/full: writing failed"), std::string::npos) << r.err;
+
+  // Standard output on a full device, and closed.
+  const std::string cli = std::string(FORCEDIST_CLI) + " " + solve;
+  for (const std::string& redirect : {std::string(" >/dev/full"), std::string(" >&-")}) {
+    SCOPED_TRACE(redirect);
+    const int status = std::system((cli + redirect + " 2>/dev/null").c_str());
+    EXPECT_EQ(WEXITSTATUS(status), 1);
+  }
+
+  r = run(solve + " --out " + csv);  // the series itself
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("refusing to overwrite it"), std::string::npos) << r.err;
+  std::ifstream in(csv);
+  std::stringstream kept;
+  kept << in.rdbuf();
+  EXPECT_EQ(kept.str(), series);
+  r = run(solve + " --out " + kStack);  // the stack
+  EXPECT_EQ(r.code, 2) << r.err;
+
+  // A plot path that cannot be written fails before any row is solved.
+  r = run(solve + " --plot /nonexistent_dir/plot.svg");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("/nonexistent_dir/plot.svg: cannot open for writing"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+
+  r = run("compare " + kStack + " --wrenches " + csv + " --table /dev/full");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("/dev/full: writing failed"), std::string::npos) << r.err;
+}

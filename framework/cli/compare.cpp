@@ -9,6 +9,7 @@
 #include <map>
 
 #include "builtins.hpp"
+#include "output_file.hpp"
 #include "cop_plot.hpp"
 #include "forcedist/error.hpp"
 #include "forcedist/series_summary.hpp"
@@ -122,6 +123,10 @@ int runCompare(const CompareOptions& opt) {
   if (!opt.labels.empty() && opt.labels.size() != opt.configs.size())
     throw ConfigError("--labels: " + std::to_string(opt.labels.size()) + " labels for " +
                       std::to_string(opt.configs.size()) + " configs");
+  std::vector<std::string> inputs = opt.configs;
+  inputs.push_back(opt.wrenches);
+  OutputFile table_file(opt.table, inputs);  // opened now: a bad path fails before the runs
+  OutputFile plot(opt.plot, inputs);
   std::vector<Run> runs;
   std::string series_path = opt.wrenches;
   for (size_t k = 0; k < opt.configs.size(); ++k) {
@@ -204,17 +209,17 @@ int runCompare(const CompareOptions& opt) {
   }
   table += "\n" + formulationTable(runs);
   std::cout << table;
-  if (!opt.table.empty()) {
-    std::ofstream out(opt.table);
-    if (!out) throw ConfigError(opt.table + ": cannot open for writing");
-    out << "Series: `" << series_path << "`\n\n" << table;
+  std::cout.flush();
+  if (!std::cout) throw OutputError("standard output: writing failed (disk full, or the stream was closed)");
+  if (table_file.enabled()) {
+    table_file.stream() << "Series: `" << series_path << "`\n\n" << table;
+    table_file.finish();
   }
   if (!opt.plot.empty()) {
     std::vector<ComparisonPanel> panels;
     for (const Run& run : runs) panels.push_back(run.panel);
-    std::ofstream svg(opt.plot);
-    if (!svg) throw ConfigError(opt.plot + ": cannot open for writing");
-    svg << comparisonSvg(panels, table, "CoPs on " + series_path);
+    plot.stream() << comparisonSvg(panels, table, "CoPs on " + series_path);
+    plot.finish();
     std::cerr << "plot: " << opt.plot << '\n';
   }
 

@@ -11,6 +11,7 @@
 #include "compare.hpp"
 #include "cop_plot.hpp"
 #include "progress_bar.hpp"
+#include "output_file.hpp"
 #include "serve.hpp"
 #include "simulate.hpp"
 #include "forcedist/error.hpp"
@@ -80,12 +81,10 @@ int runSolve(const SolveOptions& opt) {
     format = parseOutputFormat(opt.format);
   else if (opt.out.size() > 4 && opt.out.compare(opt.out.size() - 4, 4, ".csv") == 0)
     format = OutputFormat::csv;
-  std::ofstream file;
-  if (!opt.out.empty()) {
-    file.open(opt.out);
-    if (!file) throw ConfigError(opt.out + ": cannot open for writing");
-  }
-  std::ostream& out = opt.out.empty() ? std::cout : file;
+  const std::vector<std::string> inputs = {opt.config, series_path};
+  OutputFile solutions(opt.out, inputs, true);
+  OutputFile plot(opt.plot, inputs);  // opened now: a bad path fails before the run, not after it
+  std::ostream& out = solutions.stream();
   auto writer = makeSolutionWriter(format, out, program);
 
   Solution solution = makeSolution(program);
@@ -151,10 +150,11 @@ int runSolve(const SolveOptions& opt) {
     progress.update(i + 1);
   }
 
-  if (!opt.plot.empty()) {
-    std::ofstream svg(opt.plot);
-    if (!svg) throw ConfigError(opt.plot + ": cannot open for writing");
-    svg << copPlotSvg(program, trace, opt.config + " — " + series_path);
+  writer.reset();  // a format's closing text, if any, goes out before the check
+  solutions.finish();
+  if (plot.enabled()) {
+    plot.stream() << copPlotSvg(program, trace, opt.config + " — " + series_path);
+    plot.finish();
   }
 
   // Summary on stderr, so that stdout stays the solution stream.
@@ -351,6 +351,9 @@ int main(int argc, char** argv) {
   } catch (const forcedist::ConfigError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return kExitBadInput;
+  } catch (const OutputError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return kExitInternal;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << '\n';
     return kExitInternal;

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "builtins.hpp"
+#include "output_file.hpp"
 #include "progress_bar.hpp"
 #include "forcedist/error.hpp"
 #include "forcedist/simulation/simulation.hpp"
@@ -18,23 +19,20 @@ int runSimulate(const SimulateOptions& opt) {
   registerAllBuiltins(registries);
   simulation::Scenario scenario = simulation::loadScenario(opt.scenario, registries);
   if (opt.duration >= 0) scenario.duration = opt.duration;
-  std::ofstream log;
-  if (!opt.log.empty()) {
-    log.open(opt.log);
-    if (!log) throw ConfigError(opt.log + ": cannot open for writing");
-  }
-  std::ofstream svg;
-  if (!opt.plot.empty()) {
-    svg.open(opt.plot);
-    if (!svg) throw ConfigError(opt.plot + ": cannot open for writing");
-  }
+  const std::vector<std::string> inputs = {opt.scenario};
+  OutputFile log(opt.log, inputs);
+  OutputFile svg(opt.plot, inputs);
   // One tick of the bar per control step.
   const auto steps = static_cast<size_t>(std::lround(scenario.duration / scenario.step));
   ProgressBar bar(steps);
   auto progress = [&](double t) { bar.update(static_cast<size_t>(std::lround(t / scenario.step))); };
-  const simulation::SimulationResult result = simulation::simulate(scenario, opt.log.empty() ? nullptr : &log, progress);
+  const simulation::SimulationResult result = simulation::simulate(scenario, log.enabled() ? &log.stream() : nullptr, progress);
   bar.update(steps);  // clears the bar, also after a run that ended early
-  if (!opt.plot.empty()) svg << simulation::normalForcePlotSvg(scenario, result);
+  log.finish();
+  if (svg.enabled()) {
+    svg.stream() << simulation::normalForcePlotSvg(scenario, result);
+    svg.finish();
+  }
 
   char line[512];
   std::printf("%s: %.2f of %.2f s simulated in %.2f s (real-time factor %.2f); controller %.1f us median, %.1f us max per tick\n",
