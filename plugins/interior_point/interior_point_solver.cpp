@@ -13,10 +13,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "block_kkt.hpp"
 #include "dense_lu.hpp"
+#include "forcedist/error.hpp"
 #include "forcedist/kkt.hpp"
 #include "second_order_cone.hpp"
 
@@ -1466,6 +1468,16 @@ SolverPlugin interiorPointSolverPlugin() {
     Options o;
     o.tolerance = params.number("tolerance");
     o.certify_tolerance = params.number("certify_tolerance");
+    // `optimal` promises the certificate at certify_tolerance; iterations that
+    // stop at a looser tolerance would report rows optimal that miss it.
+    if (o.tolerance > o.certify_tolerance) {
+      char message[256];
+      std::snprintf(message, sizeof message,
+                    "tolerance %g is looser than certify_tolerance %g: rows would be called optimal without their "
+                    "certificate (raise certify_tolerance as well to accept optimality at that level)",
+                    o.tolerance, o.certify_tolerance);
+      throw ParamError("tolerance", message);
+    }
     o.max_iterations = params.integer("max_iterations");
     o.time_budget_us = params.number("time_budget_us");
     o.warm_start = params.boolean("warm_start");
