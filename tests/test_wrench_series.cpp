@@ -48,3 +48,27 @@ TEST(WrenchSeries, HeaderProblemsAreFileErrors) {
   EXPECT_THROW(parseWrenchSeries("t,fx,fy,fz,nx,ny,nz,px\n", "w.csv", Vector3d::Zero()), ConfigError);
   EXPECT_THROW(readWrenchSeries("/no/such/file.csv", Vector3d::Zero()), ConfigError);
 }
+
+TEST(WrenchSeries, NumbersAreDecimalAndTimesFinite) {
+  const std::string csv =
+      "t,fx,fy,fz,nx,ny,nz\n"
+      "0.0,.5,5.,-1.5e-3,+2E+2,0,0\n"  // every decimal form
+      "0.01,0,0,0x24C,0,0,0\n"        // hexadecimal: strtod would read 588
+      "0.02,0,0,1e5x,0,0,0\n"
+      "0.03,0,0,1e,0,0,0\n"
+      "nan,0,0,590,0,0,0\n"
+      "inf,0,0,590,0,0,0\n"
+      "0.06,0,0,-INF,0,0,0\n";  // parses: the solve reports it as invalid_input
+  const auto rows = parseWrenchSeries(csv, "w.csv", Vector3d::Zero());
+  ASSERT_EQ(rows.size(), 7u);
+  EXPECT_TRUE(rows[0].error.empty()) << rows[0].error;
+  EXPECT_EQ(rows[0].wrench.force, Vector3d(0.5, 5.0, -1.5e-3));
+  EXPECT_EQ(rows[0].wrench.moment.x(), 200);
+  EXPECT_NE(rows[1].error.find("'0x24C' is not a number (column 'fz')"), std::string::npos) << rows[1].error;
+  EXPECT_NE(rows[2].error.find("'1e5x' is not a number"), std::string::npos) << rows[2].error;
+  EXPECT_NE(rows[3].error.find("'1e' is not a number"), std::string::npos) << rows[3].error;
+  EXPECT_NE(rows[4].error.find("line 6: t = 'nan' is not a finite time"), std::string::npos) << rows[4].error;
+  EXPECT_NE(rows[5].error.find("t = 'inf' is not a finite time"), std::string::npos) << rows[5].error;
+  EXPECT_TRUE(rows[6].error.empty()) << rows[6].error;
+  EXPECT_TRUE(std::isinf(rows[6].wrench.force.z()));
+}

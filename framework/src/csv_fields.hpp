@@ -1,5 +1,6 @@
 #pragma once
 // The two pieces of CSV reading every series shares (internal to the framework).
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
 #include <istream>
@@ -26,12 +27,34 @@ inline std::vector<std::string> splitFields(const std::string& line) {
   return fields;
 }
 
-/// The whole field as one number (strtod's syntax), or false.
+/// The whole field as one decimal number ([+-]digits[.digits][e[+-]digits]),
+/// or nan / inf (any case, signed) so that a solve can report them; false for
+/// anything else, hexadecimal included (strtod would read 0x24C as 588).
 inline bool parseNumber(const std::string& text, double& value) {
   if (text.empty()) return false;
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size();
+  size_t i = (text[0] == '+' || text[0] == '-') ? 1 : 0;
+  std::string rest = text.substr(i);
+  for (char& c : rest) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (rest == "nan" || rest == "inf" || rest == "infinity") {
+    value = std::strtod(text.c_str(), nullptr);
+    return true;
+  }
+  bool digits = false, dot = false;
+  for (; i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) || (text[i] == '.' && !dot)); ++i) {
+    if (text[i] == '.') dot = true;
+    else digits = true;
+  }
+  if (!digits) return false;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    const size_t exponent = i;
+    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
+    if (i == exponent) return false;
+  }
+  if (i != text.size()) return false;
+  value = std::strtod(text.c_str(), nullptr);
+  return true;
 }
 
 /// True for a line that carries no data: blank or a # comment.

@@ -217,6 +217,7 @@ double Loader::readNumber(const YAML::Node& node, const std::string& path) const
   if (!node.IsScalar() || !YAML::convert<double>::decode(node, v))
     fail(node, path, "expected a number");
   if (std::isnan(v)) fail(node, path, "NaN is not allowed");
+  if (!std::isfinite(v)) fail(node, path, "must be finite");
   return v;
 }
 

@@ -66,6 +66,10 @@ std::vector<WrenchRow> parseWrenchSeries(const std::string& text, const std::str
       continue;
     }
     bool ok = read("t", row.t);
+    if (ok && !std::isfinite(row.t)) {
+      row.error = "line " + std::to_string(line_number) + ": t = '" + fields[column.at("t")] + "' is not a finite time";
+      ok = false;
+    }
     for (int k = 0; ok && k < 3; ++k) ok = read(required[1 + k], row.wrench.force[k]);
     for (int k = 0; ok && k < 3; ++k) ok = read(required[4 + k], row.wrench.moment[k]);
     for (int k = 0; ok && refs == 3 && k < 3; ++k) ok = read(ref_names[k], row.wrench.reference_point[k]);
