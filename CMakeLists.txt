@@ -15,6 +15,10 @@ option(FORCEDIST_SANITIZE "Build everything with AddressSanitizer and UndefinedB
 if(FORCEDIST_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen stops trusting malloc's alignment under AddressSanitizer and frees
+  # through its own header, while DART and Ipopt, built without it, hand over
+  # plain malloc blocks: keep one convention (glibc's malloc is 16-byte aligned).
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 include(GNUInstallDirs)

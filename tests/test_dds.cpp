@@ -4,6 +4,7 @@
 // robots' nodes apart, a killed controller's replacement is served, and
 // SIGTERM stops the node cleanly.
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -195,9 +196,14 @@ TEST(Dds, AKilledControllersReplacementIsServed) {
   Node node(kDoubleSupport, s);
   const std::string controller = std::string(FORCEDIST_BINARY_DIR) + "/bin/forcedist_dds_controller";
   const std::string args = " --domain " + std::to_string(s.domain) + " --partition " + s.partition;
+  const std::string domain = std::to_string(s.domain);
   const pid_t first = fork();
-  if (first == 0) {
-    execl("/bin/sh", "sh", "-c", (controller + args + " --seconds 30 >/dev/null 2>&1").c_str(), static_cast<char*>(nullptr));
+  if (first == 0) {  // the controller itself (no shell between: SIGKILL must reach it)
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
+    execl(controller.c_str(), controller.c_str(), "--domain", domain.c_str(), "--partition", s.partition.c_str(),
+          "--seconds", "30", static_cast<char*>(nullptr));
     _exit(127);
   }
   std::this_thread::sleep_for(3s);  // mid-stream

@@ -72,3 +72,21 @@ TEST(WrenchSeries, NumbersAreDecimalAndTimesFinite) {
   EXPECT_TRUE(rows[6].error.empty()) << rows[6].error;
   EXPECT_TRUE(std::isinf(rows[6].wrench.force.z()));
 }
+
+TEST(WrenchSeries, ByteOrderMarkQuotedHeaderAndCarriageReturnLinesAreRead) {
+  const auto rows = parseWrenchSeries("\xEF\xBB\xBF\"t\",\"fx\",\"fy\",\"fz\",\"nx\",\"ny\",\"nz\"\r0,0,0,600,0,0,0\r0.01,0,0,590,0,0,0\r",
+                                      "w.csv", Vector3d::Zero());
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_TRUE(rows[1].error.empty()) << rows[1].error;
+  EXPECT_EQ(rows[1].wrench.force.z(), 590);
+  EXPECT_EQ(rows[1].line, 3);
+}
+
+TEST(WrenchSeries, AHeaderWithoutRowsIsAnError) {
+  try {
+    parseWrenchSeries("t,fx,fy,fz,nx,ny,nz\n# nothing yet\n\n", "w.csv", Vector3d::Zero());
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("w.csv: no data rows after the header (line 1)"), std::string::npos) << e.what();
+  }
+}

@@ -13,7 +13,18 @@
 
 namespace forcedist::csv {
 
-/// Splits at commas and trims blanks and a trailing CR from each field.
+/// The series text as the parsers read it: without a UTF-8 byte-order mark,
+/// and with old Mac line endings (CR only) turned into newlines.
+inline std::string normalizedText(const std::string& text) {
+  std::string out = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? text.substr(3) : text;
+  if (out.find('\n') == std::string::npos)
+    for (char& c : out)
+      if (c == '\r') c = '\n';
+  return out;
+}
+
+/// Splits at commas and trims blanks, a trailing CR and one pair of
+/// surrounding double quotes from each field (no field may hold a comma).
 inline std::vector<std::string> splitFields(const std::string& line) {
   std::vector<std::string> fields;
   std::string field;
@@ -21,7 +32,9 @@ inline std::vector<std::string> splitFields(const std::string& line) {
   while (std::getline(in, field, ',')) {
     const auto first = field.find_first_not_of(" \t\r");
     const auto last = field.find_last_not_of(" \t\r");
-    fields.push_back(first == std::string::npos ? "" : field.substr(first, last - first + 1));
+    std::string trimmed = first == std::string::npos ? "" : field.substr(first, last - first + 1);
+    if (trimmed.size() >= 2 && trimmed.front() == '"' && trimmed.back() == '"') trimmed = trimmed.substr(1, trimmed.size() - 2);
+    fields.push_back(trimmed);
   }
   if (!line.empty() && line.back() == ',') fields.emplace_back();
   return fields;

@@ -30,7 +30,7 @@ std::string number(double v) {
 
 std::vector<RobotRow> parseRobotSeries(const std::string& text, const std::string& source,
                                        const Robot& robot) {
-  std::istringstream in(text);
+  std::istringstream in(csv::normalizedText(text));
   std::string line;
   int line_number = 0;
   const csv::Header parsed = csv::readHeader(in, line_number, source, "motion series");
@@ -120,6 +120,8 @@ std::vector<RobotRow> parseRobotSeries(const std::string& text, const std::strin
     row.acceleration.base_angular = acceleration.tail<3>();
     rows.push_back(row);
   }
+  if (rows.empty())
+    throw ConfigError(source + ": no data rows after the header (line " + std::to_string(parsed.line) + ")");
   return rows;
 }
 

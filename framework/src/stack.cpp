@@ -458,6 +458,8 @@ Stack Loader::load(const YAML::Node& root) {
 
     ContactCommon common;
     common.name = params.string("name");
+    if (common.name.find_first_of(",\"\n\r") != std::string::npos)
+      fail(node["name"], path + ".name", "a contact name may not hold a comma, a quote or a line break (it heads CSV columns)");
     if (!names.insert(common.name).second)
       fail(node["name"], path + ".name", "duplicate contact name '" + common.name + "'");
     if (params.has("link")) {
@@ -579,7 +581,13 @@ Stack loadStackFromString(const std::string& text, const std::string& source_nam
                           const std::string& base_dir, Registries& registries) {
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (!documents.empty()) root = documents.front();
+    for (size_t d = 1; d < documents.size(); ++d)
+      if (documents[d] && !documents[d].IsNull())
+        throw ConfigError(source_name + ":" + std::to_string(documents[d].Mark().line + 1) + ":" +
+                          std::to_string(documents[d].Mark().column + 1) +
+                          ": a second YAML document (after ---): a config is one document");
   } catch (const YAML::Exception& e) {
     throw ConfigError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
                       std::to_string(e.mark.column + 1) + ": YAML syntax: " + e.msg);

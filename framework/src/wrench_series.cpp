@@ -16,7 +16,7 @@ using csv::parseNumber;
 
 std::vector<WrenchRow> parseWrenchSeries(const std::string& text, const std::string& source,
                                          const Vector3d& default_reference) {
-  std::istringstream in(text);
+  std::istringstream in(csv::normalizedText(text));
   std::string line;
   int line_number = 0;
   const csv::Header parsed = csv::readHeader(in, line_number, source, "wrench series");
@@ -75,6 +75,8 @@ std::vector<WrenchRow> parseWrenchSeries(const std::string& text, const std::str
     for (int k = 0; ok && refs == 3 && k < 3; ++k) ok = read(ref_names[k], row.wrench.reference_point[k]);
     rows.push_back(row);
   }
+  if (rows.empty())
+    throw ConfigError(source + ": no data rows after the header (line " + std::to_string(parsed.line) + ")");
   return rows;
 }
 

@@ -74,6 +74,13 @@ void addSecurity(dds::DomainParticipantQos& pqos, const std::string& credentials
 DdsEndpoints::DdsEndpoints(const DdsSettings& settings) : settings_(settings) {
   dds::DomainParticipantQos pqos;
   pqos.name("forcedist");
+  // A participant that dies (a killed controller) is dropped when its lease
+  // runs out; until then the node's keep-all solution history keeps the
+  // samples the dead reader never acknowledges. Fast DDS's default lease is
+  // 20 s; the liveliness lease (1 s by default) bounds it here too.
+  auto& discovery = pqos.wire_protocol().builtin.discovery_config;
+  discovery.leaseDuration = eprosima::fastrtps::Duration_t(settings.liveliness_ms / 1000.0);
+  discovery.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(settings.liveliness_ms / 3000.0);
   if (!settings.security.empty()) addSecurity(pqos, settings.security);
   if (settings.loopback_only || settings.transport == DdsTransport::shared_memory) {
     pqos.transport().use_builtin_transports = false;

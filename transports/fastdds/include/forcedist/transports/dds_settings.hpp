@@ -19,9 +19,12 @@ struct DdsSettings {
   /// ROS 2 naming: topics under "rt/", types forcedist::msg::dds_::Request_ and
   /// Solution_, so that ROS 2 tools see them.
   bool ros2_naming = false;
-  int history_depth = 500;     ///< reliable, keep-all, at most this many samples queued per topic
+  /// Reliable, keep-all, at most this many samples queued per topic: enough
+  /// for the answers a dead controller leaves unacknowledged until its lease
+  /// (liveliness_ms) runs out, at 1 kHz, without delaying the live ones.
+  int history_depth = 2000;
   double deadline_ms = 0;      ///< > 0: the node promises a solution at least this often (consumers notice a gap)
-  double liveliness_ms = 1000; ///< lease of the automatic liveliness: a dead node is noticed within it
+  double liveliness_ms = 1000; ///< liveliness and participant lease: a dead node or controller is noticed within it
   /// DDS Security (authentication, access control, encryption) from "DIR/NAME":
   /// DIR/ca.pem (the identity and permissions CA), DIR/governance.smime, and
   /// DIR/NAME.pem, DIR/NAME.key, DIR/NAME_permissions.smime, as
