@@ -220,3 +220,12 @@ TEST(Cli, OutputThatCannotBeWrittenIsAnErrorAndNoInputIsOverwritten) {
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find("/dev/full: writing failed"), std::string::npos) << r.err;
 }
+
+TEST(Cli, ABadPluginOnTheCommandLineAndADeviceAsSeriesAreInputErrors) {
+  CliRun r = run("plugins --load " + kStack);  // not a shared library
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--load: cannot load plugin library"), std::string::npos) << r.err;
+  r = run("solve " + kStack + " --wrenches /dev/zero");  // would be read until memory runs out
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("/dev/zero: not a file"), std::string::npos) << r.err;
+}

@@ -248,7 +248,13 @@ void printKind(const Registry& registry) {
 int runPlugins(const std::vector<std::string>& libraries) {
   Registries registries;
   registerAllBuiltins(registries);
-  for (const std::string& library : libraries) loadPlugin(library, registries);
+  for (const std::string& library : libraries) {
+    try {
+      loadPlugin(library, registries);
+    } catch (const std::exception& e) {  // the user's input, as the same library in a config's plugins: is
+      throw ConfigError(std::string("--load: ") + e.what());
+    }
+  }
   std::cout << "contact models (every contact also takes):\n";
   printParams(commonContactParams());
   printKind(registries.contacts);

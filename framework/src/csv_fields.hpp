@@ -2,6 +2,7 @@
 // The two pieces of CSV reading every series shares (internal to the framework).
 #include <cctype>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <istream>
 #include <map>
@@ -77,6 +78,13 @@ inline bool isBlankOrComment(const std::string& line) {
 
 /// The whole file as text; ConfigError "PATH: cannot open the WHAT" when it cannot be read.
 inline std::string readFile(const std::string& path, const std::string& what) {
+  // A device such as /dev/zero would be read until memory runs out; a pipe
+  // (a FIFO, /dev/stdin) ends and is fine.
+  std::error_code ec;
+  const auto kind = std::filesystem::status(path, ec).type();
+  if (kind == std::filesystem::file_type::character || kind == std::filesystem::file_type::block ||
+      kind == std::filesystem::file_type::directory)
+    throw ConfigError(path + ": not a file (the " + what + " must be a file or a pipe)");
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open the " + what);
   std::stringstream text;
