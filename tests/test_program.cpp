@@ -83,3 +83,42 @@ objectives: [{type: force_norm, weight: 0}]
   VectorXd scratch;
   EXPECT_LE(kktResiduals(program, s, ws, scratch).max(), 1e-6);
 }
+
+// An infeasible row is blamed on what makes it infeasible: a stack with a
+// normal-force bound still says "pulls", "shear" or "ZMP" when those are the
+// cause, and "bounds" only when the wrench fits the contacts but not the bounds.
+TEST(Program, InfeasibleRowsNameTheirCauseWhateverTheBounds) {
+  Registries registries = test::builtinRegistries();
+  for (const char* solver : {"interior_point", "ipopt"}) {
+    SCOPED_TRACE(solver);
+    Stack stack = test::stackFromYaml(std::string(R"(
+contacts:
+  - {name: left, type: polygon, position: [0, 0.1, 0], rectangle: [0.2, 0.1], friction: 0.5, max_normal_force: 400}
+  - {name: right, type: polygon, position: [0, -0.1, 0], rectangle: [0.2, 0.1], friction: 0.5, max_normal_force: 400}
+objectives:
+  - {type: force_norm}
+solver: {type: )") + solver + "}\n", registries);
+    Program& program = *stack.program;
+    Solution solution = makeSolution(program);
+    struct Case {
+      Vector3d force, moment;
+      const char* cause;
+    };
+    const Case cases[] = {
+        {{0, 0, -100}, {0, 0, 0}, "pulls away"},
+        {{300, 0, 400}, {0, 0, 0}, "shear beyond friction"},
+        {{0, 0, 400}, {0, 200, 0}, "ZMP lies outside"},           // 0.5 m ahead of 0.1 m half-length feet
+        {{0, 0, 1000}, {0, 0, 0}, "normal-force bounds"},          // two feet, 400 N each at most
+    };
+    for (const Case& c : cases) {
+      SCOPED_TRACE(c.cause);
+      Wrench w;
+      w.force = c.force;
+      w.moment = c.moment;
+      program.setWrench(w);
+      ASSERT_EQ(solveInstance(program, *stack.solver, solution), Status::infeasible);
+      ASSERT_NE(solution.reason, nullptr);
+      EXPECT_NE(std::string(solution.reason).find(c.cause), std::string::npos) << solution.reason;
+    }
+  }
+}

@@ -83,7 +83,11 @@ KktResiduals kktResiduals(const Program& program, const Solution& s, Program::Wo
   return out;
 }
 
-double infeasibilityMargin(const Program& program, const Vector6d& y) {
+namespace {
+
+/// infeasibilityMargin, with the contacts' normal-force bounds or without them
+/// (every contact then 0 ≤ Σ fz < ∞).
+double marginOf(const Program& program, const Vector6d& y, bool with_bounds) {
   double total = 0;
   for (size_t ci = 0; ci < program.contacts().size(); ++ci) {
     const ContactModel& contact = program.contacts()[ci];
@@ -98,14 +102,49 @@ double infeasibilityMargin(const Program& program, const Vector6d& y) {
       cheapest = std::min(cheapest, c.z() - contact.friction() * c.head<2>().norm());
     }
     if (cheapest >= 0)
-      total += cheapest * contact.minNormalForce();
-    else if (std::isfinite(contact.maxNormalForce()))
+      total += with_bounds ? cheapest * contact.minNormalForce() : 0.0;
+    else if (with_bounds && std::isfinite(contact.maxNormalForce()))
       total += cheapest * contact.maxNormalForce();
     else
       return -std::numeric_limits<double>::infinity();
   }
   return total - y.dot(program.wrenchTarget());
 }
+
+/// Directions tried in the contact plane for a line that separates the ZMP
+/// from every contact point (5° apart: a ZMP outside the support polygon by
+/// more than a sliver is separated by one of them).
+constexpr int kSeparatingDirections = 72;
+
+/// For coplanar contacts with normal n: whether some line in the plane puts
+/// the ZMP beyond every contact point. With e the line's outward direction and
+/// q the contact point furthest along e, y = ((e·(q − c)) n − h e, n × e)
+/// (c the moment point, h = n·(r − c) the plane's offset) costs e·(q − r) ≥ 0
+/// per unit normal force at each point r, so it is a certificate without any
+/// normal-force bound when the wrench's ZMP lies beyond q.
+bool zmpOutsideSupport(const Program& program, const Vector3d& n) {
+  const Pose& first = program.pose(0);
+  const Vector3d t1 = first.rotation.col(0), t2 = first.rotation.col(1);
+  const Vector3d& c = program.momentPoint();
+  const double h = n.dot(first.position - c);
+  for (int k = 0; k < kSeparatingDirections; ++k) {
+    const double angle = 2 * M_PI * k / kSeparatingDirections;
+    const Vector3d e = std::cos(angle) * t1 + std::sin(angle) * t2;
+    double reach = -std::numeric_limits<double>::infinity();
+    for (size_t ci = 0; ci < program.contacts().size(); ++ci)
+      for (const Vector3d& point : program.contacts()[ci].forcePoints())
+        reach = std::max(reach, e.dot(program.pose(static_cast<int>(ci)).toWorld(point) - c));
+    Vector6d y;
+    y.head<3>() = reach * n - h * e;
+    y.tail<3>() = n.cross(e);
+    if (marginOf(program, y, false) > 0) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+double infeasibilityMargin(const Program& program, const Vector6d& y) { return marginOf(program, y, true); }
 
 const char* infeasibilityCause(const Program& program, const Vector6d& y) {
   Vector3d normal = Vector3d::Zero();
@@ -119,16 +158,33 @@ const char* infeasibilityCause(const Program& program, const Vector6d& y) {
     const ContactModel& contact = program.contacts()[c];
     bounded = bounded || contact.minNormalForce() > 0 || std::isfinite(contact.maxNormalForce());
   }
-  if (bounded) return "no contact forces within the normal-force bounds (min/max_normal_force) produce this wrench";
-  // Test the simplest explanations with certificates of their own.
+  // The simplest explanations first, each with a certificate of its own that
+  // holds without the normal-force bounds; the bounds are blamed only when
+  // the wrench is infeasible with them and y proves nothing without them.
   Vector6d pull = Vector6d::Zero();
   pull.head<3>() = normal.normalized();
-  if (infeasibilityMargin(program, pull) > 0)
+  if (marginOf(program, pull, false) > 0)
     return "the net force pulls away from the contacts (negative normal force)";
   Vector6d force_only = Vector6d::Zero();
   force_only.head<3>() = y.head<3>();
-  if (force_only.norm() > 0 && infeasibilityMargin(program, force_only) > 0)
+  if (force_only.norm() > 0 && marginOf(program, force_only, false) > 0)
     return "shear beyond friction: the net force lies outside the friction cones";
+  const Vector3d n = normal.normalized();
+  const Vector3d& F = program.wrenchTarget().head<3>();
+  const Vector3d shear = F - F.dot(n) * n;
+  if (shear.norm() > 0) {
+    // Against the widest cone: (μ_max n − d, 0) costs μ_max − μ ≥ 0 per unit
+    // normal force at every point, and proves |F_t| > μ_max F_n.
+    double mu_max = 0;
+    for (const ContactModel& c : program.contacts()) mu_max = std::max(mu_max, c.friction());
+    Vector6d widest = Vector6d::Zero();
+    widest.head<3>() = mu_max * n - shear.normalized();
+    if (marginOf(program, widest, false) > 0)
+      return "shear beyond friction: the net force lies outside the friction cones";
+  }
+  if (coplanar && zmpOutsideSupport(program, n)) return "the ZMP lies outside the support polygon: no contact forces produce this moment";
+  if (bounded && !(marginOf(program, y, false) > 0))
+    return "no contact forces within the normal-force bounds (min/max_normal_force) produce this wrench";
   if (coplanar) return "the ZMP lies outside the support polygon: no contact forces produce this moment";
   return "the wrench lies outside the contacts' wrench cone: no contact forces produce this moment";
 }
