@@ -9,6 +9,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "forcedist/kkt.hpp"
+#include "forcedist/wrench_series.hpp"
+#include "test_support.hpp"
+
 namespace {
 
 struct CliRun {
@@ -228,4 +232,38 @@ TEST(Cli, ABadPluginOnTheCommandLineAndADeviceAsSeriesAreInputErrors) {
   r = run("solve " + kStack + " --wrenches /dev/zero");  // would be read until memory runs out
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("/dev/zero: not a file"), std::string::npos) << r.err;
+}
+
+// The JSONL's certificates re-verify from the printed digits: read back, each
+// still proves its row infeasible (every bit is printed).
+TEST(Cli, PrintedCertificatesReverify) {
+  const std::string csv = scratch("infeasible.csv",
+                                  "t,fx,fy,fz,nx,ny,nz\n"
+                                  "0,0,0,-50,0,0,0\n"           // pulls
+                                  "0.01,450,0,588.6,0,0,0\n"    // shear beyond μ = 0.7
+                                  "0.02,0,0,588.6,0,150,0\n");  // ZMP 0.25 m behind the heels
+  const CliRun r = run("solve " + kStack + " --wrenches " + csv + " --quiet");
+  ASSERT_EQ(r.code, 2) << r.err;
+  forcedist::Registries registries = forcedist::test::builtinRegistries();
+  forcedist::Stack stack = forcedist::loadStack(kStack, registries);
+  const auto rows = forcedist::readWrenchSeries(csv, stack.reference_point);
+  std::istringstream lines(r.out);
+  std::string line;
+  size_t k = 0;
+  while (std::getline(lines, line)) {
+    ASSERT_LT(k, rows.size());
+    const auto at = line.find("\"certificate\":[");
+    ASSERT_NE(at, std::string::npos) << line;
+    forcedist::Vector6d y;
+    const char* p = line.c_str() + at + 15;
+    for (int i = 0; i < 6; ++i) {
+      char* end = nullptr;
+      y[i] = std::strtod(p, &end);
+      p = end + 1;  // past the comma
+    }
+    stack.program->setWrench(rows[k].wrench);
+    EXPECT_GT(forcedist::infeasibilityMargin(*stack.program, y), 0) << line;
+    ++k;
+  }
+  EXPECT_EQ(k, rows.size());
 }

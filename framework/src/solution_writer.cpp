@@ -25,6 +25,15 @@ std::string torque(double v) {
   return buf;
 }
 
+// A certificate keeps every bit (17 digits): near the boundary of the
+// certificate set, the sign of its margin depends on the last ones.
+std::string exact(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
 std::string jsonString(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
@@ -60,7 +69,11 @@ class JsonlWriter final : public SolutionWriter {
     if (s.reason && *s.reason) o += ",\"reason\":" + jsonString(s.reason);
     o += ",\"objective\":" + num(s.objective) + ",\"iterations\":" + std::to_string(s.iterations) +
          ",\"solve_us\":" + num(s.solve_us) + ",\"wrench_residual\":" + num(s.wrench_residual);
-    if (s.has_certificate) o += ",\"certificate\":" + jsonVector(s.certificate);
+    if (s.has_certificate) {
+      o += ",\"certificate\":[";
+      for (int k = 0; k < 6; ++k) o += (k ? "," : "") + exact(s.certificate[k]);
+      o += "]";
+    }
     o += ",\"contacts\":{";
     for (size_t c = 0; c < program_.contacts().size(); ++c) {
       const ContactModel& contact = program_.contacts()[c];
