@@ -5,13 +5,16 @@ namespace forcedist::objectives {
 namespace {
 
 // Contact Vertices (polygon, point): Q_i maps contact i's stacked local forces
-// to the moment about its effort point a, so the term is Σ ||Q_i f_i||² with
-// constant Hessian 2 Q_iᵀQ_i (paper eq. 17).
+// to the moment about its effort point a, so the term is Σ τᵀWτ = Σ ||W^½ Q_i
+// f_i||² with constant Hessian 2 Q_iᵀ W Q_i (paper eq. 17 with W = I). W =
+// diag(axis_weights) weighs the moment about each local axis (roll, pitch,
+// yaw of an ankle), as controllers that penalise them unequally do.
 // Foot CoPs (surface): τ = (c − a) × f + n_z ẑ with the CoP c a variable
-// (paper eq. 11): bilinear, so ||τ||² is not convex.
+// (paper eq. 11): bilinear, so τᵀWτ is not convex.
 class AnkleEffort final : public ObjectiveTerm {
  public:
-  explicit AnkleEffort(std::vector<std::string> names) : names_(std::move(names)) {}
+  AnkleEffort(std::vector<std::string> names, const Vector3d& axis_weights)
+      : names_(std::move(names)), weights_(axis_weights) {}
   bool isQuadratic() const override { return surfaces_.empty(); }
   bool isConvex() const override { return surfaces_.empty(); }
 
@@ -37,6 +40,7 @@ class AnkleEffort final : public ObjectiveTerm {
       block.Q.resize(3, 3 * contact.numForces());
       for (int j = 0; j < contact.numForces(); ++j)
         block.Q.block<3, 3>(0, 3 * j) = skew(contact.forcePoints()[j] - *contact.effortPoint());
+      block.Q = weights_.cwiseSqrt().asDiagonal() * block.Q;  // W^½ Q
       block.hessian = 2.0 * block.Q.transpose() * block.Q;
       blocks_.push_back(std::move(block));
     }
@@ -59,7 +63,8 @@ class AnkleEffort final : public ObjectiveTerm {
       const Vector3d f = v.head<3>();
       const Vector3d d(v[3] - b.effort_point.x(), v[4] - b.effort_point.y(), -b.effort_point.z());
       const Vector3d tau = d.cross(f) + Vector3d(0, 0, v[5]);
-      value += tau.squaredNorm();
+      const Vector3d weighted = weights_.cwiseProduct(tau);  // W τ
+      value += tau.dot(weighted);
       if (!gradient && !hessian) continue;
       // J = ∂τ/∂[f, cop_x, cop_y, n_z] = [skew(d) | x̂ × f | ŷ × f | ẑ]
       Eigen::Matrix<double, 3, 6> J;
@@ -67,11 +72,12 @@ class AnkleEffort final : public ObjectiveTerm {
       J.col(3) = Vector3d::UnitX().cross(f);
       J.col(4) = Vector3d::UnitY().cross(f);
       J.col(5) = Vector3d::UnitZ();
-      if (gradient) gradient->segment<6>(b.offset).noalias() = 2.0 * J.transpose() * tau;
+      if (gradient) gradient->segment<6>(b.offset).noalias() = 2.0 * J.transpose() * weighted;
       if (hessian) {
-        // 2 JᵀJ + 2 Σ_k τ_k ∇²τ_k; ∂²τ/∂c_x∂f = skew(x̂), so the f–c_x block is −2 x̂ × τ.
-        Eigen::Matrix<double, 6, 6> H = 2.0 * J.transpose() * J;
-        const Vector3d hx = -2.0 * Vector3d::UnitX().cross(tau), hy = -2.0 * Vector3d::UnitY().cross(tau);
+        // 2 JᵀWJ + 2 Σ_k (Wτ)_k ∇²τ_k; ∂²τ/∂c_x∂f = skew(x̂), so the f–c_x block is −2 x̂ × Wτ.
+        const Eigen::Matrix<double, 3, 6> Jw = weights_.cwiseSqrt().asDiagonal() * J;  // W^½ J: JᵀWJ exactly symmetric
+        Eigen::Matrix<double, 6, 6> H = 2.0 * Jw.transpose() * Jw;
+        const Vector3d hx = -2.0 * Vector3d::UnitX().cross(weighted), hy = -2.0 * Vector3d::UnitY().cross(weighted);
         H.block<3, 1>(0, 3) += hx;
         H.block<1, 3>(3, 0) += hx.transpose();
         H.block<3, 1>(0, 4) += hy;
@@ -93,6 +99,7 @@ class AnkleEffort final : public ObjectiveTerm {
     Vector3d effort_point;
   };
   std::vector<std::string> names_;
+  Vector3d weights_;
   std::vector<Block> blocks_;
   std::vector<SurfaceBlock> surfaces_;
 };
@@ -103,9 +110,15 @@ TermPlugin ankleEffortPlugin() {
   TermPlugin plugin;
   plugin.name = "ankle_effort";
   plugin.doc = "squared moment of each contact's wrench about its effort_point (paper eq. 17; eq. 11 for surface contacts), N²m²";
-  plugin.params = {contactsParam("every contact with an effort_point")};
+  ParamSpec weights = optionalParam("axis_weights", ParamType::vec3,
+                                    "weights of the moment about the contact's local x, y, z axes (each ≥ 0, one > 0)");
+  weights.default_value = Vector3d(1, 1, 1);
+  plugin.params = {contactsParam("every contact with an effort_point"), weights};
   plugin.build = [](const Params& params) {
-    return std::make_shared<AnkleEffort>(params.stringList("contacts"));
+    const Vector3d w = params.vec3("axis_weights");
+    if ((w.array() < 0).any() || w.maxCoeff() <= 0)
+      throw ParamError("axis_weights", "expected weights ≥ 0, at least one of them > 0");
+    return std::make_shared<AnkleEffort>(params.stringList("contacts"), w);
   };
   return plugin;
 }

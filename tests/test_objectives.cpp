@@ -7,6 +7,7 @@
 #include <random>
 
 #include "forcedist/derivative_check.hpp"
+#include "forcedist/error.hpp"
 #include "forcedist/program.hpp"
 #include "test_support.hpp"
 
@@ -131,6 +132,46 @@ TEST(AnkleEffort, IsTheSquaredMomentAboutEachEffortPoint) {
   double value = 0;
   ASSERT_TRUE(program.evalObjective(x, ws, value, nullptr, nullptr));
   EXPECT_NEAR(value, 2.5 * expected, 1e-9 * expected);
+}
+
+TEST(AnkleEffort, AxisWeightsWeighTheMomentAboutEachLocalAxis) {
+  Registries registries = test::builtinRegistries();
+  const auto& plugin = registries.objectives.get("ankle_effort");
+  Params params = defaults(plugin.params);
+  const Vector3d w(2.0, 0.5, 0.1);
+  params.set("axis_weights", w);
+  TermItem item{"ankle_effort", "ankle_effort", 1.0, plugin.build(params)};
+  Program program(mixedContacts(), {item});
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-100, 100);
+  VectorXd x(program.numVariables());
+  for (int i = 0; i < x.size(); ++i) x[i] = u(rng);
+  double expected = 0;
+  for (size_t c = 0; c < program.contacts().size(); ++c) {
+    const ContactModel& contact = program.contacts()[c];
+    if (!contact.effortPoint()) continue;
+    Vector3d moment = Vector3d::Zero();
+    for (int j = 0; j < contact.numForces(); ++j)
+      moment += (contact.forcePoints()[j] - *contact.effortPoint())
+                    .cross(Vector3d(x.segment<3>(program.contactOffset(static_cast<int>(c)) + 3 * j)));
+    expected += moment.dot(w.cwiseProduct(moment));
+  }
+  Program::Workspace ws = program.makeWorkspace();
+  double value = 0;
+  ASSERT_TRUE(program.evalObjective(x, ws, value, nullptr, nullptr));
+  EXPECT_NEAR(value, expected, 1e-9 * expected);
+  const ObjectiveTerm& term = *program.terms()[0].term;
+  VectorXd local(term.localSize());
+  for (int i = 0; i < local.size(); ++i) local[i] = u(rng);
+  const DerivativeReport r = checkDerivatives(term, local);
+  EXPECT_LT(r.gradient_error, 1e-7);
+  EXPECT_LT(r.hessian_error, 1e-7);
+  EXPECT_GT(r.min_eigenvalue, -1e-12);  // still convex
+
+  for (const Vector3d& bad : {Vector3d(-1, 1, 1), Vector3d(0, 0, 0)}) {
+    params.set("axis_weights", bad);
+    EXPECT_THROW(plugin.build(params), ParamError);
+  }
 }
 
 TEST(ForceNorm, CoversOnlyTheListedContacts) {

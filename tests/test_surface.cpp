@@ -159,6 +159,19 @@ TEST(SurfaceContact, AnkleEffortDerivativesMatchFiniteDifferencesAndItIsNotConve
   // The bilinear CoP × force terms give the Hessian negative curvature: the
   // isConvex() flag that keeps interior_point away is true to the term.
   EXPECT_LT(most_negative, -1e-3);
+
+  // The same with a weight per moment axis.
+  std::string yaml = footCopsYaml(rng, false, "{type: ipopt}");
+  yaml.replace(yaml.find("{type: ankle_effort}"), 20, "{type: ankle_effort, axis_weights: [2.0, 0.5, 0.1]}");
+  Stack weighted = test::stackFromYaml(yaml, registries);
+  for (int trial = 0; trial < 100; ++trial) {
+    const VectorXd x = randomAdmissible(rng, *weighted.program, trial < 50 ? 1.0 : 800.0);
+    const DerivativeReport r = checkDerivatives(*weighted.program->terms()[0].term, x);
+    ASSERT_TRUE(r.evaluated && r.outputs_written);
+    EXPECT_LT(r.gradient_error, 1e-6);
+    EXPECT_LT(r.hessian_error, 1e-6);
+    EXPECT_EQ(r.asymmetry, 0.0);
+  }
 }
 
 TEST(SurfaceContact, InteriorPointAnswersNotApplicableWithTheReason) {
