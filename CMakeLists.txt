@@ -13,7 +13,9 @@ option(FORCEDIST_BUILD_TESTS "Build the GoogleTest suites and benchmarks" ON)
 option(FORCEDIST_WERROR "Treat the project's warnings as errors (CI builds with it)" OFF)
 option(FORCEDIST_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(FORCEDIST_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # Undefined behaviour stops a test (halt_on_error in the tests' UBSAN_OPTIONS)
+  # unless tests/sanitizers/ubsan.supp lists it as a third-party header's.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
   # Eigen stops trusting malloc's alignment under AddressSanitizer and frees
   # through its own header, while DART and Ipopt, built without it, hand over

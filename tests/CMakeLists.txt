@@ -22,7 +22,17 @@ function(forcedist_test name)
     FORCEDIST_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:forcedist_shear_penalty>")
   add_dependencies(${name} forcedist forcedist_shear_penalty forcedist_broken_no_entry
                    forcedist_broken_wrong_abi forcedist_broken_throws forcedist_broken_duplicate)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${ARGN})
+  cmake_parse_arguments(ARG "" "" "PROPERTIES" ${ARGN})
+  set(properties ${ARG_PROPERTIES})
+  if(FORCEDIST_SANITIZE)
+    list(APPEND properties ENVIRONMENT
+      "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/ubsan.supp")
+  endif()
+  if(properties)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 forcedist_test(test_polygon)

@@ -30,7 +30,9 @@ inline void countAllocation() {
 #if defined(__SANITIZE_ADDRESS__)
 // AddressSanitizer owns malloc and operator new: count through its allocation
 // hook instead of replacing them.
-#include <sanitizer/allocator_interface.h>
+// (Declared here: GCC ships the runtime, not the header.)
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, size_t),
+                                                          void (*free_hook)(const volatile void*));
 namespace {
 void onAllocation(const volatile void*, size_t) { countAllocation(); }
 void onRelease(const volatile void*) {}
