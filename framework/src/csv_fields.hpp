@@ -121,4 +121,10 @@ inline Header readHeader(std::istream& in, int& line_number, const std::string& 
   return header;
 }
 
+/// ConfigError unless the series held a row after its header (a header
+/// alone would otherwise run as "all solved").
+inline void requireRows(bool any, const std::string& source, const Header& header) {
+  if (!any) throw ConfigError(source + ": no data rows after the header (line " + std::to_string(header.line) + ")");
+}
+
 }  // namespace forcedist::csv

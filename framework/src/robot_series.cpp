@@ -120,8 +120,7 @@ std::vector<RobotRow> parseRobotSeries(const std::string& text, const std::strin
     row.acceleration.base_angular = acceleration.tail<3>();
     rows.push_back(row);
   }
-  if (rows.empty())
-    throw ConfigError(source + ": no data rows after the header (line " + std::to_string(parsed.line) + ")");
+  csv::requireRows(!rows.empty(), source, parsed);
   return rows;
 }
 

@@ -75,8 +75,7 @@ std::vector<WrenchRow> parseWrenchSeries(const std::string& text, const std::str
     for (int k = 0; ok && refs == 3 && k < 3; ++k) ok = read(ref_names[k], row.wrench.reference_point[k]);
     rows.push_back(row);
   }
-  if (rows.empty())
-    throw ConfigError(source + ": no data rows after the header (line " + std::to_string(parsed.line) + ")");
+  csv::requireRows(!rows.empty(), source, parsed);
   return rows;
 }
 
