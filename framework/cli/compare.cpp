@@ -209,8 +209,8 @@ int runCompare(const CompareOptions& opt) {
   }
   table += "\n" + formulationTable(runs);
   std::cout << table;
-  std::cout.flush();
-  if (!std::cout) throw OutputError("standard output: writing failed (disk full, or the stream was closed)");
+  OutputFile console("", {}, true);  // the table went to standard output: check it got there
+  console.finish();
   if (table_file.enabled()) {
     table_file.stream() << "Series: `" << series_path << "`\n\n" << table;
     table_file.finish();

@@ -251,7 +251,7 @@ int runPlugins(const std::vector<std::string>& libraries) {
   for (const std::string& library : libraries) {
     try {
       loadPlugin(library, registries);
-    } catch (const std::exception& e) {  // the user's input, as the same library in a config's plugins: is
+    } catch (const std::exception& e) {  // a bad library is bad input here as in a config's plugins:
       throw ConfigError(std::string("--load: ") + e.what());
     }
   }
