@@ -10,8 +10,9 @@
 
 namespace forcedist::objectives {
 
-/// Indices of the named contacts (ParamError on an unknown or repeated name), or
-/// of every contact that `by_default` accepts when `names` is empty.
+/// Indices of the named contacts (ParamError on an unknown or repeated name;
+/// a contact switched off in this program is left out), or of every contact
+/// that `by_default` accepts when `names` is empty.
 inline std::vector<int> selectContacts(const TermBinder& binder,
                                        const std::vector<std::string>& names,
                                        const std::function<bool(const ContactModel&)>& by_default) {
@@ -22,6 +23,7 @@ inline std::vector<int> selectContacts(const TermBinder& binder,
     return selected;
   }
   for (const std::string& name : names) {
+    if (binder.isSwitchedOff(name)) continue;
     const int index = binder.findContact(name);
     if (index < 0) {
       std::string known;

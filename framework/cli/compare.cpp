@@ -154,7 +154,7 @@ int runCompare(const CompareOptions& opt) {
         continue;
       }
       program.setWrench(row.wrench);
-      const Status status = solveInstance(program, *run.stack.solver, solution);
+      const Status status = solveStackInstance(run.stack, row.t, solution);
       ++run.counts[status];
       summary.add(solution);
       if (!isFeasible(status)) continue;

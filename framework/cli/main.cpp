@@ -14,6 +14,7 @@
 #include "output_file.hpp"
 #include "serve.hpp"
 #include "simulate.hpp"
+#include "forcedist/activity_series.hpp"
 #include "forcedist/error.hpp"
 #include "forcedist/plugin_loader.hpp"
 #include "forcedist/robot_series.hpp"
@@ -69,6 +70,10 @@ int runSolve(const SolveOptions& opt) {
     wrench_rows = readWrenchSeries(series_path, stack.reference_point);
     for (const WrenchRow& r : wrench_rows) rows.push_back({r.line, r.t, r.error});
   }
+  // Contact switching's `NAME.active` columns, by line (a stack without switchable contacts refuses them).
+  const std::vector<ActivityRow> activity = readActivitySeries(series_path, program);
+  std::map<int, const ActivityRow*> activity_at;
+  for (const ActivityRow& a : activity) activity_at[a.line] = &a;
   auto prepare = [&](size_t i) {
     if (stack.binding)
       stack.binding->apply(robot_rows[i].state, robot_rows[i].acceleration, stack.reference_point, program);
@@ -111,9 +116,12 @@ int runSolve(const SolveOptions& opt) {
   for (size_t i = 0; i < rows.size(); ++i) {
     const InputRow& row = rows[i];
     trace.t.push_back(row.t);
-    if (!row.error.empty()) {
-      std::cerr << series_path << ':' << row.error << '\n';
-      writer->writeBadRow(row.t, row.line, row.error);
+    const auto switches = activity_at.find(row.line);
+    const ActivityRow* switched = switches == activity_at.end() ? nullptr : switches->second;
+    const std::string& error = row.error.empty() && switched ? switched->error : row.error;
+    if (!error.empty()) {
+      std::cerr << series_path << ':' << error << '\n';
+      writer->writeBadRow(row.t, row.line, error);
       ++bad_rows;
       ++counts[Status::invalid_input];
       for (size_t c = 0; c < program.contacts().size(); ++c) {
@@ -123,8 +131,11 @@ int runSolve(const SolveOptions& opt) {
       progress.update(i + 1);
       continue;
     }
+    if (switched)
+      for (size_t c = 0; c < switched->active.size(); ++c)
+        if (switched->active[c] >= 0) stack.switching->setActive(static_cast<int>(c), switched->active[c] == 1);
     prepare(i);
-    const Status status = solveInstance(program, *stack.solver, solution);
+    const Status status = solveStackInstance(stack, row.t, solution);
     ++counts[status];
     writer->write(row.t, row.line, solution);
     if (publisher) publisher->publish(solution, i + 1, static_cast<std::int64_t>(std::llround(row.t * 1e9)));

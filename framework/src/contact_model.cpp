@@ -29,4 +29,11 @@ ContactModel::ContactModel(std::string type, ContactCommon common,
   }
 }
 
+ContactModel ContactModel::withNormalForceBounds(double min_normal_force, double max_normal_force) const {
+  ContactCommon common = common_;
+  common.min_normal_force = min_normal_force;
+  common.max_normal_force = max_normal_force;
+  return ContactModel(type_, std::move(common), points_, polygon_, extras_);
+}
+
 }  // namespace forcedist

@@ -14,8 +14,10 @@ namespace {
 class ProgramBinder final : public TermBinder {
  public:
   ProgramBinder(const std::vector<ContactModel>& contacts, const std::vector<int>& contact_offsets,
-                int first_free_variable, const std::string& term_name, const Robot* robot)
-      : robot_(robot),
+                int first_free_variable, const std::string& term_name, const Robot* robot,
+                const std::vector<std::string>& switched_off)
+      : switched_off_(switched_off),
+        robot_(robot),
         contacts_(contacts),
         offsets_(contact_offsets),
         next_variable_(first_free_variable),
@@ -23,6 +25,9 @@ class ProgramBinder final : public TermBinder {
 
   const std::vector<ContactModel>& contacts() const override { return contacts_; }
   const Robot* robot() const override { return robot_; }
+  bool isSwitchedOff(const std::string& name) const override {
+    return std::find(switched_off_.begin(), switched_off_.end(), name) != switched_off_.end();
+  }
 
   std::vector<int> local_to_global;
   std::vector<std::string> auxiliary_names;
@@ -50,6 +55,7 @@ class ProgramBinder final : public TermBinder {
   }
 
  private:
+  const std::vector<std::string>& switched_off_;
   const Robot* robot_;
   const std::vector<ContactModel>& contacts_;
   const std::vector<int>& offsets_;
@@ -60,8 +66,11 @@ class ProgramBinder final : public TermBinder {
 }  // namespace
 
 Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms,
-                 std::shared_ptr<const Robot> robot)
-    : contacts_(std::move(contacts)), terms_(std::move(terms)), robot_(std::move(robot)) {
+                 std::shared_ptr<const Robot> robot, std::vector<std::string> switched_off)
+    : contacts_(std::move(contacts)),
+      terms_(std::move(terms)),
+      switched_off_(std::move(switched_off)),
+      robot_(std::move(robot)) {
   if (robot_) {
     robot_instance_.tau = VectorXd::Zero(robot_->numDofs());
     robot_instance_.contact_jacobians.assign(contacts_.size(), Matrix6Xd::Zero(6, robot_->numDofs()));
@@ -108,6 +117,7 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
   }
 
   // Normal-force bounds are linear rows on Σ fz of the contact.
+  max_normal_row_.assign(contacts_.size(), -1);
   for (size_t c = 0; c < contacts_.size(); ++c) {
     const ContactModel& contact = contacts_[c];
     LinearRow sum;
@@ -127,6 +137,7 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
       LinearRow upper = sum;
       upper.rhs = contact.maxNormalForce();
       upper.origin += ".max_normal_force";
+      max_normal_row_[c] = static_cast<int>(inequalities_.size());
       inequalities_.push_back(upper);
     }
   }
@@ -137,7 +148,7 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
     if (item.term->needsRobot() && !robot_)
       throw TermBindError(static_cast<int>(&item - terms_.data()), "type",
                           "term '" + item.name + "' needs a robot: add `robot: {urdf: …}` to the stack");
-    ProgramBinder binder(contacts_, contact_offsets_, num_variables_, item.name, robot_.get());
+    ProgramBinder binder(contacts_, contact_offsets_, num_variables_, item.name, robot_.get(), switched_off_);
     try {
       item.term->bind(binder);
     } catch (const ParamError& e) {
@@ -212,6 +223,11 @@ bool Program::isQuadratic() const {
 void Program::setWrench(const Wrench& wrench) {
   wrench_ = wrench;
   updateTarget();
+}
+
+void Program::setNormalForceLimit(int contact, double newton) noexcept {
+  if (contact >= 0 && contact < static_cast<int>(contacts_.size()) && max_normal_row_[contact] >= 0)
+    inequalities_[max_normal_row_[contact]].rhs = newton;
 }
 
 void Program::setPose(int contact, const Pose& pose) {

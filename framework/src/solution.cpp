@@ -18,6 +18,15 @@ const char* toString(Status status) {
   return "unknown";
 }
 
+const char* toString(ContactPhase phase) {
+  switch (phase) {
+    case ContactPhase::off: return "off";
+    case ContactPhase::ramping: return "ramping";
+    case ContactPhase::on: return "on";
+  }
+  return "unknown";
+}
+
 Solution makeSolution(const Program& program) {
   Solution s;
   s.x = VectorXd::Zero(program.numVariables());

@@ -2,7 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -40,6 +42,13 @@ const std::vector<ParamSpec>& commonContactParams() {
     s.push_back(optionalParam("effort_point", ParamType::vec3,
                               "point whose moment ankle_effort penalises (e.g. ankle), local frame, m; "
                               "or {joint: NAME}, that joint's origin (needs `robot:`)"));
+    s.push_back(boolParam("switchable", false,
+                          "may be made and broken per instance (a series' NAME.active column, a request's "
+                          "active flag); docs/switching.md"));
+    s.push_back(nonNegativeNumber("ramp_time", 0.0,
+                                  "s over which a made or broken contact's normal force limit ramps between 0 "
+                                  "and its full value (> 0 makes the contact switchable)"));
+    s.push_back(boolParam("active", true, "a switchable contact's state before the first instance"));
     return s;
   }();
   return specs;
@@ -107,6 +116,52 @@ const std::vector<ParamSpec>& commonRobotParams() {
 }
 
 namespace {
+
+using TermFactory = std::function<std::shared_ptr<ObjectiveTerm>()>;
+
+/// The programs of contact switching's combinations: the stack's terms, built
+/// afresh, over the contacts that are not off. A term left with nothing to act
+/// on (its contacts all off) is left out of that combination; a combination
+/// with no term left cannot be solved and says so.
+ContactSwitching::VariantFactory switchingVariants(const Program& stack_program, std::vector<TermFactory> terms,
+                                                   std::function<std::unique_ptr<Solver>()> solver_of,
+                                                   std::shared_ptr<const Robot> robot) {
+  std::vector<TermItem> items;  // names, types and weights (the terms themselves are rebuilt)
+  for (const TermItem& item : stack_program.terms()) items.push_back(TermItem{item.name, item.type, item.weight, nullptr});
+  return [items, terms, solver_of, robot](std::vector<ContactModel> contacts, std::vector<std::string> off) {
+    std::string off_list;
+    for (const std::string& name : off) off_list += (off_list.empty() ? "" : ", ") + name;
+    const std::string when = off.empty() ? std::string("while ramping") : "with " + off_list + " off";
+    std::vector<bool> dropped(items.size(), false);
+    ContactSwitching::Variant variant;
+    for (;;) {
+      std::vector<TermItem> fresh;
+      std::vector<size_t> original;
+      for (size_t k = 0; k < items.size(); ++k)
+        if (!dropped[k]) {
+          fresh.push_back(items[k]);
+          fresh.back().term = terms[k]();
+          original.push_back(k);
+        }
+      if (fresh.empty()) {
+        variant.why_not = when + ", no objective term has a contact left to act on";
+        return variant;
+      }
+      try {
+        variant.program = std::make_unique<Program>(contacts, std::move(fresh), robot, off);
+        break;
+      } catch (const TermBindError& e) {
+        dropped[original[static_cast<size_t>(e.term())]] = true;
+      }
+    }
+    variant.solver = solver_of();
+    if (std::string why = variant.solver->whyNotApplicable(*variant.program); !why.empty())
+      variant.why_not = when + ", the solver cannot take the program: " + why;
+    else
+      variant.solver->setup(*variant.program);
+    return variant;
+  };
+}
 
 std::string childPath(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
@@ -452,7 +507,7 @@ Stack Loader::load(const YAML::Node& root) {
     specs.insert(specs.end(), plugin.params.begin(), plugin.params.end());
     if (node["name"] && node["name"].IsScalar()) path += " (" + node["name"].Scalar() + ")";
     // `offset:` and `effort_point: {joint: …}` are maps: read here, not as parameters.
-    const Params params = readParamsExcept(node, specs, path, [](const std::string& key, const YAML::Node& value) {
+    Params params = readParamsExcept(node, specs, path, [](const std::string& key, const YAML::Node& value) {
       return key == "offset" || (key == "effort_point" && value.IsMap());
     });
 
@@ -482,6 +537,12 @@ Stack Loader::load(const YAML::Node& root) {
       if (common.max_normal_force < common.min_normal_force)
         fail(node["max_normal_force"], path + ".max_normal_force", "must be ≥ min_normal_force");
     }
+    common.ramp_time = params.number("ramp_time");
+    common.switchable = params.boolean("switchable") || common.ramp_time > 0;
+    params.set("switchable", common.switchable);  // as the composed stack shows it
+    common.active = params.boolean("active");
+    if (!common.active && !common.switchable)
+      fail(node["active"], path + ".active", "a contact that starts inactive must be switchable (switchable: true)");
     if (params.has("effort_point")) common.effort_point = params.vec3("effort_point");
     if (node["effort_point"] && node["effort_point"].IsMap()) {
       if (attachments.empty() || !params.has("link"))
@@ -509,6 +570,7 @@ Stack Loader::load(const YAML::Node& root) {
   if (!objectives || !objectives.IsSequence() || objectives.size() == 0)
     fail(objectives ? objectives : root, "objectives", "expected a non-empty list of objective terms");
   std::vector<TermItem> items;
+  std::vector<std::function<std::shared_ptr<ObjectiveTerm>()>> term_factories;  // fresh terms for switching's programs
   std::set<std::string> term_names;
   for (size_t i = 0; i < objectives.size(); ++i) {
     const YAML::Node node = objectives[i];
@@ -527,6 +589,7 @@ Stack Loader::load(const YAML::Node& root) {
            "duplicate term name '" + item.name + "' (give the second one a `name:`)");
     item.weight = params.number("weight");
     item.term = buildAt(node, path, [&] { return plugin.build(params); });
+    term_factories.push_back([build = plugin.build, params] { return build(params); });
     description << "term " << item.name << ": " << type << ";";
     describeParams(description, specs, params, {"type", "name"});
     description << '\n';
@@ -559,11 +622,29 @@ Stack Loader::load(const YAML::Node& root) {
     fail(solver_map, "solver.type", "solver '" + type + "' cannot take this stack: " + why);
   stack.solver->setup(*stack.program);
   stack.solver_type = type;
+  const auto& all_contacts = stack.program->contacts();
+  if (std::any_of(all_contacts.begin(), all_contacts.end(), [](const ContactModel& c) { return c.common().switchable; })) {
+    try {
+      stack.switching = std::make_unique<ContactSwitching>(
+          *stack.program, switchingVariants(*stack.program, term_factories,
+                                            [build = plugin.build, params] { return build(params); }, stack.robot));
+    } catch (const std::exception& e) {
+      fail(contacts, "contacts", std::string("contact switching: ") + e.what());
+    }
+  }
   description << "solver " << type << ":";
   describeParams(description, specs, params, {"type"});
   description << '\n';
 
   const Program& program = *stack.program;
+  if (stack.switching) {
+    description << "switching:";
+    for (const ContactModel& c : program.contacts())
+      if (c.common().switchable)
+        description << ' ' << c.name() << " (ramp_time " << c.common().ramp_time << " s, starts "
+                    << (c.common().active ? "on" : "off") << ')';
+    description << "; " << stack.switching->numVariants() << " programs\n";
+  }
   description << "program: " << program.numVariables() << " variables ("
               << program.numForceVariables() << " of the contacts, "
               << program.numVariables() - program.numForceVariables() << " auxiliary), "
@@ -576,6 +657,11 @@ Stack Loader::load(const YAML::Node& root) {
 }
 
 }  // namespace
+
+Status solveStackInstance(Stack& stack, double t, Solution& solution) noexcept {
+  if (stack.switching) return stack.switching->solve(*stack.program, t, solution);
+  return solveInstance(*stack.program, *stack.solver, solution);
+}
 
 Stack loadStackFromString(const std::string& text, const std::string& source_name,
                           const std::string& base_dir, Registries& registries) {

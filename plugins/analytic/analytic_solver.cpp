@@ -23,7 +23,7 @@ struct AnalyticOptions {
 // A linear row flattened at setup, with the words for when it fails.
 struct Row {
   int begin = 0, end = 0;  // into indices_/coefficients_
-  double rhs = 0;
+  int row = 0;             // into Program::inequalities(): its rhs is read per solve
   const char* reason = "";
 };
 
@@ -62,7 +62,7 @@ class AnalyticSolver final : public Solver {
         coefficients_.push_back(row.coefficients[k]);
       }
       r.end = static_cast<int>(indices_.size());
-      r.rhs = row.rhs;
+      r.row = static_cast<int>(&row - program.inequalities().data());
       const bool metres = program.isLengthVariable(row.indices.front());
       r.reason = metres ? "a CoP of the closed form lies outside its foot"
                  : row.origin.find("torsion") != std::string::npos
@@ -142,7 +142,8 @@ class AnalyticSolver final : public Solver {
     for (const Row& row : rows_) {
       double value = 0;
       for (int k = row.begin; k < row.end; ++k) value += coefficients_[k] * x[indices_[k]];
-      if (value > row.rhs + kExact * std::max(1.0, std::abs(row.rhs))) return row.reason;
+      const double rhs = program.inequalities()[static_cast<size_t>(row.row)].rhs;
+      if (value > rhs + kExact * std::max(1.0, std::abs(rhs))) return row.reason;
     }
     exact_ = shear <= kExact * f.z() && std::abs(twist) <= kExact * f.z() * lever &&
              std::abs(effort_[0].z()) <= kExact && std::abs(effort_[1].z()) <= kExact;

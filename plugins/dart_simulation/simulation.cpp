@@ -122,7 +122,7 @@ class Run {
       acceleration.base_angular = root->getAngularAcceleration();
       acceleration.joints = qdd.tail(nj);
       s_.stack.binding->apply(state, acceleration, s_.stack.reference_point, program_);
-      const Status status = solveInstance(program_, *s_.stack.solver, solution);
+      const Status status = solveStackInstance(s_.stack, t, solution);
       if (isFeasible(status)) {
         applied_joint = solution.joint_torques;
         have_torques = true;

@@ -40,7 +40,6 @@ struct InequalityRow {
   int block = 0;
   std::vector<int> positions;
   std::vector<double> coefficients;
-  double rhs = 0;
 };
 
 struct ConeSlot {
@@ -303,7 +302,6 @@ void InteriorPointSolver::setup(const Program& program) {
     r.block = kkt_.blockOf(row.indices.front());
     for (int i : row.indices) r.positions.push_back(kkt_.positionOf(i));
     r.coefficients = row.coefficients;
-    r.rhs = row.rhs;
     lin_.push_back(std::move(r));
   }
   // The terms' equality rows are constant columns of A.
@@ -379,7 +377,7 @@ void InteriorPointSolver::setScaling(const Program& program) {
   }
   b_.head<6>() = w / F_;
   for (int e = 0; e < num_eq_; ++e) b_[6 + e] = eq_[e].rhs / F_;
-  for (int l = 0; l < num_lin_; ++l) h_[l] = lin_[l].rhs / F_;
+  for (int l = 0; l < num_lin_; ++l) h_[l] = program.inequalities()[static_cast<size_t>(l)].rhs / F_;
 }
 
 // φ̃ and ∇φ̃ at x̃ (and the Hessian blocks in original units when asked).

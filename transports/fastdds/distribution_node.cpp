@@ -36,7 +36,7 @@ struct DistributionNode::Impl {
         last_sequence.emplace(writer_guid, request.sequence_number());  // a new controller: once
       else
         last->second = request.sequence_number();
-      solveInstance(*stack.program, *stack.solver, solution);
+      solveStackInstance(stack, static_cast<double>(request.stamp_ns()) * 1e-9, solution);
       toMessage(*stack.program, solution, message);
     } else {
       ++counters.invalid;

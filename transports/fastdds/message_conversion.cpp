@@ -50,6 +50,8 @@ void toMessage(const Program& program, const Solution& s, forcedist::msg::Soluti
     out.cop()[0] = r.cop.x();
     out.cop()[1] = r.cop.y();
     out.cop_margin(r.cop_margin);
+    out.phase(static_cast<std::uint8_t>(r.phase));
+    out.normal_force_limit(r.normal_force_limit);
     for (size_t j = 0; j < r.point_forces.size(); ++j)
       for (int k = 0; k < 3; ++k) out.vertex_forces()[3 * j + static_cast<size_t>(k)] = r.point_forces[j][k];
   }
@@ -67,32 +69,44 @@ RequestApplier::RequestApplier(Stack& stack) : stack_(stack) {
 
 bool RequestApplier::apply(const forcedist::msg::Request& r, std::string& reason) {
   Program& program = *stack_.program;
-  if (stack_.binding && !r.contacts().empty()) {
-    reason = "this stack's contacts sit on its robot's links: send the robot's state, not contact poses";
-    return false;
-  }
-  for (const forcedist::msg::ContactState& c : r.contacts()) {
-    int index = -1;
-    for (size_t k = 0; k < program.contacts().size(); ++k)
-      if (program.contacts()[k].name() == c.name()) index = static_cast<int>(k);
-    if (index < 0) {
-      reason = "unknown contact '" + c.name() + "'";
-      return false;
-    }
-    if (!c.active()) {
-      reason = "contact '" + c.name() + "': active = false (making and breaking contacts) is not supported by this node";
-      return false;
-    }
+  // Every contact entry is checked before any is applied: a refused request changes nothing.
+  auto poseOf = [](const forcedist::msg::ContactState& c) {
     Pose pose;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) pose.rotation(i, j) = c.rotation()[static_cast<size_t>(3 * i + j)];
     pose.position = vec3(c.position());
+    return pose;
+  };
+  auto indexOf = [&](const std::string& name) {
+    for (size_t k = 0; k < program.contacts().size(); ++k)
+      if (program.contacts()[k].name() == name) return static_cast<int>(k);
+    return -1;
+  };
+  for (const forcedist::msg::ContactState& c : r.contacts()) {
+    const int index = indexOf(c.name());
+    if (index < 0) {
+      reason = "unknown contact '" + c.name() + "'";
+      return false;
+    }
+    if (!c.active() && !(stack_.switching && stack_.switching->isSwitchable(index))) {
+      reason = "contact '" + c.name() + "': active = false needs a switchable contact (switchable: true or a ramp_time in the stack)";
+      return false;
+    }
+    // A broken contact's pose is not read; with a robot the links give every pose.
+    if (!c.active() || stack_.binding) continue;
+    const Pose pose = poseOf(c);
     if (!pose.isFinite() || !pose.isRotationValid(kUnitTolerance)) {
       reason = "contact '" + c.name() + "': a pose with NaN or Inf, or a rotation that is not orthonormal";
       return false;
     }
-    program.setPose(index, pose);
   }
+  auto applyContacts = [&] {  // once the rest of the request is in
+    for (const forcedist::msg::ContactState& c : r.contacts()) {
+      const int index = indexOf(c.name());
+      if (stack_.switching) stack_.switching->setActive(index, c.active());
+      if (c.active() && !stack_.binding) program.setPose(index, poseOf(c));
+    }
+  };
   if (stack_.binding) {
     if (!r.has_robot_state()) {
       reason = "this stack has a robot: send its state and accelerations (has_robot_state)";
@@ -122,6 +136,7 @@ bool RequestApplier::apply(const forcedist::msg::Request& r, std::string& reason
       reason = "the robot state or accelerations hold NaN or Inf";
       return false;
     }
+    applyContacts();
     return true;
   }
   if (r.has_robot_state()) {
@@ -137,6 +152,7 @@ bool RequestApplier::apply(const forcedist::msg::Request& r, std::string& reason
     return false;
   }
   program.setWrench(w);
+  applyContacts();
   return true;
 }
 

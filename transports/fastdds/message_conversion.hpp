@@ -16,10 +16,12 @@ void prepareSolutionMessage(const Program& program, forcedist::msg::Solution& me
 void toMessage(const Program& program, const Solution& solution, forcedist::msg::Solution& message);
 
 /// Makes `request` the stack's next instance: its wrench (or, with a robot,
-/// its state and accelerations) and its contacts' poses. Returns false with
-/// `reason` (static text or the stack's names) when the request is malformed:
-/// NaN or Inf, an unknown contact, wrong sizes, a rotation or quaternion that
-/// is not one, a robot state for a stack without a robot or the reverse.
+/// its state and accelerations), its contacts' poses (without a robot) and
+/// their active flags (contact switching). Returns false with `reason` (static
+/// text or the stack's names), and changes no contact, when the request is
+/// malformed: NaN or Inf, an unknown contact, active = false for a contact
+/// that is not switchable, wrong sizes, a rotation or quaternion that is not
+/// one, a robot state for a stack without a robot or the reverse.
 class RequestApplier {
  public:
   explicit RequestApplier(Stack& stack);

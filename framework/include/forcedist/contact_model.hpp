@@ -17,6 +17,12 @@ struct ContactCommon {
   double min_normal_force = 0.0;              ///< N, bound on the contact's total normal force
   double max_normal_force = std::numeric_limits<double>::infinity();  ///< N
   std::optional<Vector3d> effort_point;       ///< m, local frame (e.g. the ankle centre)
+  /// Contact switching (ContactSwitching): the contact may be made and broken
+  /// per instance; `ramp_time` s bring its normal force in and out gradually;
+  /// `active` is its state before the first instance.
+  bool switchable = false;
+  double ramp_time = 0;
+  bool active = true;
 };
 
 /// Variables a contact adds after its forces (the Foot CoPs form's CoP and
@@ -57,6 +63,9 @@ class ContactModel {
                std::optional<ConvexPolygon> polygon = std::nullopt, ContactExtras extras = {});
 
   const std::string& type() const { return type_; }
+  const ContactCommon& common() const { return common_; }
+  /// The same contact with other bounds on its total normal force (N).
+  ContactModel withNormalForceBounds(double min_normal_force, double max_normal_force) const;
   const std::string& name() const { return common_.name; }
   const Pose& pose() const { return common_.pose; }
   double friction() const { return common_.friction; }

@@ -23,6 +23,10 @@ class TermBinder {
   virtual const Robot* robot() const = 0;
   /// Index of the contact named `name`, or -1.
   int findContact(const std::string& name) const;
+  /// True for a contact of the stack that is switched off in this program
+  /// (ContactSwitching builds one program per set of active contacts): a term
+  /// given it by name leaves it out instead of failing.
+  virtual bool isSwitchedOff(const std::string& /*name*/) const { return false; }
   /// Adds contact `index`'s variables to x_local: its forces (3 per force point,
   /// local frame, N), then its extras (ContactModel::numVariables()).
   int useContactForces(int contact_index);

@@ -79,8 +79,10 @@ class Program {
  public:
   /// Binds every term (throws TermBindError) and builds A for the contacts' poses.
   /// `robot` (optional) is what terms that need one read at bind time.
+  /// `switched_off`: the stack's contacts left out of this program (contact
+  /// switching); terms that name them skip them (TermBinder::isSwitchedOff).
   Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms,
-          std::shared_ptr<const Robot> robot = nullptr);
+          std::shared_ptr<const Robot> robot = nullptr, std::vector<std::string> switched_off = {});
 
   // --- structure (fixed after construction) ---
   int numVariables() const { return num_variables_; }
@@ -94,6 +96,7 @@ class Program {
   /// Global indices of term k's local variables, in local order.
   const std::vector<int>& termIndices(int k) const { return term_indices_[k]; }
   const std::vector<LinearRow>& equalities() const { return equalities_; }
+  /// Solvers read the rows' rhs at every solve: setNormalForceLimit changes it.
   const std::vector<LinearRow>& inequalities() const { return inequalities_; }
   const std::vector<std::string>& variableNames() const { return variable_names_; }
   bool isQuadratic() const;
@@ -112,6 +115,12 @@ class Program {
   /// Moves contact `contact` (world pose) and updates its columns of A.
   void setPose(int contact, const Pose& pose);
   const Pose& pose(int contact) const { return poses_[contact]; }
+  /// Moves the upper bound on contact `contact`'s total normal force (N) for
+  /// this instance; the contact must have been built with a finite
+  /// max_normal_force (that is where its row comes from). Real-time path.
+  void setNormalForceLimit(int contact, double newton) noexcept;
+  /// True when contact `contact` has an upper normal-force row.
+  bool hasNormalForceLimit(int contact) const { return max_normal_row_[contact] >= 0; }
   const Wrench& wrench() const { return wrench_; }
   /// The robot's numbers of this instance (sized at construction; empty without a robot).
   RobotInstance& robotInstance() { return robot_instance_; }
@@ -171,6 +180,8 @@ class Program {
   std::vector<bool> is_length_;
   std::vector<double> start_values_;
   std::vector<BilinearEntry> bilinear_;
+  std::vector<int> max_normal_row_;  ///< per contact, its max_normal_force row in inequalities_ or -1
+  std::vector<std::string> switched_off_;
   int num_variables_ = 0;
   int num_force_variables_ = 0;
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,12 @@ const char* toString(Status status);
 /// True for statuses whose forces satisfy the constraints.
 inline bool isFeasible(Status s) { return s == Status::optimal || s == Status::suboptimal; }
 
+/// What a contact is doing in an instance (ContactSwitching): off carries
+/// nothing, ramping carries at most its normal_force_limit, on is unbounded
+/// by the switching (contacts that are not switchable are always on).
+enum class ContactPhase { off, ramping, on };
+const char* toString(ContactPhase phase);
+
 /// Per-contact output, in the contact's own frame.
 struct ContactResult {
   Vector3d force = Vector3d::Zero();   ///< net force, N
@@ -29,6 +36,9 @@ struct ContactResult {
   double cop_margin = 0;
   double normal_force = 0;             ///< Σ fz, N
   std::vector<Vector3d> point_forces;  ///< one per force point, in vertex order, N
+  ContactPhase phase = ContactPhase::on;
+  /// Upper bound on normal_force the switching imposed, N (∞ unless ramping, 0 when off).
+  double normal_force_limit = std::numeric_limits<double>::infinity();
 };
 
 /// Everything a solve produces. Preallocated by makeSolution(); solving only

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "forcedist/contact_switching.hpp"
 #include "forcedist/program.hpp"
 #include "forcedist/registry.hpp"
 #include "forcedist/robot_binding.hpp"
@@ -19,6 +20,9 @@ struct Stack {
   std::string solver_type;
   std::unique_ptr<Program> program;
   std::unique_ptr<Solver> solver;           ///< already set up for `program`
+  /// With switchable contacts: the programs of every combination of their
+  /// phases (solveStackInstance goes through it); null without.
+  std::unique_ptr<ContactSwitching> switching;
   std::string description;                  ///< the composed stack, every value resolved
   std::shared_ptr<Robot> robot;             ///< `robot:`; null without one
   std::unique_ptr<RobotBinding> binding;    ///< the contacts on the robot's links (with a robot)
@@ -28,6 +32,10 @@ struct Stack {
   /// `security` path is resolved against the config's folder.
   Params dds;
 };
+
+/// Solves the stack's current instance (the numbers in `program`) at time `t`
+/// (s), through its contact switching when it has one. Real-time path.
+Status solveStackInstance(Stack& stack, double t, Solution& solution) noexcept;
 
 /// Loads, validates and assembles a stack. Plugins listed under `plugins:` are
 /// loaded into `registries` first. Every error is a ConfigError starting with
