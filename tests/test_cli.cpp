@@ -45,6 +45,13 @@ std::string scratch(const std::string& name, const std::string& text) {
 
 const std::string kStack = std::string(FORCEDIST_SOURCE_DIR) + "/examples/stacks/double_support.yaml";
 
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  for (std::string field; std::getline(in, field, ',');) out.push_back(field);
+  return out;
+}
+
 int countLines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 }  // namespace
@@ -117,6 +124,45 @@ TEST(Cli, ReachingMotionWithTheDoubleSupportStackIsAllOptimal) {
   const CliRun r = run("solve " + kStack + " --quiet --out " + out);
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("4580 rows: 4580 optimal (interior_point)"), std::string::npos) << r.err;
+}
+
+TEST(Cli, ASeriesActiveColumnMakesAndBreaksAContactAndCsvRecordsItsPhase) {
+  // examples/stacks/hand_touch.yaml: right_hand.active is 1 from t = 0.5 to
+  // 1.5 s; its ramp (0.2 s, max_normal_force 150 N) moves the hand's bound by
+  // 7.5 N per 10 ms row.
+  const std::string stack = std::string(FORCEDIST_SOURCE_DIR) + "/examples/stacks/hand_touch.yaml";
+  const std::string out = std::string(FORCEDIST_BINARY_DIR) + "/test_cli_output/hand_touch.csv";
+  const CliRun r = run("solve " + stack + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("201 rows: 201 optimal"), std::string::npos) << r.err;
+  std::ifstream in(out);
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = fields(line);
+  auto column = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const size_t t = column("t"), fz = column("right_hand.fz"), phase = column("right_hand.phase"),
+               limit = column("right_hand.normal_force_limit");
+  ASSERT_LT(limit, header.size()) << line;
+  double previous = 0, peak = 0;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = fields(line);
+    const double time = std::stod(f[t]), force = std::stod(f[fz]);
+    ++rows;
+    if (time < 0.5 - 1e-9 || time > 1.7 + 1e-9) {
+      EXPECT_EQ(force, 0.0) << line;  // off: exactly nothing
+      EXPECT_EQ(f[phase], "off") << line;
+    } else if (f[phase] == "ramping") {
+      EXPECT_LE(force, std::stod(f[limit]) + 1e-6) << line;
+    }
+    EXPECT_LE(std::abs(force - previous), 7.5 + 1e-6) << line;
+    previous = force;
+    peak = std::max(peak, force);
+  }
+  EXPECT_EQ(rows, 201);
+  EXPECT_GT(peak, 30.0);
 }
 
 TEST(Cli, SolveReportsEachCopMarginAndTheSmallest) {

@@ -148,6 +148,52 @@ TEST(Dds, MalformedRequestsAreAnsweredInvalidAndTheNodeKeepsServing) {
   EXPECT_EQ(ask(standing(7)).rfind("optimal", 0), 0u);  // still serving
 }
 
+TEST(Dds, RequestsMakeAndBreakSwitchableContactsThroughTheirRamp) {
+  const transports::DdsSettings s = isolated("switching");
+  Node node(test::sourcePath("examples/stacks/hand_touch.yaml"), s);  // right_hand: ramp_time 0.2 s, max 150 N
+  transports::DistributionClient client(s);
+  ASSERT_TRUE(client.waitForNode(20s));
+  forcedist::msg::Solution solution;
+  std::uint64_t sequence = 0;
+  auto ask = [&](bool hand_active, const std::string& contact = "right_hand") {
+    forcedist::msg::Request r = standing(++sequence);
+    r.stamp_ns(static_cast<std::int64_t>(sequence) * 1'000'000);  // 1 kHz
+    r.moment({0, -0.09 * 588.6, 0});                               // leaning towards the table
+    r.contacts().resize(1);
+    r.contacts()[0].name(contact);
+    r.contacts()[0].active(hand_active);
+    r.contacts()[0].position({0.35, -0.25, 0.9});
+    r.contacts()[0].rotation({1, 0, 0, 0, 1, 0, 0, 0, 1});
+    if (!hand_active) r.contacts()[0].position({std::nan(""), 0, 0});  // a broken contact's pose is not read
+    EXPECT_TRUE(client.send(r));
+    EXPECT_TRUE(client.receive(solution, 5s));
+    EXPECT_EQ(solution.sequence_number(), r.sequence_number());
+    return solution.status() + ": " + solution.reason();
+  };
+  auto hand = [&]() -> const forcedist::msg::ContactSolution& { return solution.contacts()[2]; };
+  EXPECT_NE(ask(false, "left_foot").find("invalid_input: contact 'left_foot': active = false needs a switchable contact"),
+            std::string::npos);
+  ASSERT_EQ(ask(true).rfind("optimal", 0), 0u) << solution.reason();
+  EXPECT_EQ(hand().phase(), 2);  // on: the first instance starts settled
+  const double loaded = hand().force()[2];
+  EXPECT_GT(loaded, 1.0);
+  // Broken: the limit falls by 150 N · 1 ms / 0.2 s per request; after 0.2 s nothing, exactly.
+  double previous = loaded;
+  for (int k = 1; k <= 200; ++k) {
+    ASSERT_EQ(ask(false).rfind("optimal", 0), 0u) << "request " << k << ": " << solution.reason();
+    EXPECT_LE(std::abs(hand().force()[2] - previous), 0.75 + 1e-6);
+    EXPECT_LE(hand().force()[2], hand().normal_force_limit() + 1e-6);
+    previous = hand().force()[2];
+    if (k < 200) EXPECT_EQ(hand().phase(), 1) << k;  // ramping
+  }
+  EXPECT_EQ(hand().phase(), 0);
+  EXPECT_EQ(hand().force()[2], 0.0);
+  EXPECT_EQ(hand().vertex_forces()[2], 0.0);
+  EXPECT_EQ(ask(true).rfind("optimal", 0), 0u);  // made again: ramping up
+  EXPECT_EQ(hand().phase(), 1);
+  EXPECT_NEAR(hand().normal_force_limit(), 0.75, 1e-9);
+}
+
 TEST(Dds, RobotStackRequestsCarryTheStateAndGetJointTorques) {
   const transports::DdsSettings s = isolated("robot");
   Node node(test::sourcePath("examples/stacks/humanoid/double_support.yaml"), s);
