@@ -38,6 +38,7 @@ add_subdirectory(objectives)
 add_subdirectory(plugins)
 add_subdirectory(transports/fastdds)
 add_subdirectory(framework/cli)
+add_subdirectory(framework/python)
 add_subdirectory(examples)
 
 if(FORCEDIST_BUILD_TESTS)

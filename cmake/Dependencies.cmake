@@ -30,6 +30,25 @@ forcedist_require(fastrtps_FOUND libfastrtps-dev "Fast DDS 2.9")
 find_program(FASTDDSGEN fastddsgen)
 forcedist_require(FASTDDSGEN fastddsgen "fastddsgen (the IDL code generator)")
 
+# Debian's interpreter, whose packages (python3-numpy) the module is used with,
+# ahead of any other python3 on the PATH (pyenv, a virtualenv).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 QUIET COMPONENTS Interpreter Development)
+forcedist_require(Python3_FOUND python3-dev "Python 3 with its headers")
+find_package(pybind11 2.10 QUIET CONFIG)
+forcedist_require(pybind11_FOUND pybind11-dev "pybind11")
+# The module hands out numpy arrays: NumPy must import (it has no build-time part here).
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy" RESULT_VARIABLE FORCEDIST_NUMPY_MISSING
+                OUTPUT_QUIET ERROR_QUIET)
+if(FORCEDIST_NUMPY_MISSING)
+  set(FORCEDIST_NUMPY_FOUND FALSE)
+else()
+  set(FORCEDIST_NUMPY_FOUND TRUE)
+endif()
+forcedist_require(FORCEDIST_NUMPY_FOUND python3-numpy "NumPy")
+
 if(FORCEDIST_BUILD_TESTS)
   find_package(GTest QUIET)
   forcedist_require(GTest_FOUND libgtest-dev "GoogleTest")

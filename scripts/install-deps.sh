@@ -11,4 +11,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libgtest-dev libgmock-dev libbenchmark-dev \
   libdart-utils-urdf-dev libdart-collision-ode-dev libtinyxml2-dev \
   libfastrtps-dev libfastcdr-dev fastddsgen \
-  cyclonedds-dev cyclonedds-tools openssl >/dev/null
+  cyclonedds-dev cyclonedds-tools openssl \
+  pybind11-dev python3-dev python3-numpy >/dev/null
