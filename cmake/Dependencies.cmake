@@ -50,6 +50,15 @@ endif()
 forcedist_require(FORCEDIST_NUMPY_FOUND python3-numpy "NumPy")
 
 if(FORCEDIST_BUILD_TESTS)
+  # The Python suite runs under pytest; its example plots with matplotlib.
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest, matplotlib" RESULT_VARIABLE FORCEDIST_PYTEST_MISSING
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(FORCEDIST_PYTEST_MISSING)
+    set(FORCEDIST_PYTEST_FOUND FALSE)
+  else()
+    set(FORCEDIST_PYTEST_FOUND TRUE)
+  endif()
+  forcedist_require(FORCEDIST_PYTEST_FOUND "python3-pytest python3-matplotlib" "pytest and matplotlib (the Python tests)")
   find_package(GTest QUIET)
   forcedist_require(GTest_FOUND libgtest-dev "GoogleTest")
   find_package(benchmark QUIET)

@@ -97,7 +97,7 @@ target_compile_definitions(forcedist_dds_roundtrip_bench PRIVATE
   FORCEDIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FORCEDIST_CLI="$<TARGET_FILE:forcedist>")
 set_target_properties(forcedist_dds_roundtrip_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-# The Python bindings, through Debian's interpreter (the one they are built for).
-add_test(NAME Python.Bindings COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_forcedist.py -v)
+# The Python bindings' pytest suite, through Debian's interpreter (the one they are built for).
+add_test(NAME Python.Bindings COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
 set_tests_properties(Python.Bindings PROPERTIES ENVIRONMENT
   "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FORCEDIST_SOURCE_DIR=${PROJECT_SOURCE_DIR};FORCEDIST_CLI=$<TARGET_FILE:forcedist>")
