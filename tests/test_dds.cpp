@@ -184,7 +184,9 @@ TEST(Dds, RequestsMakeAndBreakSwitchableContactsThroughTheirRamp) {
     EXPECT_LE(std::abs(hand().force()[2] - previous), 0.75 + 1e-6);
     EXPECT_LE(hand().force()[2], hand().normal_force_limit() + 1e-6);
     previous = hand().force()[2];
-    if (k < 200) EXPECT_EQ(hand().phase(), 1) << k;  // ramping
+    if (k < 200) {
+      EXPECT_EQ(hand().phase(), 1) << k;  // ramping
+    }
   }
   EXPECT_EQ(hand().phase(), 0);
   EXPECT_EQ(hand().force()[2], 0.0);
