@@ -58,6 +58,7 @@ void registerBuiltins(Registries& registries) {
   registries.objectives.add(copMarginPlugin());
   registries.objectives.add(forceNormPlugin());
   registries.objectives.add(jointTorquePlugin());
+  registries.objectives.add(wrenchTrackingPlugin());
 }
 
 }  // namespace forcedist::objectives

@@ -140,6 +140,21 @@ int ContactSwitching::variantIndex() const {
 }
 
 Status ContactSwitching::solve(const Program& program, double t, Solution& out) noexcept {
+  advance(program, t);
+  return solveCurrent(program, out);
+}
+
+Status ContactSwitching::solveInPhasesOf(const ContactSwitching& leader, const Program& program, Solution& out) noexcept {
+  if (leader.switchable_ == switchable_) {  // same stack: same contacts, same sizes (no allocation)
+    requested_ = leader.requested_;
+    alpha_ = leader.alpha_;
+    limit_ = leader.limit_;
+    phase_ = leader.phase_;
+  }
+  return solveCurrent(program, out);
+}
+
+void ContactSwitching::advance(const Program& program, double t) noexcept {
   // Advance every ramp towards its requested state.
   const double dt = started_ && t > last_t_ ? t - last_t_ : 0.0;
   const double load = program.wrench().force.norm();
@@ -164,7 +179,9 @@ Status ContactSwitching::solve(const Program& program, double t, Solution& out) 
   }
   if (t > last_t_ || !started_) last_t_ = t;
   started_ = true;
+}
 
+Status ContactSwitching::solveCurrent(const Program& program, Solution& out) noexcept {
   for (size_t c = 0; c < out.contacts.size(); ++c) {
     out.contacts[c].phase = phase(static_cast<int>(c));
     out.contacts[c].normal_force_limit = normalForceLimit(static_cast<int>(c));

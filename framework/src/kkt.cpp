@@ -144,7 +144,12 @@ bool zmpOutsideSupport(const Program& program, const Vector3d& n) {
 
 }  // namespace
 
-double infeasibilityMargin(const Program& program, const Vector6d& y) { return marginOf(program, y, true); }
+double infeasibilityMargin(const Program& program, const Vector6d& y) {
+  // A wrench slack (wrench_tracking) is free: yᵀs has no lower bound for any
+  // y ≠ 0, so such a program has no certificate (every wrench is reachable).
+  if (program.hasWrenchSlack()) return -std::numeric_limits<double>::infinity();
+  return marginOf(program, y, true);
+}
 
 const char* infeasibilityCause(const Program& program, const Vector6d& y) {
   Vector3d normal = Vector3d::Zero();

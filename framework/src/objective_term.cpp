@@ -38,6 +38,13 @@ void TermBinder::addLinearConstraint(const std::vector<int>& indices,
   onLinearConstraint(indices, coefficients, sense, rhs);
 }
 
+int TermBinder::addWrenchSlack(const std::string& name) {
+  const int first = local_size_;
+  for (const char* axis : {"fx", "fy", "fz", "nx", "ny", "nz"}) addAuxiliary(name + "." + axis);
+  onWrenchSlack(first);
+  return first;
+}
+
 void ObjectiveTerm::bind(TermBinder& binder) {
   doBind(binder);
   local_size_ = binder.localSize();

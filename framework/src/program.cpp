@@ -32,6 +32,7 @@ class ProgramBinder final : public TermBinder {
   std::vector<int> local_to_global;
   std::vector<std::string> auxiliary_names;
   std::vector<LinearRow> equalities, inequalities;
+  std::vector<int> wrench_slack;  ///< global indices, six per addWrenchSlack
   int nextVariable() const { return next_variable_; }
 
  protected:
@@ -42,6 +43,9 @@ class ProgramBinder final : public TermBinder {
   void onAuxiliary(const std::string& name, int) override {
     local_to_global.push_back(next_variable_++);
     auxiliary_names.push_back(term_name_ + "." + name);
+  }
+  void onWrenchSlack(int first) override {
+    for (int k = 0; k < 6; ++k) wrench_slack.push_back(local_to_global[static_cast<size_t>(first + k)]);
   }
   void onLinearConstraint(const std::vector<int>& indices, const std::vector<double>& coefficients,
                           ConstraintSense sense, double rhs) override {
@@ -163,6 +167,7 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
     for (auto& name : binder.auxiliary_names) variable_names_.push_back(name);
     for (auto& row : binder.equalities) equalities_.push_back(std::move(row));
     for (auto& row : binder.inequalities) inequalities_.push_back(std::move(row));
+    wrench_slack_.insert(wrench_slack_.end(), binder.wrench_slack.begin(), binder.wrench_slack.end());
   }
 
   Vector3d centroid = Vector3d::Zero();
@@ -171,6 +176,7 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
   wrench_map_ = Matrix6Xd::Zero(6, num_variables_);
   for (const ContactModel& contact : contacts_) poses_.push_back(contact.pose());
   for (size_t c = 0; c < contacts_.size(); ++c) updateWrenchMap(static_cast<int>(c));
+  for (size_t k = 0; k < wrench_slack_.size(); ++k) wrench_map_(static_cast<Eigen::Index>(k % 6), wrench_slack_[k]) = 1.0;
   updateTarget();
 }
 

@@ -39,7 +39,20 @@ Solution makeSolution(const Program& program) {
     r.point_forces.assign(contact.numForces(), Vector3d::Zero());
     s.contacts.push_back(r);
   }
+  s.fallback.contacts = s.contacts;
+  s.fallback.joint_torques = s.joint_torques;
   return s;
+}
+
+Vector6d unmetWrench(const Program& program, const VectorXd& x) {
+  // What the contacts alone leave unmet (a wrench slack is not a contact),
+  // its moment moved to the user's reference point.
+  Vector6d unmet = program.wrenchTarget() - program.wrenchOf(x);
+  for (size_t k = 0; k < program.wrenchSlack().size(); ++k)
+    unmet[static_cast<Eigen::Index>(k % 6)] += x[program.wrenchSlack()[k]];
+  const Vector3d lever = program.momentPoint() - program.wrench().reference_point;
+  unmet.tail<3>() += lever.cross(Vector3d(unmet.head<3>()));
+  return unmet;
 }
 
 void computeContactResults(const Program& program, Solution& s) {
@@ -63,8 +76,10 @@ void computeContactResults(const Program& program, Solution& s) {
     }
   }
   const Vector6d& w = program.wrenchTarget();
-  const double residual = (program.wrenchOf(s.x) - w).cwiseAbs().maxCoeff();
+  const Vector6d total = program.wrenchOf(s.x);
+  const double residual = (total - w).cwiseAbs().maxCoeff();
   s.wrench_residual = residual / std::max(1.0, w.cwiseAbs().maxCoeff());
+  s.unmet_wrench = unmetWrench(program, s.x);
 }
 
 }  // namespace forcedist

@@ -69,15 +69,27 @@ class JsonlWriter final : public SolutionWriter {
     if (s.reason && *s.reason) o += ",\"reason\":" + jsonString(s.reason);
     o += ",\"objective\":" + num(s.objective) + ",\"iterations\":" + std::to_string(s.iterations) +
          ",\"solve_us\":" + num(s.solve_us) + ",\"wrench_residual\":" + num(s.wrench_residual);
+    if (program_.hasWrenchSlack()) o += ",\"unmet_wrench\":" + jsonVector(s.unmet_wrench);
     if (s.has_certificate) {
       o += ",\"certificate\":[";
       for (int k = 0; k < 6; ++k) o += (k ? "," : "") + exact(s.certificate[k]);
       o += "]";
     }
-    o += ",\"contacts\":{";
+    o += contactsAndTorques(s.contacts, s.joint_torques);
+    if (*s.fallback.policy) {
+      o += ",\"fallback\":{\"policy\":\"" + std::string(s.fallback.policy) +
+           "\",\"unmet_wrench\":" + jsonVector(s.fallback.unmet_wrench) +
+           contactsAndTorques(s.fallback.contacts, s.fallback.joint_torques) + "}";
+    }
+    out_ << o << "}\n" << std::flush;
+  }
+
+  /// ,"contacts":{…}[,"joint_torques":{…}] of one answer.
+  std::string contactsAndTorques(const std::vector<ContactResult>& contacts, const VectorXd& joint_torques) const {
+    std::string o = ",\"contacts\":{";
     for (size_t c = 0; c < program_.contacts().size(); ++c) {
       const ContactModel& contact = program_.contacts()[c];
-      const ContactResult& r = s.contacts[c];
+      const ContactResult& r = contacts[c];
       o += (c ? "," : "") + jsonString(contact.name()) + ":{\"force\":" + jsonVector(r.force) +
            ",\"moment\":" + jsonVector(r.moment);
       if (contact.polygon()) o += ",\"cop\":" + jsonVector(r.cop) + ",\"cop_margin_m\":" + num(r.cop_margin);
@@ -89,13 +101,13 @@ class JsonlWriter final : public SolutionWriter {
       o += "]}";
     }
     o += "}";
-    if (const Robot* robot = program_.robot(); robot && s.joint_torques.size() == robot->numJoints()) {
+    if (const Robot* robot = program_.robot(); robot && joint_torques.size() == robot->numJoints()) {
       o += ",\"joint_torques\":{";
       for (int j = 0; j < robot->numJoints(); ++j)
-        o += (j ? "," : "") + jsonString(robot->jointNames()[j]) + ":" + torque(s.joint_torques[j]);
+        o += (j ? "," : "") + jsonString(robot->jointNames()[j]) + ":" + torque(joint_torques[j]);
       o += "}";
     }
-    out_ << o << "}\n" << std::flush;
+    return o;
   }
 
   void writeBadRow(double t, int line, const std::string& error) override {

@@ -17,6 +17,17 @@
 namespace forcedist {
 namespace fs = std::filesystem;
 
+/// least_violation scales the stack's own terms by this: they only choose
+/// among forces that leave (nearly) the same wrench unmet.
+constexpr double kLeastViolationTieBreak = 1e-6;
+
+struct Stack::PolicyState {
+  Solution held;          ///< hold_last: the last feasible answer
+  bool has_held = false;
+  Stack nearest;          ///< least_violation: the stack with the wrench as a soft target
+  Solution nearest_solution;
+};
+
 const std::vector<ParamSpec>& commonContactParams() {
   static const std::vector<ParamSpec> specs = [] {
     std::vector<ParamSpec> s;
@@ -176,6 +187,7 @@ class Loader {
 
  private:
   void loadDds(const YAML::Node& node, Stack& stack, std::ostream& description);
+  void loadPolicy(const YAML::Node& root, Stack& stack, std::ostream& description);
   void loadRobot(const YAML::Node& node, Stack& stack, std::ostream& description);
   /// A contact's frame on the robot from `link` and `offset:`, and a joint-named effort point.
   ContactAttachment attach(const YAML::Node& node, const std::string& path, const std::string& link,
@@ -385,6 +397,55 @@ void Loader::loadDds(const YAML::Node& node, Stack& stack, std::ostream& descrip
   }
 }
 
+void Loader::loadPolicy(const YAML::Node& root, Stack& stack, std::ostream& description) {
+  const YAML::Node node = root["infeasibility"];
+  if (!node || node.IsNull()) return;
+  requireMap(node, "infeasibility");
+  ParamSpec policy = optionalParam("policy", ParamType::string, "fail, hold_last or least_violation");
+  policy.default_value = std::string("fail");
+  const Params params = readParams(node, {policy, positiveNumber("force_weight", 1.0, ""), positiveNumber("moment_weight", 1.0, "")},
+                                   "infeasibility");
+  const std::string& kind = params.string("policy");
+  description << "infeasibility: " << kind;
+  if (kind == "fail") {
+    description << '\n';
+    return;
+  }
+  auto state = std::make_shared<Stack::PolicyState>();
+  if (kind == "hold_last") {
+    stack.policy = Stack::Policy::hold_last;
+    state->held = makeSolution(*stack.program);
+  } else if (kind == "least_violation") {
+    stack.policy = Stack::Policy::least_violation;
+    // The same stack with the wrench as a soft target: a wrench_tracking term
+    // with the policy's weights, the stack's own terms scaled down to break ties.
+    YAML::Node soft = YAML::Clone(root);
+    for (const char* key : {"infeasibility", "dds", "plugins"}) soft.remove(key);  // plugins: already loaded
+    YAML::Node terms = soft["objectives"];
+    for (size_t i = 0; i < terms.size(); ++i) {
+      const double weight = terms[i]["weight"] ? terms[i]["weight"].as<double>() : 1.0;
+      terms[i]["weight"] = weight * kLeastViolationTieBreak;
+    }
+    YAML::Node unmet(YAML::NodeType::Map);
+    unmet["type"] = "wrench_tracking";
+    unmet["name"] = "infeasibility.least_violation";
+    unmet["force_weight"] = params.number("force_weight");
+    unmet["moment_weight"] = params.number("moment_weight");
+    terms.push_back(unmet);
+    try {
+      state->nearest = Loader(source_, base_dir_, registries_).load(soft);
+    } catch (const ConfigError& e) {
+      fail(node["policy"], "infeasibility.policy", std::string("least_violation needs the stack with its wrench soft: ") + e.what());
+    }
+    state->nearest_solution = makeSolution(*state->nearest.program);
+    description << " force_weight=" << params.number("force_weight") << " moment_weight=" << params.number("moment_weight");
+  } else {
+    fail(node["policy"], "infeasibility.policy", "expected fail, hold_last or least_violation, not '" + kind + "'");
+  }
+  description << '\n';
+  stack.policy_state = std::move(state);
+}
+
 void Loader::loadRobot(const YAML::Node& node, Stack& stack, std::ostream& description) {
   requireMap(node, "robot");
   const auto& plugin = pluginFor(node, "robot", registries_.robots, "dart");
@@ -454,7 +515,8 @@ Vector3d Loader::jointEffortPoint(const YAML::Node& node, const std::string& pat
 
 Stack Loader::load(const YAML::Node& root) {
   requireMap(root, "");
-  checkKeys(root, {"reference_point", "contacts", "objectives", "solver", "plugins", "wrenches", "robot", "motion", "dds"}, "");
+  checkKeys(root, {"reference_point", "contacts", "objectives", "solver", "plugins", "wrenches", "robot", "motion", "dds",
+                   "infeasibility"}, "");
   Stack stack;
   stack.source = source_;
   std::ostringstream description;
@@ -636,6 +698,7 @@ Stack Loader::load(const YAML::Node& root) {
   describeParams(description, specs, params, {"type"});
   description << '\n';
 
+  loadPolicy(root, stack, description);
   const Program& program = *stack.program;
   if (stack.switching) {
     description << "switching:";
@@ -658,9 +721,55 @@ Stack Loader::load(const YAML::Node& root) {
 
 }  // namespace
 
+namespace {
+
+/// The stack program's instance into `to` (a program over the same contacts).
+void copyInstance(const Program& from, Program& to) noexcept {
+  to.setWrench(from.wrench());
+  for (int c = 0; c < static_cast<int>(from.contacts().size()); ++c) to.setPose(c, from.pose(c));
+  if (from.robot()) {
+    to.robotInstance().tau = from.robotInstance().tau;
+    for (size_t c = 0; c < from.contacts().size(); ++c)
+      to.robotInstance().contact_jacobians[c] = from.robotInstance().contact_jacobians[c];
+  }
+  to.instanceChanged();
+}
+
+void setFallback(Solution& out, const char* policy, const Solution& from) noexcept {
+  out.fallback.policy = policy;
+  for (size_t c = 0; c < out.contacts.size(); ++c) out.fallback.contacts[c] = from.contacts[c];
+  out.fallback.unmet_wrench = from.unmet_wrench;
+  out.fallback.joint_torques = from.joint_torques;
+}
+
+}  // namespace
+
 Status solveStackInstance(Stack& stack, double t, Solution& solution) noexcept {
-  if (stack.switching) return stack.switching->solve(*stack.program, t, solution);
-  return solveInstance(*stack.program, *stack.solver, solution);
+  const Status status = stack.switching ? stack.switching->solve(*stack.program, t, solution)
+                                        : solveInstance(*stack.program, *stack.solver, solution);
+  solution.fallback.policy = "";
+  if (!stack.policy_state) return status;
+  Stack::PolicyState& state = *stack.policy_state;
+  if (stack.policy == Stack::Policy::hold_last) {
+    if (isFeasible(status)) {
+      state.held.x = solution.x;  // same sizes: copied in place
+      state.held.contacts = solution.contacts;
+      state.held.joint_torques = solution.joint_torques;
+      state.has_held = true;
+    } else if (status == Status::infeasible && state.has_held) {
+      // The held forces against this instance's wrench (at this instance's poses).
+      state.held.unmet_wrench = unmetWrench(*stack.program, state.held.x);
+      setFallback(solution, "hold_last", state.held);
+    }
+  } else if (stack.policy == Stack::Policy::least_violation && status == Status::infeasible) {
+    Stack& nearest = state.nearest;
+    copyInstance(*stack.program, *nearest.program);
+    const Status found = nearest.switching
+                             ? nearest.switching->solveInPhasesOf(*stack.switching, *nearest.program, state.nearest_solution)
+                             : solveInstance(*nearest.program, *nearest.solver, state.nearest_solution);
+    if (isFeasible(found)) setFallback(solution, "least_violation", state.nearest_solution);
+  }
+  return status;
 }
 
 Stack loadStackFromString(const std::string& text, const std::string& source_name,

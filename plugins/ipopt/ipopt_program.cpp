@@ -38,7 +38,10 @@ IpoptProgram::IpoptProgram(const Program& program, Mode mode)
   num_ineq_ = static_cast<int>(ineq_rows_.size());
   num_cones_ = program.numForces();
 
-  nnz_jac_ = num_wrench_ * program.numForceVariables() + 3 * num_cones_;
+  // The wrench rows' columns: the forces, and in optimize mode also the
+  // auxiliaries (a wrench slack's are not zero).
+  wrench_columns_ = optimize ? program.numVariables() : program.numForceVariables();
+  nnz_jac_ = num_wrench_ * wrench_columns_ + 3 * num_cones_;
   for (const LinearRow* row : eq_rows_) nnz_jac_ += static_cast<int>(row->indices.size());
   for (const LinearRow* row : ineq_rows_) nnz_jac_ += static_cast<int>(row->indices.size());
 
@@ -64,7 +67,7 @@ IpoptProgram::IpoptProgram(const Program& program, Mode mode)
   if (optimize)
     for (const BilinearEntry& e : program.bilinearWrench()) addEntry(e.i, e.j);
   wrench_jacobian_ = Matrix6Xd::Zero(6, program.numVariables());
-  x_ratio_ = VectorXd::Zero(program.numForceVariables());
+  x_ratio_ = VectorXd::Zero(wrench_columns_);
 
   x = VectorXd::Zero(n_);
   lambda = VectorXd::Zero(numConstraints());
@@ -192,7 +195,7 @@ bool IpoptProgram::eval_grad_f(Index, const Number* xs, bool, Number* grad) {
 bool IpoptProgram::eval_g(Index, const Number* xs, bool, Index, Number* g) {
   if (num_wrench_) {
     // w(x)/F = A (S/F) x̃ + B(S x̃)/F; S/F is exactly 1 on forces, so convex programs see A x̃.
-    const int nf = program_.numForceVariables();
+    const int nf = wrench_columns_;
     for (int i = 0; i < nf; ++i) x_ratio_[i] = xs[i] * (variableScale(i) / scale_);
     Vector6d aw = program_.wrenchMap().leftCols(nf) * x_ratio_;
     if (!program_.bilinearWrench().empty()) {
@@ -220,7 +223,7 @@ bool IpoptProgram::eval_g(Index, const Number* xs, bool, Index, Number* g) {
 
 bool IpoptProgram::eval_jac_g(Index, const Number* xs, bool, Index, Index, Index* rows,
                               Index* cols, Number* values) {
-  const int nf = program_.numForceVariables();
+  const int nf = wrench_columns_;
   int k = 0;
   if (!values) {
     for (int r = 0; r < num_wrench_; ++r)

@@ -114,6 +114,7 @@ class IpoptProgram final : public Ipopt::TNLP {
   Mode mode_;
   int n_ = 0;  // variables handed to Ipopt (all, or forces only)
   int num_wrench_ = 6, num_eq_ = 0, num_ineq_ = 0, num_cones_ = 0;
+  int wrench_columns_ = 0;  // variables the wrench rows are written over
   std::vector<const LinearRow*> eq_rows_, ineq_rows_;
   std::vector<bool> is_length_, eq_length_, ineq_length_;  // rows in metres keep their scale
   double scale_ = 1;

@@ -61,6 +61,10 @@ class ContactSwitching {
   /// advance by the time since the previous solve (none on the first, nor
   /// when time goes back). `solution` is made for `program`. Real-time path.
   Status solve(const Program& program, double t, Solution& solution) noexcept;
+  /// Solves `program` with every contact in the phase `leader` (the same
+  /// stack's switching, e.g. the stack a fallback is built from) left it in
+  /// after its last solve; nothing advances. Real-time path.
+  Status solveInPhasesOf(const ContactSwitching& leader, const Program& program, Solution& solution) noexcept;
   /// The next solve starts afresh: every contact settled in its requested phase.
   void restart() noexcept { started_ = false; }
 
@@ -72,6 +76,8 @@ class ContactSwitching {
  private:
   struct Built;
   int variantIndex() const;
+  void advance(const Program& program, double t) noexcept;
+  Status solveCurrent(const Program& program, Solution& solution) noexcept;
 
   std::vector<int> switchable_;        ///< stack contact index of each switchable contact
   std::vector<int> switchable_index_;  ///< per stack contact, its index in switchable_ or -1

@@ -32,6 +32,11 @@ class TermBinder {
   int useContactForces(int contact_index);
   /// Adds one auxiliary variable of this term (e.g. a minimum vertex force).
   int addAuxiliary(const std::string& name);
+  /// Adds six auxiliaries s that enter the wrench rows, A x + s = w: the part
+  /// of the desired wrench the contacts leave unmet (force, world, N; moment
+  /// about Program::momentPoint(), N·m). Makes the wrench soft: a term that
+  /// declares it must penalise it (wrench_tracking). Returns s's offset.
+  int addWrenchSlack(const std::string& name);
   /// Adds Σ coefficients[k] * x_local[indices[k]] (= or ≤) rhs.
   void addLinearConstraint(const std::vector<int>& indices, const std::vector<double>& coefficients,
                            ConstraintSense sense, double rhs);
@@ -40,6 +45,7 @@ class TermBinder {
  protected:
   virtual void onContactForces(int contact_index, int local_offset) = 0;
   virtual void onAuxiliary(const std::string& name, int local_offset) = 0;
+  virtual void onWrenchSlack(int first_local_offset) = 0;
   virtual void onLinearConstraint(const std::vector<int>& indices,
                                   const std::vector<double>& coefficients, ConstraintSense sense,
                                   double rhs) = 0;

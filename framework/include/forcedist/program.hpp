@@ -104,6 +104,11 @@ class Program {
   bool isConvex() const;
   /// True when some contact adds extra variables (see ContactExtras).
   bool hasContactExtras() const;
+  /// True when a term made the wrench soft (TermBinder::addWrenchSlack): then
+  /// every instance is feasible and the wrench rows hold A x + s = w.
+  bool hasWrenchSlack() const { return !wrench_slack_.empty(); }
+  /// Global indices of the wrench slacks' variables, six (fx … nz) per slack.
+  const std::vector<int>& wrenchSlack() const { return wrench_slack_; }
   /// True for variables in metres (positions): solvers must not scale them like forces.
   bool isLengthVariable(int i) const { return is_length_[i]; }
   /// Cold-start value of a contact extra (0 for everything else).
@@ -137,7 +142,8 @@ class Program {
   double forceScale() const;
 
   /// The 6 × n wrench map: rows 0–2 net force (world, N), rows 3–5 net moment
-  /// (world, N·m) about momentPoint(). Auxiliary columns are zero.
+  /// (world, N·m) about momentPoint(). Auxiliary columns are zero except a
+  /// wrench slack's (TermBinder::addWrenchSlack), which are the identity.
   const Matrix6Xd& wrenchMap() const { return wrench_map_; }
   /// Right-hand side of A x = w: the desired force and its moment about momentPoint().
   const Vector6d& wrenchTarget() const { return wrench_target_; }
@@ -180,6 +186,7 @@ class Program {
   std::vector<bool> is_length_;
   std::vector<double> start_values_;
   std::vector<BilinearEntry> bilinear_;
+  std::vector<int> wrench_slack_;     ///< global indices of wrench slacks, six at a time
   std::vector<int> max_normal_row_;  ///< per contact, its max_normal_force row in inequalities_ or -1
   std::vector<std::string> switched_off_;
   int num_variables_ = 0;

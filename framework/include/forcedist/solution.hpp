@@ -50,6 +50,10 @@ struct Solution {
   int iterations = 0;
   double solve_us = 0;          ///< wall time of the solver call, µs
   double wrench_residual = 0;   ///< ||A x − w||∞ / max(1, ||w||∞)
+  /// The desired wrench minus the contacts' (force, world, N; moment about the
+  /// desired wrench's reference point, N·m): zero but for rounding unless a
+  /// term made the wrench soft (wrench_tracking).
+  Vector6d unmet_wrench = Vector6d::Zero();
 
   VectorXd x;                   ///< primal variables (Program layout)
   Vector6d wrench_dual = Vector6d::Zero();  ///< multipliers of A x = w
@@ -66,9 +70,22 @@ struct Solution {
   /// With a robot: the actuated joints' torques that realise the forces,
   /// τ_a = S_a (τ̃ − J_cᵀ f_c), Robot::jointNames() order (N·m or N).
   VectorXd joint_torques;
+
+  /// For an `infeasible` instance of a stack with an infeasibility policy
+  /// (`infeasibility:`): the answer the policy gives beside the certificate.
+  struct Fallback {
+    const char* policy = "";  ///< "hold_last" or "least_violation"; empty: no fallback for this instance
+    std::vector<ContactResult> contacts;
+    Vector6d unmet_wrench = Vector6d::Zero();  ///< as Solution::unmet_wrench, for the fallback's forces
+    VectorXd joint_torques;
+  } fallback;
 };
 
 Solution makeSolution(const Program& program);
+
+/// The desired wrench minus what the contact forces in x produce (force,
+/// world; moment about the desired wrench's reference point). No allocation.
+Vector6d unmetWrench(const Program& program, const VectorXd& x);
 
 /// Fills contacts[] and wrench_residual from x (framework post-processing,
 /// identical for every solver). No allocation.

@@ -31,10 +31,18 @@ struct Stack {
   /// parameter of commonDdsParams() is set, defaulted when not given; a
   /// `security` path is resolved against the config's folder.
   Params dds;
+
+  /// `infeasibility:`: what an infeasible instance's solution carries beside
+  /// its certificate (Solution::fallback).
+  enum class Policy { fail, hold_last, least_violation };
+  Policy policy = Policy::fail;
+  struct PolicyState;
+  std::shared_ptr<PolicyState> policy_state;  ///< the held answer, or the least-violation stack
 };
 
 /// Solves the stack's current instance (the numbers in `program`) at time `t`
-/// (s), through its contact switching when it has one. Real-time path.
+/// (s), through its contact switching when it has one, and applies its
+/// infeasibility policy. Real-time path.
 Status solveStackInstance(Stack& stack, double t, Solution& solution) noexcept;
 
 /// Loads, validates and assembles a stack. Plugins listed under `plugins:` are

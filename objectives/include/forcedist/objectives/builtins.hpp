@@ -11,6 +11,8 @@ TermPlugin copMarginPlugin();
 TermPlugin forceNormPlugin();
 /// ‖W τ_a‖² over the actuated joints of the stack's robot.
 TermPlugin jointTorquePlugin();
+/// force_weight ‖s_f‖² + moment_weight ‖s_m‖² of the wrench slack s: the wrench as a soft target.
+TermPlugin wrenchTrackingPlugin();
 void registerBuiltins(Registries& registries);
 
 }  // namespace forcedist::objectives
