@@ -196,6 +196,38 @@ TEST(Dds, RequestsMakeAndBreakSwitchableContactsThroughTheirRamp) {
   EXPECT_NEAR(hand().normal_force_limit(), 0.75, 1e-9);
 }
 
+TEST(Dds, AnInfeasibleRequestCarriesThePolicysAnswer) {
+  const std::string stack = std::string(FORCEDIST_BINARY_DIR) + "/test_dds_least_violation.yaml";
+  {
+    std::ifstream in(kDoubleSupport);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string yaml = text.str();
+    yaml.replace(yaml.find("wrenches:"), std::string("wrenches:").size(), "# wrenches:");
+    std::ofstream(stack) << yaml << "\ninfeasibility: {policy: least_violation}\n";
+  }
+  const transports::DdsSettings s = isolated("policy");
+  Node node(stack, s);
+  transports::DistributionClient client(s);
+  ASSERT_TRUE(client.waitForNode(20s));
+  forcedist::msg::Solution solution;
+  forcedist::msg::Request beyond = standing(1);
+  beyond.moment({0, -0.3 * 588.6, 0});  // the ZMP beyond the toes
+  ASSERT_TRUE(client.send(beyond));
+  ASSERT_TRUE(client.receive(solution, 5s));
+  EXPECT_EQ(solution.status(), "infeasible");
+  EXPECT_TRUE(solution.has_certificate());
+  EXPECT_EQ(solution.fallback_policy(), "least_violation");
+  EXPECT_GT(std::abs(solution.fallback_unmet_wrench()[4]), 10.0);
+  double total = 0;
+  for (const auto& c : solution.fallback_contacts()) total += c.force()[2];
+  EXPECT_GT(total, 500.0);  // the feet still carry the weight
+  ASSERT_TRUE(client.send(standing(2)));
+  ASSERT_TRUE(client.receive(solution, 5s));
+  EXPECT_EQ(solution.status(), "optimal");
+  EXPECT_EQ(solution.fallback_policy(), "");
+}
+
 TEST(Dds, RobotStackRequestsCarryTheStateAndGetJointTorques) {
   const transports::DdsSettings s = isolated("robot");
   Node node(test::sourcePath("examples/stacks/humanoid/double_support.yaml"), s);

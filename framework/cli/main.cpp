@@ -90,7 +90,7 @@ int runSolve(const SolveOptions& opt) {
   OutputFile solutions(opt.out, inputs, true);
   OutputFile plot(opt.plot, inputs);  // opened now: a bad path fails before the run, not after it
   std::ostream& out = solutions.stream();
-  auto writer = makeSolutionWriter(format, out, program);
+  auto writer = makeSolutionWriter(format, out, program, stack.policy != Stack::Policy::fail);
 
   Solution solution = makeSolution(program);
   std::unique_ptr<transports::SolutionPublisher> publisher;

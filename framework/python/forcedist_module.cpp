@@ -164,9 +164,26 @@ class PyStack {
     out["wrench_residual"] = s.wrench_residual;
     out["x"] = s.x;
     out["certificate"] = s.has_certificate ? py::cast(Vector6d(s.certificate)) : py::none();
+    out["unmet_wrench"] = Vector6d(s.unmet_wrench);
+    out["contacts"] = contactsDict(s.contacts);
+    if (program().robot()) out["joint_torques"] = s.joint_torques;
+    if (*s.fallback.policy) {
+      py::dict fallback;
+      fallback["policy"] = std::string(s.fallback.policy);
+      fallback["unmet_wrench"] = Vector6d(s.fallback.unmet_wrench);
+      fallback["contacts"] = contactsDict(s.fallback.contacts);
+      if (program().robot()) fallback["joint_torques"] = s.fallback.joint_torques;
+      out["fallback"] = fallback;
+    } else {
+      out["fallback"] = py::none();
+    }
+    return out;
+  }
+
+  py::dict contactsDict(const std::vector<ContactResult>& results) const {
     py::dict contacts;
     for (size_t c = 0; c < program().contacts().size(); ++c) {
-      const ContactResult& r = s.contacts[c];
+      const ContactResult& r = results[c];
       py::dict d;
       d["force"] = r.force;
       d["moment"] = r.moment;
@@ -180,9 +197,7 @@ class PyStack {
       d["normal_force_limit"] = r.normal_force_limit;
       contacts[py::str(program().contacts()[c].name())] = d;
     }
-    out["contacts"] = contacts;
-    if (program().robot()) out["joint_torques"] = s.joint_torques;
-    return out;
+    return contacts;
   }
 
   /// A series' answers in flat buffers, filled without the GIL.
@@ -190,11 +205,15 @@ class PyStack {
     Series(const Program& p, size_t rows) : n(rows) {
       status.resize(n);
       for (std::vector<double>* v : {&objective, &solve_us, &wrench_residual}) v->resize(n);
+      unmet.resize(6 * n);
+      fallback_unmet.resize(6 * n);
+      fallback_policy.resize(n);
       iterations.resize(n);
       for (const ContactModel& c : p.contacts()) {
         Contact k;
         k.forces = static_cast<size_t>(c.numForces());
         k.force.resize(3 * n);
+        k.fallback_force.resize(3 * n);
         k.moment.resize(3 * n);
         k.cop.resize(2 * n);
         k.cop_margin.resize(n);
@@ -210,12 +229,19 @@ class PyStack {
       iterations[i] = s.iterations;
       solve_us[i] = s.solve_us;
       wrench_residual[i] = s.wrench_residual;
+      fallback_policy[i] = s.fallback.policy;  // static text
+      for (size_t a = 0; a < 6; ++a) {
+        unmet[6 * i + a] = s.unmet_wrench[static_cast<Eigen::Index>(a)];
+        fallback_unmet[6 * i + a] = *s.fallback.policy ? s.fallback.unmet_wrench[static_cast<Eigen::Index>(a)] : 0.0;
+      }
       for (size_t c = 0; c < contacts.size(); ++c) {
         Contact& k = contacts[c];
         const ContactResult& r = s.contacts[c];
         for (int a = 0; a < 3; ++a) {
           k.force[3 * i + static_cast<size_t>(a)] = r.force[a];
           k.moment[3 * i + static_cast<size_t>(a)] = r.moment[a];
+          k.fallback_force[3 * i + static_cast<size_t>(a)] =
+              *s.fallback.policy ? s.fallback.contacts[c].force[a] : std::numeric_limits<double>::quiet_NaN();
         }
         k.cop[2 * i] = r.cop.x();
         k.cop[2 * i + 1] = r.cop.y();
@@ -242,12 +268,18 @@ class PyStack {
       out["iterations"] = array(iterations, {N});
       out["solve_us"] = array(solve_us, {N});
       out["wrench_residual"] = array(wrench_residual, {N});
+      out["unmet_wrench"] = array(unmet, {N, 6});
+      py::list policies;
+      for (const char* p : fallback_policy) policies.append(std::string(p));
+      out["fallback_policy"] = policies;
+      out["fallback_unmet_wrench"] = array(fallback_unmet, {N, 6});
       py::dict per_contact;
       for (size_t c = 0; c < contacts.size(); ++c) {
         const Contact& k = contacts[c];
         py::dict d;
         d["force"] = array(k.force, {N, 3});
         d["moment"] = array(k.moment, {N, 3});
+        d["fallback_force"] = array(k.fallback_force, {N, 3});
         d["cop"] = array(k.cop, {N, 2});
         d["cop_margin"] = array(k.cop_margin, {N});
         d["normal_force"] = array(k.normal_force, {N});
@@ -263,12 +295,13 @@ class PyStack {
 
     struct Contact {
       size_t forces = 0;
-      std::vector<double> force, moment, cop, cop_margin, normal_force, vertex_forces;
+      std::vector<double> force, fallback_force, moment, cop, cop_margin, normal_force, vertex_forces;
       std::vector<ContactPhase> phase;
     };
     size_t n;
     std::vector<Status> status;
-    std::vector<double> objective, solve_us, wrench_residual;
+    std::vector<double> objective, solve_us, wrench_residual, unmet, fallback_unmet;
+    std::vector<const char*> fallback_policy;
     std::vector<int> iterations;
     std::vector<Contact> contacts;
   };
@@ -306,12 +339,14 @@ PYBIND11_MODULE(forcedist, m) {
       .def("restart", &PyStack::restart, "Forget warm starts and ramps: the next solve starts cold and settled")
       .def("solve", &PyStack::solve, py::arg("t") = 0.0,
            "Solves the current instance at time t (s; ramps use it). Returns a dict: status, reason, objective, "
-           "iterations, solve_us, wrench_residual, x, certificate, contacts {name: {force, moment, cop, cop_margin, "
-           "normal_force, vertex_forces, phase, normal_force_limit}}")
+           "iterations, solve_us, wrench_residual, unmet_wrench, x, certificate, contacts {name: {force, moment, cop, "
+           "cop_margin, normal_force, vertex_forces, phase, normal_force_limit}}, fallback (None, or the "
+           "infeasibility policy's answer: {policy, unmet_wrench, contacts})")
       .def("solve_series", &PyStack::solveSeries, py::arg("wrenches"), py::arg("t") = py::none(),
            py::arg("active") = std::map<std::string, py::array_t<bool>>{},
            "Solves rows of [fx, fy, fz, nx, ny, nz(, px, py, pz)] in one call (the GIL released). t: times (N,); "
            "active: {contact: bool array (N,)}. Returns arrays: status (list), objective, iterations, solve_us, "
-           "wrench_residual (N,), contacts {name: {force (N, 3), moment (N, 3), cop (N, 2), cop_margin, "
-           "normal_force (N,), vertex_forces (N, k, 3), phase (list)}}");
+           "wrench_residual (N,), unmet_wrench (N, 6), fallback_policy (list; '' where none), fallback_unmet_wrench "
+           "(N, 6), contacts {name: {force (N, 3), fallback_force (N, 3; NaN where no fallback), moment (N, 3), "
+           "cop (N, 2), cop_margin, normal_force (N,), vertex_forces (N, k, 3), phase (list)}}");
 }

@@ -123,8 +123,12 @@ class JsonlWriter final : public SolutionWriter {
 
 class CsvWriter final : public SolutionWriter {
  public:
-  CsvWriter(std::ostream& out, const Program& program) : out_(out), program_(program) {
+  CsvWriter(std::ostream& out, const Program& program, bool fallbacks)
+      : out_(out), program_(program), fallbacks_(fallbacks) {
     std::string h = "t,line,status,objective,iterations,solve_us,wrench_residual";
+    const char* axes[] = {"fx", "fy", "fz", "nx", "ny", "nz"};
+    if (program.hasWrenchSlack())
+      for (const char* a : axes) h += std::string(",unmet_") + a;
     for (const ContactModel& c : program.contacts()) {
       for (const char* f : {"fx", "fy", "fz", "nx", "ny", "nz"}) h += "," + c.name() + "." + f;
       if (c.polygon()) h += "," + c.name() + ".cop_x," + c.name() + ".cop_y," + c.name() + ".cop_margin_m";
@@ -135,6 +139,12 @@ class CsvWriter final : public SolutionWriter {
     }
     if (const Robot* robot = program.robot())
       for (const std::string& joint : robot->jointNames()) h += ",tau." + joint;
+    if (fallbacks) {
+      h += ",fallback";
+      for (const char* a : axes) h += std::string(",fallback.unmet_") + a;
+      for (const ContactModel& c : program.contacts())
+        for (const char* f : {"fx", "fy", "fz", "nx", "ny", "nz"}) h += ",fallback." + c.name() + "." + f;
+    }
     columns_ = 1 + static_cast<int>(std::count(h.begin(), h.end(), ','));
     out_ << h << ",reason\n" << std::flush;
   }
@@ -143,6 +153,8 @@ class CsvWriter final : public SolutionWriter {
     std::string o = num(t) + "," + std::to_string(line) + "," + toString(s.status) + "," +
                     num(s.objective) + "," + std::to_string(s.iterations) + "," + num(s.solve_us) +
                     "," + num(s.wrench_residual);
+    if (program_.hasWrenchSlack())
+      for (int k = 0; k < 6; ++k) o += "," + num(s.unmet_wrench[k]);
     for (size_t c = 0; c < program_.contacts().size(); ++c) {
       const ContactResult& r = s.contacts[c];
       for (int k = 0; k < 3; ++k) o += "," + num(r.force[k]);
@@ -156,6 +168,15 @@ class CsvWriter final : public SolutionWriter {
     }
     if (program_.robot())
       for (Eigen::Index j = 0; j < s.joint_torques.size(); ++j) o += "," + torque(s.joint_torques[j]);
+    if (fallbacks_) {
+      const bool given = *s.fallback.policy;  // empty fields where there is no fallback
+      o += "," + std::string(s.fallback.policy);
+      for (int k = 0; k < 6; ++k) o += "," + (given ? num(s.fallback.unmet_wrench[k]) : std::string());
+      for (const ContactResult& r : s.fallback.contacts) {
+        for (int k = 0; k < 3; ++k) o += "," + (given ? num(r.force[k]) : std::string());
+        for (int k = 0; k < 3; ++k) o += "," + (given ? num(r.moment[k]) : std::string());
+      }
+    }
     out_ << o << "," << csvField(s.reason ? s.reason : "") << "\n" << std::flush;
   }
 
@@ -168,6 +189,7 @@ class CsvWriter final : public SolutionWriter {
  private:
   std::ostream& out_;
   const Program& program_;
+  bool fallbacks_;
   int columns_ = 0;
 };
 
@@ -180,8 +202,8 @@ OutputFormat parseOutputFormat(const std::string& name) {
 }
 
 std::unique_ptr<SolutionWriter> makeSolutionWriter(OutputFormat format, std::ostream& out,
-                                                   const Program& program) {
-  if (format == OutputFormat::csv) return std::make_unique<CsvWriter>(out, program);
+                                                   const Program& program, bool fallbacks) {
+  if (format == OutputFormat::csv) return std::make_unique<CsvWriter>(out, program, fallbacks);
   return std::make_unique<JsonlWriter>(out, program);
 }
 

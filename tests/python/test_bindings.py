@@ -111,3 +111,19 @@ def test_the_plotting_example_writes_its_figure(tmp_path):
     assert result.returncode == 0, result.stderr
     assert "201 rows, 201 solved" in result.stdout
     assert image.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_an_infeasibility_policy_answers_beside_the_certificate():
+    text = open(DOUBLE_SUPPORT).read().replace("wrenches: ../motions/reaching.csv", "")
+    stack = forcedist.Stack.from_yaml(text + "\ninfeasibility: {policy: least_violation}\n",
+                                      os.path.join(SOURCE, "examples/stacks"))
+    w = np.array([[0, 0, 588.6, 0, -17.6, 0], [0, 0, 588.6, 0, -588.6 * 0.3, 0]])
+    out = stack.solve_series(w)
+    assert out["status"] == ["optimal", "infeasible"]
+    assert out["fallback_policy"] == ["", "least_violation"]
+    assert abs(out["fallback_unmet_wrench"][1, 4]) > 10  # the pitch moment the feet cannot make
+    assert np.isnan(out["contacts"]["left_foot"]["fallback_force"][0]).all()
+    stack.set_wrench(w[1, :3], w[1, 3:])
+    r = stack.solve()
+    assert r["status"] == "infeasible" and r["fallback"]["policy"] == "least_violation"
+    np.testing.assert_allclose(r["fallback"]["unmet_wrench"], out["fallback_unmet_wrench"][1], rtol=1e-6, atol=1e-6)

@@ -46,6 +46,7 @@ struct DistributionNode::Impl {
       message.iterations(0);
       message.solve_us(0);
       message.has_certificate(false);
+      message.fallback_policy().clear();
     }
     // A write fails when the keep-all history stayed full for max_blocking_time
     // (the consumer is behind): try again rather than lose the answer.

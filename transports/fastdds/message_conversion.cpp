@@ -23,15 +23,42 @@ Vector3d vec3(const Array& a) {
 }  // namespace
 
 void prepareSolutionMessage(const Program& program, forcedist::msg::Solution& m) {
-  m.contacts().resize(program.contacts().size());
-  for (size_t c = 0; c < program.contacts().size(); ++c) {
-    m.contacts()[c].name(program.contacts()[c].name());
-    m.contacts()[c].vertex_forces().resize(3 * static_cast<size_t>(program.contacts()[c].numForces()));
+  for (auto* contacts : {&m.contacts(), &m.fallback_contacts()}) {
+    contacts->resize(program.contacts().size());
+    for (size_t c = 0; c < program.contacts().size(); ++c) {
+      (*contacts)[c].name(program.contacts()[c].name());
+      (*contacts)[c].vertex_forces().resize(3 * static_cast<size_t>(program.contacts()[c].numForces()));
+    }
   }
-  m.joint_torques().resize(program.robot() ? static_cast<size_t>(program.robot()->numJoints()) : 0);
+  const size_t joints = program.robot() ? static_cast<size_t>(program.robot()->numJoints()) : 0;
+  m.joint_torques().resize(joints);
+  m.fallback_joint_torques().resize(joints);
   m.status().reserve(32);
   m.reason().reserve(256);
+  m.fallback_policy().reserve(32);
 }
+
+namespace {
+
+void contactsToMessage(const std::vector<ContactResult>& contacts, std::vector<forcedist::msg::ContactSolution>& out) {
+  for (size_t c = 0; c < contacts.size(); ++c) {
+    const ContactResult& r = contacts[c];
+    forcedist::msg::ContactSolution& o = out[c];
+    for (int k = 0; k < 3; ++k) {
+      o.force()[static_cast<size_t>(k)] = r.force[k];
+      o.moment()[static_cast<size_t>(k)] = r.moment[k];
+    }
+    o.cop()[0] = r.cop.x();
+    o.cop()[1] = r.cop.y();
+    o.cop_margin(r.cop_margin);
+    o.phase(static_cast<std::uint8_t>(r.phase));
+    o.normal_force_limit(r.normal_force_limit);
+    for (size_t j = 0; j < r.point_forces.size(); ++j)
+      for (int k = 0; k < 3; ++k) o.vertex_forces()[3 * j + static_cast<size_t>(k)] = r.point_forces[j][k];
+  }
+}
+
+}  // namespace
 
 void toMessage(const Program& program, const Solution& s, forcedist::msg::Solution& m) {
   m.status().assign(toString(s.status));  // into the reserved capacity: no temporary string
@@ -40,24 +67,21 @@ void toMessage(const Program& program, const Solution& s, forcedist::msg::Soluti
   m.iterations(s.iterations);
   m.solve_us(s.solve_us);
   m.wrench_residual(s.wrench_residual);
-  for (size_t c = 0; c < program.contacts().size(); ++c) {
-    const ContactResult& r = s.contacts[c];
-    forcedist::msg::ContactSolution& out = m.contacts()[c];
-    for (int k = 0; k < 3; ++k) {
-      out.force()[static_cast<size_t>(k)] = r.force[k];
-      out.moment()[static_cast<size_t>(k)] = r.moment[k];
-    }
-    out.cop()[0] = r.cop.x();
-    out.cop()[1] = r.cop.y();
-    out.cop_margin(r.cop_margin);
-    out.phase(static_cast<std::uint8_t>(r.phase));
-    out.normal_force_limit(r.normal_force_limit);
-    for (size_t j = 0; j < r.point_forces.size(); ++j)
-      for (int k = 0; k < 3; ++k) out.vertex_forces()[3 * j + static_cast<size_t>(k)] = r.point_forces[j][k];
-  }
+  (void)program;
+  contactsToMessage(s.contacts, m.contacts());
   for (Eigen::Index j = 0; j < s.joint_torques.size(); ++j) m.joint_torques()[static_cast<size_t>(j)] = s.joint_torques[j];
   m.has_certificate(s.has_certificate);
-  for (int k = 0; k < 6; ++k) m.certificate()[static_cast<size_t>(k)] = s.certificate[k];
+  for (size_t k = 0; k < 6; ++k) {
+    m.certificate()[k] = s.certificate[static_cast<Eigen::Index>(k)];
+    m.unmet_wrench()[k] = s.unmet_wrench[static_cast<Eigen::Index>(k)];
+    m.fallback_unmet_wrench()[k] = s.fallback.unmet_wrench[static_cast<Eigen::Index>(k)];
+  }
+  m.fallback_policy().assign(s.fallback.policy);
+  if (*s.fallback.policy) {
+    contactsToMessage(s.fallback.contacts, m.fallback_contacts());
+    for (Eigen::Index j = 0; j < s.fallback.joint_torques.size(); ++j)
+      m.fallback_joint_torques()[static_cast<size_t>(j)] = s.fallback.joint_torques[j];
+  }
 }
 
 RequestApplier::RequestApplier(Stack& stack) : stack_(stack) {

@@ -19,7 +19,9 @@ class SolutionWriter {
 
 enum class OutputFormat { jsonl, csv };
 OutputFormat parseOutputFormat(const std::string& name);  ///< throws std::invalid_argument
+/// `fallbacks`: the stack has an infeasibility policy (CSV then gains its
+/// columns; JSONL writes a fallback wherever a solution has one).
 std::unique_ptr<SolutionWriter> makeSolutionWriter(OutputFormat format, std::ostream& out,
-                                                   const Program& program);
+                                                   const Program& program, bool fallbacks = false);
 
 }  // namespace forcedist
