@@ -279,6 +279,8 @@ int runPlugins(const std::vector<std::string>& libraries) {
   printKind(registries.robots);
   std::cout << "\nDDS (`dds:`, for serve and solve --publish; command-line options override it):\n";
   printParams(commonDdsParams());
+  std::cout << "\nwhen the wrench cannot be met (`infeasibility:`):\n";
+  printParams(commonInfeasibilityParams());
   return kExitOk;
 }
 

@@ -106,6 +106,21 @@ const std::vector<ParamSpec>& commonDdsParams() {
   return specs;
 }
 
+const std::vector<ParamSpec>& commonInfeasibilityParams() {
+  static const std::vector<ParamSpec> specs = [] {
+    std::vector<ParamSpec> s;
+    ParamSpec policy = optionalParam("policy", ParamType::string,
+                                     "fail, hold_last (the last feasible answer) or least_violation (the forces "
+                                     "closest to the wrench), given beside the certificate");
+    policy.default_value = std::string("fail");
+    s.push_back(policy);
+    s.push_back(positiveNumber("force_weight", 1.0, "least_violation: weight of the unmet force squared, per N²"));
+    s.push_back(positiveNumber("moment_weight", 1.0, "least_violation: weight of the unmet moment squared, per (N·m)²"));
+    return s;
+  }();
+  return specs;
+}
+
 const std::vector<ParamSpec>& commonRobotParams() {
   static const std::vector<ParamSpec> specs = [] {
     std::vector<ParamSpec> s;
@@ -401,10 +416,7 @@ void Loader::loadPolicy(const YAML::Node& root, Stack& stack, std::ostream& desc
   const YAML::Node node = root["infeasibility"];
   if (!node || node.IsNull()) return;
   requireMap(node, "infeasibility");
-  ParamSpec policy = optionalParam("policy", ParamType::string, "fail, hold_last or least_violation");
-  policy.default_value = std::string("fail");
-  const Params params = readParams(node, {policy, positiveNumber("force_weight", 1.0, ""), positiveNumber("moment_weight", 1.0, "")},
-                                   "infeasibility");
+  const Params params = readParams(node, commonInfeasibilityParams(), "infeasibility");
   const std::string& kind = params.string("policy");
   description << "infeasibility: " << kind;
   if (kind == "fail") {

@@ -59,6 +59,8 @@ const std::vector<ParamSpec>& commonContactParams();
 const std::vector<ParamSpec>& commonRobotParams();
 /// Parameters of `dds:` (domain, topics, partition, transport, QoS, security).
 const std::vector<ParamSpec>& commonDdsParams();
+/// Parameters of `infeasibility:` (the policy for infeasible instances).
+const std::vector<ParamSpec>& commonInfeasibilityParams();
 /// Parameters shared by every objective term, handled by the framework.
 const std::vector<ParamSpec>& commonTermParams();
 
