@@ -59,6 +59,8 @@ void registerBuiltins(Registries& registries) {
   registries.objectives.add(forceNormPlugin());
   registries.objectives.add(jointTorquePlugin());
   registries.objectives.add(wrenchTrackingPlugin());
+  registries.objectives.add(copTrackingPlugin());
+  registries.objectives.add(forceRatePlugin());
 }
 
 }  // namespace forcedist::objectives

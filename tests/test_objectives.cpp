@@ -371,3 +371,91 @@ TEST(CopMargin, APointContactIsRejectedByName) {
     EXPECT_NE(std::string(e.what()).find("'hand' is a point contact"), std::string::npos) << e.what();
   }
 }
+
+TEST(CopTracking, IsTheLoadWeightedDistanceOfEachCopToItsPointAndPullsTheCopsThere) {
+  Registries registries = test::builtinRegistries();
+  const auto& plugin = registries.objectives.get("cop_tracking");
+  Params params = defaults(plugin.params);
+  params.set("point", Vector2d(0.05, 0.01));
+  TermItem item{"cop_tracking", "cop_tracking", 1.0, plugin.build(params)};
+  Program program(mixedContacts(), {item});
+  const ObjectiveTerm& term = *program.terms()[0].term;
+  // Vertex forces of both feet, then (L ‖CoP − c‖)² by hand.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(1.0, 100.0);
+  VectorXd x(term.localSize());
+  for (int i = 0; i < x.size(); ++i) x[i] = u(rng);
+  double expected = 0;
+  const ConvexPolygon foot = ConvexPolygon::rectangle({0.22, 0.12}, {0.03, 0});
+  for (int c = 0; c < 2; ++c) {
+    double load = 0;
+    Vector2d moment = Vector2d::Zero();
+    for (int j = 0; j < 4; ++j) {
+      const double fz = x[12 * c + 3 * j + 2];
+      load += fz;
+      moment += fz * foot.vertices()[static_cast<size_t>(j)];
+    }
+    expected += std::pow(load * (moment / load - Vector2d(0.05, 0.01)).norm(), 2);
+  }
+  double value = 0;
+  ASSERT_TRUE(term.eval(x, value, nullptr, nullptr));
+  EXPECT_NEAR(value, expected, 1e-9 * expected);
+
+  // In a stack: a ZMP at the point lets both CoPs sit exactly on it.
+  Stack stack = test::stackFromYaml(R"(
+contacts:
+  - {name: left_foot, type: polygon, position: [0, 0.1, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0], friction: 0.7, effort_point: [0, 0, 0.08]}
+  - {name: right_foot, type: polygon, position: [0, -0.1, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0], friction: 0.7, effort_point: [0, 0, 0.08]}
+  - {name: hand, type: point, position: [0.4, 0, 0.9], friction: 0.5}
+objectives:
+  - {type: cop_tracking, point: [0.05, 0.0]}
+  - {type: force_norm, weight: 1.0e-3, contacts: [hand]}
+)",
+                                    registries);
+  Wrench w;
+  w.force = Vector3d(0, 0, 588.6);
+  w.moment = Vector3d(0, -588.6 * 0.05, 0);
+  stack.program->setWrench(w);
+  Solution s = makeSolution(*stack.program);
+  ASSERT_EQ(solveStackInstance(stack, 0, s), Status::optimal) << s.reason;
+  for (int c = 0; c < 2; ++c) EXPECT_LT((s.contacts[static_cast<size_t>(c)].cop - Vector2d(0.05, 0)).norm(), 1e-6);
+  // Point contacts have no CoP to move.
+  params.set("contacts", std::vector<std::string>{"hand"});
+  TermItem hand{"cop_tracking", "cop_tracking", 1.0, plugin.build(params)};
+  EXPECT_THROW(Program(mixedContacts(), {hand}), TermBindError);
+}
+
+TEST(ForceRate, PenalisesTheChangeFromThePreviousAnswerAndBothSolversAgree) {
+  Registries registries = test::builtinRegistries();
+  const std::string body = R"(
+contacts:
+  - {name: left_foot, type: polygon, position: [0, 0.1, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0], friction: 0.7, effort_point: [0, 0, 0.08]}
+  - {name: right_foot, type: polygon, position: [0, -0.1, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0], friction: 0.7, effort_point: [0, 0, 0.08]}
+objectives:
+  - {type: ankle_effort}
+  - {type: force_rate, weight: 0.05}
+)";
+  Stack ip = test::stackFromYaml(body, registries);
+  Stack ipopt = test::stackFromYaml(body + "solver: {type: ipopt}\n", registries);
+  Solution a = makeSolution(*ip.program), b = makeSolution(*ipopt.program);
+  Wrench w;
+  w.force = Vector3d(0, 0, 588.6);
+  double previous_split = 0;
+  for (int k = 0; k < 6; ++k) {
+    w.moment = Vector3d(588.6 * (k % 2 ? 0.06 : -0.06), -588.6 * 0.03, 0);  // the ZMP jumping from foot to foot
+    ip.program->setWrench(w);
+    ipopt.program->setWrench(w);
+    const VectorXd before = ip.program->previousAnswer();
+    ASSERT_EQ(solveStackInstance(ip, k, a), Status::optimal) << a.reason;
+    ASSERT_EQ(solveStackInstance(ipopt, k, b), Status::optimal) << b.reason;
+    EXPECT_NEAR(a.objective, b.objective, 1e-6 * std::max(1.0, b.objective)) << k;
+    EXPECT_EQ(ip.program->previousAnswer(), a.x);  // handed on for the next instance
+    const double split = a.contacts[0].normal_force - a.contacts[1].normal_force;
+    if (k > 1) {
+      // Smoothed: the split moves less than without the rate term would (all load on one foot: ±588.6 N).
+      EXPECT_LT(std::abs(split - previous_split), 0.9 * 2 * 588.6);
+      EXPECT_GT((a.x - before).norm(), 0.0);
+    }
+    previous_split = split;
+  }
+}

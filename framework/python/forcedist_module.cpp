@@ -68,6 +68,7 @@ class PyStack {
 
   void restart() {
     stack_.solver->resetWarmStart();
+    stack_.program->clearPreviousAnswer();
     if (stack_.switching) stack_.switching->restart();
   }
 
@@ -336,7 +337,7 @@ PYBIND11_MODULE(forcedist, m) {
            "Moves a contact's frame: origin (world, m) and rotation (3 × 3, local z = normal)")
       .def("set_active", &PyStack::setActive, py::arg("contact"), py::arg("active"),
            "Makes or breaks a switchable contact from the next solve on (docs/switching.md)")
-      .def("restart", &PyStack::restart, "Forget warm starts and ramps: the next solve starts cold and settled")
+      .def("restart", &PyStack::restart, "Forget warm starts, ramps and the previous answer (force_rate): the next solve starts cold and settled")
       .def("solve", &PyStack::solve, py::arg("t") = 0.0,
            "Solves the current instance at time t (s; ramps use it). Returns a dict: status, reason, objective, "
            "iterations, solve_us, wrench_residual, unmet_wrench, x, certificate, contacts {name: {force, moment, cop, "

@@ -27,6 +27,7 @@ struct ContactSwitching::Built {
   std::vector<int> ramping;        ///< the variant's ramping contacts (variant indices)
   std::vector<int> ramping_switch; ///< ... and their index among the switchable contacts
   Vector3d moment_offset = Vector3d::Zero();  ///< stack moment point − the variant's
+  VectorXd previous;                          ///< the stack's previous answer in the variant's layout
 };
 
 ContactSwitching::~ContactSwitching() = default;
@@ -95,6 +96,7 @@ ContactSwitching::ContactSwitching(const Program& program, const VariantFactory&
     built_variant->variant = factory(std::move(models), std::move(off));
     if (const Program* vp = built_variant->variant.program.get()) {
       built_variant->solution = makeSolution(*vp);
+      built_variant->previous = VectorXd::Zero(vp->numVariables());
       built_variant->moment_offset = program.momentPoint() - vp->momentPoint();
     }
     variants_[static_cast<size_t>(index)] = std::move(built_variant);
@@ -215,6 +217,15 @@ Status ContactSwitching::solveCurrent(const Program& program, Solution& out) noe
   }
   for (size_t r = 0; r < built->ramping.size(); ++r)
     vp.setNormalForceLimit(built->ramping[r], limit_[static_cast<size_t>(built->ramping_switch[r])]);
+  // The stack's previous answer (whatever combination gave it), for terms such as force_rate.
+  built->previous.setZero();
+  for (size_t k = 0; k < built->contacts.size(); ++k) {
+    const int c = built->contacts[k];
+    const int size = program.contacts()[static_cast<size_t>(c)].numVariables();
+    built->previous.segment(vp.contactOffset(static_cast<int>(k)), size) =
+        program.previousAnswer().segment(program.contactOffset(c), size);
+  }
+  vp.setPreviousAnswer(built->previous);
   vp.instanceChanged();
 
   Solution& s = built->solution;

@@ -178,6 +178,34 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
   for (size_t c = 0; c < contacts_.size(); ++c) updateWrenchMap(static_cast<int>(c));
   for (size_t k = 0; k < wrench_slack_.size(); ++k) wrench_map_(static_cast<Eigen::Index>(k % 6), wrench_slack_[k]) = 1.0;
   updateTarget();
+  previous_x_ = VectorXd::Zero(num_variables_);
+  for (const auto& indices : term_indices_) previous_local_.push_back(VectorXd::Zero(static_cast<Eigen::Index>(indices.size())));
+}
+
+void Program::setPreviousAnswer(const VectorXd& x) noexcept {
+  if (x.size() != previous_x_.size()) return;
+  previous_x_ = x;
+  handPreviousToTerms();
+}
+
+void Program::setPreviousAnswerFrom(const Program& other) noexcept {
+  if (other.numForceVariables() != num_force_variables_) return;
+  previous_x_.setZero();
+  previous_x_.head(num_force_variables_) = other.previous_x_.head(num_force_variables_);
+  handPreviousToTerms();
+}
+
+void Program::clearPreviousAnswer() noexcept {
+  previous_x_.setZero();
+  handPreviousToTerms();
+}
+
+void Program::handPreviousToTerms() noexcept {
+  for (size_t k = 0; k < terms_.size(); ++k) {
+    const std::vector<int>& idx = term_indices_[k];
+    for (size_t i = 0; i < idx.size(); ++i) previous_local_[k][static_cast<Eigen::Index>(i)] = previous_x_[idx[i]];
+    terms_[k].term->previousAnswerChanged(previous_local_[k]);
+  }
 }
 
 void Program::instanceChanged() noexcept {

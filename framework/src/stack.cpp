@@ -744,6 +744,7 @@ void copyInstance(const Program& from, Program& to) noexcept {
     for (size_t c = 0; c < from.contacts().size(); ++c)
       to.robotInstance().contact_jacobians[c] = from.robotInstance().contact_jacobians[c];
   }
+  to.setPreviousAnswerFrom(from);
   to.instanceChanged();
 }
 
@@ -759,6 +760,7 @@ void setFallback(Solution& out, const char* policy, const Solution& from) noexce
 Status solveStackInstance(Stack& stack, double t, Solution& solution) noexcept {
   const Status status = stack.switching ? stack.switching->solve(*stack.program, t, solution)
                                         : solveInstance(*stack.program, *stack.solver, solution);
+  if (isFeasible(status)) stack.program->setPreviousAnswer(solution.x);  // for terms such as force_rate
   solution.fallback.policy = "";
   if (!stack.policy_state) return status;
   Stack::PolicyState& state = *stack.policy_state;

@@ -88,6 +88,10 @@ class ObjectiveTerm {
   /// instance are in (Program::robotInstance()): a term caches what it derives
   /// from them. Real-time path: no allocation, no throw.
   virtual void updateInstance(const Program& /*program*/) noexcept {}
+  /// Called by Program::setPreviousAnswer with the previous instance's answer
+  /// in this term's local layout (all zero before the first): terms that
+  /// penalise change (force_rate) keep it. Real-time path: no allocation.
+  virtual void previousAnswerChanged(const VectorXd& /*x_local*/) noexcept {}
 
  protected:
   virtual void doBind(TermBinder& binder) = 0;

@@ -134,6 +134,15 @@ class Program {
   /// Lets every term refresh what it derives from the instance (after
   /// robotInstance() and the poses are written). Real-time path.
   void instanceChanged() noexcept;
+  /// The previous instance's answer (x in this layout; zero until set), handed
+  /// to every term (ObjectiveTerm::previousAnswerChanged). solveStackInstance
+  /// sets it after each feasible solve. Real-time path.
+  void setPreviousAnswer(const VectorXd& x) noexcept;
+  /// The same from `other`'s previous answer, for a program over the same
+  /// contacts in the same order (its contact variables; auxiliaries zero).
+  void setPreviousAnswerFrom(const Program& other) noexcept;
+  void clearPreviousAnswer() noexcept;
+  const VectorXd& previousAnswer() const { return previous_x_; }
   /// True when the wrench and every pose are finite and every rotation is valid.
   bool instanceIsValid() const;
   /// A force scale F (N) of the current instance: max(1, |force|, |moment| /
@@ -175,6 +184,7 @@ class Program {
  private:
   void updateWrenchMap(int contact);
   void updateTarget();
+  void handPreviousToTerms() noexcept;
 
   std::vector<ContactModel> contacts_;
   std::vector<TermItem> terms_;
@@ -186,6 +196,8 @@ class Program {
   std::vector<bool> is_length_;
   std::vector<double> start_values_;
   std::vector<BilinearEntry> bilinear_;
+  VectorXd previous_x_;
+  std::vector<VectorXd> previous_local_;  ///< per term, previous_x_ in its local layout
   std::vector<int> wrench_slack_;     ///< global indices of wrench slacks, six at a time
   std::vector<int> max_normal_row_;  ///< per contact, its max_normal_force row in inequalities_ or -1
   std::vector<std::string> switched_off_;

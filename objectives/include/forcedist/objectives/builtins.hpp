@@ -13,6 +13,10 @@ TermPlugin forceNormPlugin();
 TermPlugin jointTorquePlugin();
 /// force_weight ‖s_f‖² + moment_weight ‖s_m‖² of the wrench slack s: the wrench as a soft target.
 TermPlugin wrenchTrackingPlugin();
+/// Σ (L ‖CoP − point‖)² per polygon contact.
+TermPlugin copTrackingPlugin();
+/// Σ ||f − f_prev||² against the previous instance's answer.
+TermPlugin forceRatePlugin();
 void registerBuiltins(Registries& registries);
 
 }  // namespace forcedist::objectives
