@@ -39,26 +39,20 @@ find_package(Python3 QUIET COMPONENTS Interpreter Development)
 forcedist_require(Python3_FOUND python3-dev "Python 3 with its headers")
 find_package(pybind11 2.10 QUIET CONFIG)
 forcedist_require(pybind11_FOUND pybind11-dev "pybind11")
+# Python modules are checked by importing them with the interpreter the module is built for.
+macro(forcedist_require_python_modules imports package what)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import ${imports}" RESULT_VARIABLE forcedist_import_failed
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(forcedist_import_failed)
+    message(FATAL_ERROR "forcedist needs ${what}: install it with 'apt-get install ${package}'")
+  endif()
+endmacro()
 # The module hands out numpy arrays: NumPy must import (it has no build-time part here).
-execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy" RESULT_VARIABLE FORCEDIST_NUMPY_MISSING
-                OUTPUT_QUIET ERROR_QUIET)
-if(FORCEDIST_NUMPY_MISSING)
-  set(FORCEDIST_NUMPY_FOUND FALSE)
-else()
-  set(FORCEDIST_NUMPY_FOUND TRUE)
-endif()
-forcedist_require(FORCEDIST_NUMPY_FOUND python3-numpy "NumPy")
+forcedist_require_python_modules(numpy python3-numpy "NumPy")
 
 if(FORCEDIST_BUILD_TESTS)
   # The Python suite runs under pytest; its example plots with matplotlib.
-  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest, matplotlib" RESULT_VARIABLE FORCEDIST_PYTEST_MISSING
-                  OUTPUT_QUIET ERROR_QUIET)
-  if(FORCEDIST_PYTEST_MISSING)
-    set(FORCEDIST_PYTEST_FOUND FALSE)
-  else()
-    set(FORCEDIST_PYTEST_FOUND TRUE)
-  endif()
-  forcedist_require(FORCEDIST_PYTEST_FOUND "python3-pytest python3-matplotlib" "pytest and matplotlib (the Python tests)")
+  forcedist_require_python_modules("pytest, matplotlib" "python3-pytest python3-matplotlib" "pytest and matplotlib (the Python tests)")
   find_package(GTest QUIET)
   forcedist_require(GTest_FOUND libgtest-dev "GoogleTest")
   find_package(benchmark QUIET)

@@ -21,13 +21,7 @@ namespace {
 constexpr double kMass = 60, kGravity = 9.81;
 
 std::string feetAnd(const std::string& hand, const std::string& extra_terms = "", const std::string& solver = "") {
-  return R"(
-contacts:
-  - {name: left_foot, type: polygon, position: [0, 0.1, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0],
-     friction: 0.7, effort_point: [0, 0, 0.08]}
-  - {name: right_foot, type: polygon, position: [0, -0.1, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0],
-     friction: 0.7, effort_point: [0, 0, 0.08]}
-)" + hand + R"(
+  return "contacts:\n" + test::twoFeetContacts() + hand + R"(
 objectives:
   - {type: ankle_effort}
 )" + extra_terms + solver;

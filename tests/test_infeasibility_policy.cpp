@@ -19,13 +19,7 @@ constexpr double kWeight = 60 * 9.81;
 
 std::string feet(const std::string& tail, const std::string& objectives = "  - {type: ankle_effort}\n",
                  const std::string& more_contacts = "") {
-  return R"(
-contacts:
-  - {name: left_foot, type: polygon, position: [0, 0.1, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0],
-     friction: 0.7, effort_point: [0, 0, 0.08]}
-  - {name: right_foot, type: polygon, position: [0, -0.1, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0],
-     friction: 0.7, effort_point: [0, 0, 0.08]}
-)" + more_contacts + "objectives:\n" + objectives + tail;
+  return "contacts:\n" + test::twoFeetContacts() + more_contacts + "objectives:\n" + objectives + tail;
 }
 
 /// The weight with the centre of mass over (x, y), plus a horizontal push.

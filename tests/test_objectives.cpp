@@ -402,11 +402,7 @@ TEST(CopTracking, IsTheLoadWeightedDistanceOfEachCopToItsPointAndPullsTheCopsThe
   EXPECT_NEAR(value, expected, 1e-9 * expected);
 
   // In a stack: a ZMP at the point lets both CoPs sit exactly on it.
-  Stack stack = test::stackFromYaml(R"(
-contacts:
-  - {name: left_foot, type: polygon, position: [0, 0.1, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0], friction: 0.7, effort_point: [0, 0, 0.08]}
-  - {name: right_foot, type: polygon, position: [0, -0.1, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0], friction: 0.7, effort_point: [0, 0, 0.08]}
-  - {name: hand, type: point, position: [0.4, 0, 0.9], friction: 0.5}
+  Stack stack = test::stackFromYaml("contacts:\n" + test::twoFeetContacts() + R"(  - {name: hand, type: point, position: [0.4, 0, 0.9], friction: 0.5}
 objectives:
   - {type: cop_tracking, point: [0.05, 0.0]}
   - {type: force_norm, weight: 1.0e-3, contacts: [hand]}
@@ -427,11 +423,7 @@ objectives:
 
 TEST(ForceRate, PenalisesTheChangeFromThePreviousAnswerAndBothSolversAgree) {
   Registries registries = test::builtinRegistries();
-  const std::string body = R"(
-contacts:
-  - {name: left_foot, type: polygon, position: [0, 0.1, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0], friction: 0.7, effort_point: [0, 0, 0.08]}
-  - {name: right_foot, type: polygon, position: [0, -0.1, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0], friction: 0.7, effort_point: [0, 0, 0.08]}
-objectives:
+  const std::string body = "contacts:\n" + test::twoFeetContacts() + R"(objectives:
   - {type: ankle_effort}
   - {type: force_rate, weight: 0.05}
 )";

@@ -25,6 +25,16 @@ inline Params defaultParams(const std::vector<ParamSpec>& specs) {
   return params;
 }
 
+/// Two 22 × 12 cm feet side by side 20 cm apart, ankles 8 cm above the soles:
+/// the `contacts:` entries of a stack's YAML (the list's key not included).
+inline std::string twoFeetContacts() {
+  return R"(  - {name: left_foot, type: polygon, position: [0, 0.1, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0],
+     friction: 0.7, effort_point: [0, 0, 0.08]}
+  - {name: right_foot, type: polygon, position: [0, -0.1, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0],
+     friction: 0.7, effort_point: [0, 0, 0.08]}
+)";
+}
+
 inline std::string sourcePath(const std::string& relative) {
   return std::string(FORCEDIST_SOURCE_DIR) + "/" + relative;
 }
