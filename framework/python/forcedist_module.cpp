@@ -271,7 +271,7 @@ class PyStack {
       out["wrench_residual"] = array(wrench_residual, {N});
       out["unmet_wrench"] = array(unmet, {N, 6});
       py::list policies;
-      for (const char* p : fallback_policy) policies.append(std::string(p));
+      for (const char* name : fallback_policy) policies.append(std::string(name));
       out["fallback_policy"] = policies;
       out["fallback_unmet_wrench"] = array(fallback_unmet, {N, 6});
       py::dict per_contact;
