@@ -23,6 +23,8 @@ namespace {
 
 /// How long the controller waits for the last solutions after its last request.
 constexpr std::chrono::milliseconds kDrain(1000);
+/// How long a probe request waits for its answer before the next probe.
+constexpr std::chrono::milliseconds kProbePeriod(50);
 
 std::int64_t nowNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
@@ -66,11 +68,34 @@ int main(int argc, char** argv) {
     std::uint64_t received = 0, duplicates = 0, not_optimal = 0;
     forcedist::msg::Request request;
     forcedist::msg::Solution solution;
+    auto fill = [&](std::uint64_t seq, const WrenchRow& row) {
+      request.sequence_number(seq);
+      for (int k = 0; k < 3; ++k) {
+        request.force()[static_cast<size_t>(k)] = row.wrench.force[k];
+        request.moment()[static_cast<size_t>(k)] = row.wrench.moment[k];
+        request.reference_point()[static_cast<size_t>(k)] = row.wrench.reference_point[k];
+      }
+      request.stamp_ns(nowNs());
+    };
+    // Discovery matches the two directions separately: the node's solution
+    // writer may not know this controller yet when its request reader does.
+    // Probe until one request is answered; the measured stream follows them.
+    std::uint64_t base = 0;
+    for (bool heard = false; !heard;) {
+      if (static_cast<double>(base * static_cast<std::uint64_t>(kProbePeriod.count())) > timeout_s * 1000) {
+        std::fprintf(stderr, "the forcedist node answered none of %llu probe requests\n", static_cast<unsigned long long>(base));
+        return 2;
+      }
+      fill(++base, rows.front());
+      client.send(request);
+      heard = client.receive(solution, kProbePeriod) && solution.sequence_number() <= base;
+    }
     auto drain = [&](std::chrono::microseconds wait) {
       while (client.receive(solution, wait)) {
         wait = std::chrono::microseconds(0);
-        const std::uint64_t seq = solution.sequence_number();
-        if (seq == 0 || seq > total) continue;
+        if (solution.sequence_number() <= base) continue;  // a probe's answer
+        const std::uint64_t seq = solution.sequence_number() - base;
+        if (seq > total) continue;
         if (answered[seq]) {
           ++duplicates;
           continue;
@@ -86,14 +111,7 @@ int main(int argc, char** argv) {
     const auto stop_sending = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
     std::uint64_t sent = 0, refused = 0;
     for (std::uint64_t seq = 1; seq <= total && Clock::now() < stop_sending; ++seq) {
-      const WrenchRow& row = rows[(seq - 1) % rows.size()];
-      request.sequence_number(seq);
-      for (int k = 0; k < 3; ++k) {
-        request.force()[static_cast<size_t>(k)] = row.wrench.force[k];
-        request.moment()[static_cast<size_t>(k)] = row.wrench.moment[k];
-        request.reference_point()[static_cast<size_t>(k)] = row.wrench.reference_point[k];
-      }
-      request.stamp_ns(nowNs());
+      fill(base + seq, rows[(seq - 1) % rows.size()]);
       if (client.send(request))
         ++sent;
       else

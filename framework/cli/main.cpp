@@ -132,8 +132,10 @@ int runSolve(const SolveOptions& opt) {
       continue;
     }
     if (switched)
-      for (size_t c = 0; c < switched->active.size(); ++c)
+      for (size_t c = 0; c < switched->active.size(); ++c) {
         if (switched->active[c] >= 0) stack.switching->setActive(static_cast<int>(c), switched->active[c] == 1);
+        if (switched->imposed[c].allFinite()) stack.switching->setImposedForce(static_cast<int>(c), switched->imposed[c]);
+      }
     prepare(i);
     const Status status = solveStackInstance(stack, row.t, solution);
     ++counts[status];

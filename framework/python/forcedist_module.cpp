@@ -66,6 +66,14 @@ class PyStack {
     stack_.switching->setActive(c, active);
   }
 
+  void setImposedForce(const std::string& contact, const Vector3d& force) {
+    const int c = index(contact);
+    if (!stack_.switching || !stack_.switching->isManaged(c))
+      throw py::value_error("contact '" + contact + "' is not managed (managed: true in the stack)");
+    if (!force.allFinite()) throw py::value_error("the imposed force of '" + contact + "' holds NaN or Inf");
+    stack_.switching->setImposedForce(c, force);
+  }
+
   void restart() {
     stack_.solver->resetWarmStart();
     stack_.program->clearPreviousAnswer();
@@ -337,6 +345,8 @@ PYBIND11_MODULE(forcedist, m) {
            "Moves a contact's frame: origin (world, m) and rotation (3 × 3, local z = normal)")
       .def("set_active", &PyStack::setActive, py::arg("contact"), py::arg("active"),
            "Makes or breaks a switchable contact from the next solve on (docs/switching.md)")
+      .def("set_imposed_force", &PyStack::setImposedForce, py::arg("contact"), py::arg("force"),
+           "The force a managed contact imposes from the next solve on (its frame, N; docs/switching.md)")
       .def("restart", &PyStack::restart, "Forget warm starts, ramps and the previous answer (force_rate): the next solve starts cold and settled")
       .def("solve", &PyStack::solve, py::arg("t") = 0.0,
            "Solves the current instance at time t (s; ramps use it). Returns a dict: status, reason, objective, "

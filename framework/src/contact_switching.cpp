@@ -35,8 +35,15 @@ ContactSwitching::~ContactSwitching() = default;
 ContactSwitching::ContactSwitching(const Program& program, const VariantFactory& factory) {
   const std::vector<ContactModel>& contacts = program.contacts();
   switchable_index_.assign(contacts.size(), -1);
+  managed_index_.assign(contacts.size(), -1);
   for (size_t c = 0; c < contacts.size(); ++c) {
     const ContactCommon& common = contacts[c].common();
+    if (common.managed) {
+      managed_index_[c] = static_cast<int>(managed_.size());
+      managed_.push_back(static_cast<int>(c));
+      imposed_.push_back(Vector3d::Zero());
+      continue;
+    }
     if (!common.switchable) continue;
     switchable_index_[c] = static_cast<int>(switchable_.size());
     switchable_.push_back(static_cast<int>(c));
@@ -47,7 +54,8 @@ ContactSwitching::ContactSwitching(const Program& program, const VariantFactory&
     limit_.push_back(common.active ? std::numeric_limits<double>::infinity() : 0.0);
     phase_.push_back(common.active ? ContactPhase::on : ContactPhase::off);
   }
-  if (switchable_.empty()) throw std::invalid_argument("contact switching needs a switchable contact");
+  if (switchable_.empty() && managed_.empty())
+    throw std::invalid_argument("contact switching needs a switchable or managed contact");
   long combinations = 1, built = 1;
   for (double ramp : ramp_time_) {
     combinations *= kPhases;
@@ -77,7 +85,7 @@ ContactSwitching::ContactSwitching(const Program& program, const VariantFactory&
     for (size_t c = 0; c < contacts.size(); ++c) {
       const int s = switchable_index_[c];
       const ContactPhase phase = s < 0 ? ContactPhase::on : phases[static_cast<size_t>(s)];
-      if (phase == ContactPhase::off) {
+      if (phase == ContactPhase::off || managed_index_[c] >= 0) {  // a managed contact is never solved for
         off.push_back(contacts[c].name());
         continue;
       }
@@ -115,12 +123,21 @@ bool ContactSwitching::setActive(int contact, bool active) noexcept {
   return true;
 }
 
+bool ContactSwitching::setImposedForce(int contact, const Vector3d& force) noexcept {
+  if (contact < 0 || contact >= static_cast<int>(managed_index_.size())) return false;
+  const int m = managed_index_[static_cast<size_t>(contact)];
+  if (m < 0) return false;
+  imposed_[static_cast<size_t>(m)] = force;
+  return true;
+}
+
 bool ContactSwitching::isActiveRequested(int contact) const {
   const int s = switchable_index_[static_cast<size_t>(contact)];
   return s < 0 || requested_[static_cast<size_t>(s)];
 }
 
 ContactPhase ContactSwitching::phase(int contact) const {
+  if (managed_index_[static_cast<size_t>(contact)] >= 0) return ContactPhase::managed;
   const int s = switchable_index_[static_cast<size_t>(contact)];
   return s < 0 ? ContactPhase::on : phase_[static_cast<size_t>(s)];
 }
@@ -147,7 +164,8 @@ Status ContactSwitching::solve(const Program& program, double t, Solution& out) 
 }
 
 Status ContactSwitching::solveInPhasesOf(const ContactSwitching& leader, const Program& program, Solution& out) noexcept {
-  if (leader.switchable_ == switchable_) {  // same stack: same contacts, same sizes (no allocation)
+  if (leader.switchable_ == switchable_ && leader.managed_ == managed_) {  // same stack: same sizes (no allocation)
+    imposed_ = leader.imposed_;
     requested_ = leader.requested_;
     alpha_ = leader.alpha_;
     limit_ = leader.limit_;
@@ -207,7 +225,15 @@ Status ContactSwitching::solveCurrent(const Program& program, Solution& out) noe
 
   // The stack program's numbers into the variant's.
   Program& vp = *built->variant.program;
-  vp.setWrench(program.wrench());
+  // The target less what the managed contacts impose (their forces at their origins).
+  Wrench target = program.wrench();
+  for (size_t m = 0; m < managed_.size(); ++m) {
+    const Pose& pose = program.pose(managed_[m]);
+    const Vector3d force = pose.rotation * imposed_[m];
+    target.force -= force;
+    target.moment -= (pose.position - target.reference_point).cross(force);
+  }
+  vp.setWrench(target);
   const bool robot = vp.robot() != nullptr;
   if (robot) vp.robotInstance().tau = program.robotInstance().tau;
   for (size_t k = 0; k < built->contacts.size(); ++k) {
@@ -252,6 +278,7 @@ Status ContactSwitching::solveCurrent(const Program& program, Solution& out) noe
     out.cone_dual.segment(3 * stack_force, 3 * forces) = s.cone_dual.segment(3 * variant_force, 3 * forces);
     variant_force += forces;
   }
+  for (size_t m = 0; m < managed_.size(); ++m) out.x.segment<3>(program.contactOffset(managed_[m])) = imposed_[m];
   // Multipliers of the wrench rows pair with moments about the stack's moment
   // point: y·w is the same number when y_force gains y_moment × (p_stack − p_variant).
   auto toStackPoint = [&](const Vector6d& y) {

@@ -23,6 +23,7 @@ const char* toString(ContactPhase phase) {
     case ContactPhase::off: return "off";
     case ContactPhase::ramping: return "ramping";
     case ContactPhase::on: return "on";
+    case ContactPhase::managed: return "managed";
   }
   return "unknown";
 }

@@ -60,6 +60,9 @@ const std::vector<ParamSpec>& commonContactParams() {
                                   "s over which a made or broken contact's normal force limit ramps between 0 "
                                   "and its full value (> 0 makes the contact switchable)"));
     s.push_back(boolParam("active", true, "a switchable contact's state before the first instance"));
+    s.push_back(boolParam("managed", false,
+                          "a point contact whose force is imposed per instance (a series' NAME.fx/fy/fz columns, "
+                          "contact frame) and subtracted from the target instead of optimised; docs/switching.md"));
     return s;
   }();
   return specs;
@@ -617,6 +620,11 @@ Stack Loader::load(const YAML::Node& root) {
     common.active = params.boolean("active");
     if (!common.active && !common.switchable)
       fail(node["active"], path + ".active", "a contact that starts inactive must be switchable (switchable: true)");
+    common.managed = params.boolean("managed");
+    if (common.managed && common.switchable)
+      fail(node["managed"], path + ".managed", "a managed contact is not switchable: impose a zero force to release it");
+    if (common.managed && type != "point")
+      fail(node["managed"], path + ".managed", "only a point contact can be managed (its imposed force is one 3D force), not a " + type + " contact");
     if (params.has("effort_point")) common.effort_point = params.vec3("effort_point");
     if (node["effort_point"] && node["effort_point"].IsMap()) {
       if (attachments.empty() || !params.has("link"))
@@ -697,7 +705,8 @@ Stack Loader::load(const YAML::Node& root) {
   stack.solver->setup(*stack.program);
   stack.solver_type = type;
   const auto& all_contacts = stack.program->contacts();
-  if (std::any_of(all_contacts.begin(), all_contacts.end(), [](const ContactModel& c) { return c.common().switchable; })) {
+  if (std::any_of(all_contacts.begin(), all_contacts.end(),
+                  [](const ContactModel& c) { return c.common().switchable || c.common().managed; })) {
     try {
       stack.switching = std::make_unique<ContactSwitching>(
           *stack.program, switchingVariants(*stack.program, term_factories,
@@ -714,10 +723,12 @@ Stack Loader::load(const YAML::Node& root) {
   const Program& program = *stack.program;
   if (stack.switching) {
     description << "switching:";
-    for (const ContactModel& c : program.contacts())
+    for (const ContactModel& c : program.contacts()) {
+      if (c.common().managed) description << ' ' << c.name() << " (managed)";
       if (c.common().switchable)
         description << ' ' << c.name() << " (ramp_time " << c.common().ramp_time << " s, starts "
                     << (c.common().active ? "on" : "off") << ')';
+    }
     description << "; " << stack.switching->numVariants() << " programs\n";
   }
   description << "program: " << program.numVariables() << " variables ("

@@ -116,6 +116,10 @@ bool RequestApplier::apply(const forcedist::msg::Request& r, std::string& reason
       reason = "contact '" + c.name() + "': active = false needs a switchable contact (switchable: true or a ramp_time in the stack)";
       return false;
     }
+    if (stack_.switching && stack_.switching->isManaged(index) && !finite(c.imposed_force())) {
+      reason = "contact '" + c.name() + "': an imposed force with NaN or Inf";
+      return false;
+    }
     // A broken contact's pose is not read; with a robot the links give every pose.
     if (!c.active() || stack_.binding) continue;
     const Pose pose = poseOf(c);
@@ -127,7 +131,10 @@ bool RequestApplier::apply(const forcedist::msg::Request& r, std::string& reason
   auto applyContacts = [&] {  // once the rest of the request is in
     for (const forcedist::msg::ContactState& c : r.contacts()) {
       const int index = indexOf(c.name());
-      if (stack_.switching) stack_.switching->setActive(index, c.active());
+      if (stack_.switching) {
+        stack_.switching->setActive(index, c.active());
+        stack_.switching->setImposedForce(index, vec3(c.imposed_force()));  // managed contacts only
+      }
       if (c.active() && !stack_.binding) program.setPose(index, poseOf(c));
     }
   };

@@ -23,6 +23,9 @@ struct ContactCommon {
   bool switchable = false;
   double ramp_time = 0;
   bool active = true;
+  /// A point contact whose force is imposed per instance (a hand pushing with
+  /// a force the controller chose): not optimised, subtracted from the target.
+  bool managed = false;
 };
 
 /// Variables a contact adds after its forces (the Foot CoPs form's CoP and

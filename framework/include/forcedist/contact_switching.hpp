@@ -9,6 +9,9 @@
 // max_normal_force when finite and the desired force's magnitude otherwise.
 // min_normal_force holds only once the contact is fully on.
 //
+// A managed contact is never solved for: the force it imposes (set per
+// instance) is subtracted from the target and written into the answer as is.
+//
 // Every combination of the switchable contacts' phases is its own program and
 // solver, built at setup: the program over the contacts that are not off,
 // ramping contacts with an upper normal-force row whose rhs moves per
@@ -55,6 +58,10 @@ class ContactSwitching {
   /// solve on. False (and nothing changes) for a contact that is not switchable.
   bool setActive(int contact, bool active) noexcept;
   bool isActiveRequested(int contact) const;
+  bool isManaged(int contact) const { return managed_index_[static_cast<size_t>(contact)] >= 0; }
+  /// The force a managed contact imposes from the next solve on (its frame, N;
+  /// zero until given). False for a contact that is not managed.
+  bool setImposedForce(int contact, const Vector3d& force) noexcept;
 
   /// Solves the instance in `program` (the stack's program, its wrench, poses
   /// and robot numbers written as without switching) at time `t` (s): ramps
@@ -85,6 +92,9 @@ class ContactSwitching {
   std::vector<bool> requested_;                      ///< per switchable contact
   std::vector<double> alpha_, limit_;                ///< per switchable contact, after the last solve
   std::vector<ContactPhase> phase_;
+  std::vector<int> managed_;           ///< stack contact index of each managed contact
+  std::vector<int> managed_index_;     ///< per stack contact, its index in managed_ or -1
+  std::vector<Vector3d> imposed_;      ///< per managed contact, its force (contact frame)
   std::vector<std::unique_ptr<Built>> variants_;     ///< by variantIndex(); null: never reached or every contact off
   double last_t_ = 0;
   bool started_ = false;

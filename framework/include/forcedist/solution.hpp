@@ -23,7 +23,7 @@ inline bool isFeasible(Status s) { return s == Status::optimal || s == Status::s
 /// What a contact is doing in an instance (ContactSwitching): off carries
 /// nothing, ramping carries at most its normal_force_limit, on is unbounded
 /// by the switching (contacts that are not switchable are always on).
-enum class ContactPhase { off, ramping, on };
+enum class ContactPhase { off, ramping, on, managed };
 const char* toString(ContactPhase phase);
 
 /// Per-contact output, in the contact's own frame.
