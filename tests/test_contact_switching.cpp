@@ -267,3 +267,50 @@ TEST(ContactSwitching, SwitchingAndRampingAllocateNothing) {
   }
   EXPECT_EQ(allocations.load(), 0);
 }
+
+TEST(ContactSwitching, AManagedContactCarriesExactlyTheImposedForceAndTheRestBalancesTheWrench) {
+  Registries registries = test::builtinRegistries();
+  Stack stack = test::stackFromYaml(
+      feetAnd("  - {name: hand, type: point, position: [0.35, -0.25, 0.9], rpy: [0, 0, 0.3], friction: 0.5, managed: true}\n"),
+      registries);
+  ASSERT_TRUE(stack.switching);
+  const int hand = contactIndex(*stack.program, "hand");
+  Solution solution = makeSolution(*stack.program);
+  const Wrench w = leaning(0.05, 0.0);
+  stack.program->setWrench(w);
+  for (const Vector3d& imposed : {Vector3d(0, 0, 50), Vector3d(10, -5, 80), Vector3d(0, 0, -20) /* pulling */}) {
+    ASSERT_TRUE(stack.switching->setImposedForce(hand, imposed));
+    ASSERT_EQ(solveStackInstance(stack, 0, solution), Status::optimal) << solution.reason;
+    EXPECT_EQ(solution.contacts[static_cast<size_t>(hand)].force, imposed);  // exactly, in its own frame
+    EXPECT_EQ(solution.contacts[static_cast<size_t>(hand)].phase, ContactPhase::managed);
+    EXPECT_LT(solution.wrench_residual, 1e-8);  // feet plus the imposed force balance the wrench
+    const Vector3d world = stack.program->pose(hand).rotation * imposed;
+    EXPECT_NEAR(solution.contacts[0].normal_force + solution.contacts[1].normal_force, w.force.z() - world.z(),
+                1e-6 * w.force.z());
+  }
+  EXPECT_FALSE(stack.switching->setImposedForce(0, Vector3d(0, 0, 1)));  // a foot is not managed
+
+  // A series' columns: NAME.fx, NAME.fy, NAME.fz; all three or none.
+  const std::vector<ActivityRow> rows =
+      parseActivitySeries("t,hand.fx,hand.fy,hand.fz,left_foot.fx\n0,1,2,3,9\n0.1,1,2,nan,9\n", "s.csv", *stack.program);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].imposed[static_cast<size_t>(hand)], Vector3d(1, 2, 3));
+  EXPECT_FALSE(rows[0].imposed[0].allFinite());  // a foot's .fx column is not an input
+  EXPECT_NE(rows[1].error.find("'nan' is not a finite number (column 'hand.fz')"), std::string::npos);
+  EXPECT_THROW(parseActivitySeries("t,hand.fx,hand.fy\n0,1,2\n", "s.csv", *stack.program), ConfigError);
+
+  auto error = [&](const std::string& contact) {
+    try {
+      test::stackFromYaml(feetAnd(contact), registries);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(error("  - {name: pad, type: polygon, position: [0.3, 0, 0.9], rectangle: [0.1, 0.1], friction: 0.5, managed: true}\n")
+                .find("contacts[2] (pad).managed: only a point contact can be managed"),
+            std::string::npos);
+  EXPECT_NE(error("  - {name: hand, type: point, position: [0.3, 0, 0.9], friction: 0.5, managed: true, ramp_time: 0.1}\n")
+                .find("a managed contact is not switchable"),
+            std::string::npos);
+}

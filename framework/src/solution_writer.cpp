@@ -34,6 +34,9 @@ std::string exact(double v) {
   return buf;
 }
 
+// Contacts whose phase the switching decides (switchable or managed) report it.
+bool hasPhase(const ContactModel& c) { return c.common().switchable || c.common().managed; }
+
 std::string jsonString(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
@@ -93,7 +96,7 @@ class JsonlWriter final : public SolutionWriter {
       o += (c ? "," : "") + jsonString(contact.name()) + ":{\"force\":" + jsonVector(r.force) +
            ",\"moment\":" + jsonVector(r.moment);
       if (contact.polygon()) o += ",\"cop\":" + jsonVector(r.cop) + ",\"cop_margin_m\":" + num(r.cop_margin);
-      if (contact.common().switchable)
+      if (hasPhase(contact))
         o += ",\"phase\":\"" + std::string(toString(r.phase)) + "\",\"normal_force_limit\":" + num(r.normal_force_limit);
       o += ",\"vertex_forces\":[";
       for (size_t j = 0; j < r.point_forces.size(); ++j)
@@ -132,7 +135,7 @@ class CsvWriter final : public SolutionWriter {
     for (const ContactModel& c : program.contacts()) {
       for (const char* f : {"fx", "fy", "fz", "nx", "ny", "nz"}) h += "," + c.name() + "." + f;
       if (c.polygon()) h += "," + c.name() + ".cop_x," + c.name() + ".cop_y," + c.name() + ".cop_margin_m";
-      if (c.common().switchable) h += "," + c.name() + ".phase," + c.name() + ".normal_force_limit";
+      if (hasPhase(c)) h += "," + c.name() + ".phase," + c.name() + ".normal_force_limit";
       for (int j = 0; j < c.numForces(); ++j)
         for (const char* f : {"fx", "fy", "fz"})
           h += "," + c.name() + ".p" + std::to_string(j) + "." + f;
@@ -161,7 +164,7 @@ class CsvWriter final : public SolutionWriter {
       for (int k = 0; k < 3; ++k) o += "," + num(r.moment[k]);
       if (program_.contacts()[c].polygon())
         o += "," + num(r.cop.x()) + "," + num(r.cop.y()) + "," + num(r.cop_margin);
-      if (program_.contacts()[c].common().switchable)
+      if (hasPhase(program_.contacts()[c]))
         o += "," + std::string(toString(r.phase)) + "," + num(r.normal_force_limit);
       for (const Vector3d& f : r.point_forces)
         for (int k = 0; k < 3; ++k) o += "," + num(f[k]);
