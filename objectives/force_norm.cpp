@@ -6,7 +6,7 @@ namespace {
 
 class ForceNorm final : public ObjectiveTerm {
  public:
-  explicit ForceNorm(std::vector<std::string> names) : names_(std::move(names)) {}
+  ForceNorm(std::vector<std::string> names, const Vector3d& axis_weights) : names_(std::move(names)), weights_(axis_weights) {}
   bool isQuadratic() const override { return true; }
 
  protected:
@@ -15,29 +15,30 @@ class ForceNorm final : public ObjectiveTerm {
       const ContactModel& contact = binder.contacts()[index];
       const int offset = binder.useContactForces(index);
       for (int k = 0; k < 3 * contact.numForces(); ++k) forces_.push_back(offset + k);
-      for (size_t k = 0; k < contact.extras().variables.size(); ++k) others_.push_back(offset + 3 * contact.numForces() + static_cast<int>(k));
     }
   }
 
   bool doEval(const VectorXd& x, double& value, VectorXd* gradient,
               MatrixXd* hessian) const override {
-    // Σ of the force components squared; a contact's extras (CoP, normal moment) are not forces.
+    // Σ w_axis f_axis² over the force components (local x, y, z of each force);
+    // a contact's extras (CoP, normal moment) are not forces.
     value = 0;
-    for (int i : forces_) value += x[i] * x[i];
-    if (gradient) {
-      *gradient = 2.0 * x;
-      for (int i : others_) (*gradient)[i] = 0;
-    }
-    if (hessian) {
-      hessian->setZero();
-      for (int i : forces_) (*hessian)(i, i) = 2.0;
+    if (gradient) gradient->setZero();
+    if (hessian) hessian->setZero();
+    for (size_t k = 0; k < forces_.size(); ++k) {
+      const int i = forces_[k];
+      const double w = weights_[static_cast<Eigen::Index>(k % 3)];
+      value += w * x[i] * x[i];
+      if (gradient) (*gradient)[i] = 2 * w * x[i];
+      if (hessian) (*hessian)(i, i) = 2 * w;
     }
     return true;
   }
 
  private:
   std::vector<std::string> names_;
-  std::vector<int> forces_, others_;  // local indices
+  Vector3d weights_;
+  std::vector<int> forces_;  // local indices, 3 per force (x, y, z)
 };
 
 }  // namespace
@@ -46,9 +47,16 @@ TermPlugin forceNormPlugin() {
   TermPlugin plugin;
   plugin.name = "force_norm";
   plugin.doc = "Σ ||f||² over the forces of the chosen contacts, N²";
-  plugin.params = {contactsParam("every contact")};
+  ParamSpec axes = optionalParam("axis_weights", ParamType::vec3,
+                                 "weights of each force's local x, y, z components squared (each ≥ 0, one > 0); "
+                                 "[1, 1, 0] penalises only shear");
+  axes.default_value = Vector3d(Vector3d::Ones());
+  plugin.params = {contactsParam("every contact"), axes};
   plugin.build = [](const Params& params) {
-    return std::make_shared<ForceNorm>(params.stringList("contacts"));
+    const Vector3d w = params.vec3("axis_weights");
+    if ((w.array() < 0).any() || !(w.maxCoeff() > 0))
+      throw ParamError("axis_weights", "each weight must be ≥ 0 and one > 0");
+    return std::make_shared<ForceNorm>(params.stringList("contacts"), w);
   };
   return plugin;
 }

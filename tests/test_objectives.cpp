@@ -191,6 +191,29 @@ TEST(ForceNorm, CoversOnlyTheListedContacts) {
   EXPECT_DOUBLE_EQ(value, 14.0);
 }
 
+TEST(ForceNorm, AxisWeightsWeighEachLocalComponent) {
+  Registries registries = test::builtinRegistries();
+  const auto& plugin = registries.objectives.get("force_norm");
+  Params params = defaults(plugin.params);
+  params.set("contacts", std::vector<std::string>{"hand"});
+  params.set("axis_weights", Vector3d(1, 1, 0));  // shear only
+  TermItem item{"force_norm", "force_norm", 1.0, plugin.build(params)};
+  Program program(mixedContacts(), {item});
+  VectorXd x = VectorXd::Zero(program.numVariables());
+  x.segment<3>(program.contactOffset(2)) = Vector3d(1, 2, 300);
+  Program::Workspace ws = program.makeWorkspace();
+  double value = 0;
+  ASSERT_TRUE(program.evalObjective(x, ws, value, nullptr, nullptr));
+  EXPECT_DOUBLE_EQ(value, 5.0);  // the 300 N normal force costs nothing
+  const DerivativeReport r = checkDerivatives(*program.terms()[0].term, VectorXd::Constant(3, 7.0));
+  EXPECT_LT(r.hessian_error, 1e-7);
+  EXPECT_GT(r.min_eigenvalue, -1e-12);
+  for (const Vector3d& bad : {Vector3d(-1, 1, 1), Vector3d(0, 0, 0)}) {
+    params.set("axis_weights", bad);
+    EXPECT_THROW(plugin.build(params), ParamError);
+  }
+}
+
 TEST(ObjectiveTerms, UnknownContactNameIsAnError) {
   Registries registries = test::builtinRegistries();
   const auto& plugin = registries.objectives.get("force_norm");
