@@ -1,4 +1,5 @@
 #include "contact_selection.hpp"
+#include "squared_maps.hpp"
 #include "forcedist/objectives/builtins.hpp"
 
 namespace forcedist::objectives {
@@ -35,14 +36,11 @@ class AnkleEffort final : public ObjectiveTerm {
       if (!contact.extras().variables.empty())
         throw ParamError("contacts", "contact '" + contact.name() + "' is a " + contact.type() +
                                          " contact with extra variables; ankle_effort knows polygon, point and surface");
-      Block block;
-      block.offset = binder.useContactForces(index);
-      block.Q.resize(3, 3 * contact.numForces());
+      const int offset = binder.useContactForces(index);
+      SquaredMaps::Map Q(3, 3 * contact.numForces());
       for (int j = 0; j < contact.numForces(); ++j)
-        block.Q.block<3, 3>(0, 3 * j) = skew(contact.forcePoints()[j] - *contact.effortPoint());
-      block.Q = weights_.cwiseSqrt().asDiagonal() * block.Q;  // W^½ Q
-      block.hessian = 2.0 * block.Q.transpose() * block.Q;
-      blocks_.push_back(std::move(block));
+        Q.block<3, 3>(0, 3 * j) = skew(contact.forcePoints()[j] - *contact.effortPoint());
+      blocks_.add(offset, weights_.cwiseSqrt().asDiagonal() * Q);  // W^½ Q
     }
   }
 
@@ -51,13 +49,7 @@ class AnkleEffort final : public ObjectiveTerm {
     value = 0;
     if (gradient) gradient->setZero();
     if (hessian) hessian->setZero();
-    for (const Block& b : blocks_) {
-      const auto n = b.Q.cols();
-      const Vector3d moment = b.Q * x.segment(b.offset, n);
-      value += moment.squaredNorm();
-      if (gradient) gradient->segment(b.offset, n).noalias() = 2.0 * b.Q.transpose() * moment;
-      if (hessian) hessian->block(b.offset, b.offset, n, n) = b.hessian;
-    }
+    blocks_.eval(x, value, gradient, hessian);
     for (const SurfaceBlock& b : surfaces_) {
       const auto v = x.segment<6>(b.offset);
       const Vector3d f = v.head<3>();
@@ -89,18 +81,13 @@ class AnkleEffort final : public ObjectiveTerm {
   }
 
  private:
-  struct Block {
-    int offset = 0;
-    Eigen::Matrix<double, 3, Eigen::Dynamic> Q;
-    MatrixXd hessian;
-  };
   struct SurfaceBlock {
     int offset = 0;
     Vector3d effort_point;
   };
   std::vector<std::string> names_;
   Vector3d weights_;
-  std::vector<Block> blocks_;
+  SquaredMaps blocks_;  // polygon and point contacts: ‖W^½ Q f‖²
   std::vector<SurfaceBlock> surfaces_;
 };
 

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "contact_selection.hpp"
+#include "squared_maps.hpp"
 #include "forcedist/objectives/builtins.hpp"
 
 namespace forcedist::objectives {
@@ -45,14 +46,12 @@ class CopTracking final : public ObjectiveTerm {
         throw ParamError("contacts", "contact '" + contact.name() + "' is a " + contact.type() +
                                          " contact; cop_tracking needs a polygon contact (forces at its vertices)");
       const Vector2d target = point_ ? *point_ : centroidOf(*contact.polygon());
-      Block b;
-      b.offset = binder.useContactForces(index);
+      const int offset = binder.useContactForces(index);
       // The load-weighted offset Σ_j fz_j (p_j − c) = G v over the contact's variables v.
-      b.G = MatrixXd::Zero(2, contact.numVariables());
+      SquaredMaps::Map G = SquaredMaps::Map::Zero(2, contact.numVariables());
       for (int j = 0; j < contact.numForces(); ++j)
-        b.G.col(3 * j + 2) = contact.forcePoints()[static_cast<size_t>(j)].head<2>() - target;
-      b.hessian = 2.0 * b.G.transpose() * b.G;
-      blocks_.push_back(std::move(b));
+        G.col(3 * j + 2) = contact.forcePoints()[static_cast<size_t>(j)].head<2>() - target;
+      blocks_.add(offset, std::move(G));
     }
   }
 
@@ -60,24 +59,14 @@ class CopTracking final : public ObjectiveTerm {
     value = 0;
     if (gradient) gradient->setZero();
     if (hessian) hessian->setZero();
-    for (const Block& b : blocks_) {
-      const auto n = b.G.cols();
-      const Vector2d offset = b.G * x.segment(b.offset, n);
-      value += offset.squaredNorm();
-      if (gradient) gradient->segment(b.offset, n).noalias() = 2.0 * b.G.transpose() * offset;
-      if (hessian) hessian->block(b.offset, b.offset, n, n) = b.hessian;
-    }
+    blocks_.eval(x, value, gradient, hessian);
     return true;
   }
 
  private:
-  struct Block {
-    int offset = 0;
-    MatrixXd G, hessian;
-  };
   std::vector<std::string> names_;
   std::optional<Vector2d> point_;
-  std::vector<Block> blocks_;
+  SquaredMaps blocks_;
 };
 
 }  // namespace
