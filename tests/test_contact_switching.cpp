@@ -202,14 +202,7 @@ objectives:
 
 TEST(ContactSwitching, BadSwitchingInputIsRefusedWithItsPlace) {
   Registries registries = test::builtinRegistries();
-  auto error = [&](const std::string& yaml) {
-    try {
-      test::stackFromYaml(yaml, registries);
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
+  auto error = [&](const std::string& yaml) { return test::stackErrorOf(yaml, registries); };
   EXPECT_NE(error(feetAnd("  - {name: hand, type: point, position: [0.3, 0, 0.9], friction: 0.5, active: false}\n"))
                 .find("contacts[2] (hand).active: a contact that starts inactive must be switchable"),
             std::string::npos);
@@ -299,14 +292,7 @@ TEST(ContactSwitching, AManagedContactCarriesExactlyTheImposedForceAndTheRestBal
   EXPECT_NE(rows[1].error.find("'nan' is not a finite number (column 'hand.fz')"), std::string::npos);
   EXPECT_THROW(parseActivitySeries("t,hand.fx,hand.fy\n0,1,2\n", "s.csv", *stack.program), ConfigError);
 
-  auto error = [&](const std::string& contact) {
-    try {
-      test::stackFromYaml(feetAnd(contact), registries);
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
+  auto error = [&](const std::string& contact) { return test::stackErrorOf(feetAnd(contact), registries); };
   EXPECT_NE(error("  - {name: pad, type: polygon, position: [0.3, 0, 0.9], rectangle: [0.1, 0.1], friction: 0.5, managed: true}\n")
                 .find("contacts[2] (pad).managed: only a point contact can be managed"),
             std::string::npos);

@@ -174,14 +174,7 @@ TEST(InfeasibilityPolicy, PoliciesAllocateNothing) {
 
 TEST(InfeasibilityPolicy, BadSettingsAreRefusedWithTheirPlace) {
   Registries registries = test::builtinRegistries();
-  auto error = [&](const std::string& tail) {
-    try {
-      test::stackFromYaml(feet(tail), registries);
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
+  auto error = [&](const std::string& tail) { return test::stackErrorOf(feet(tail), registries); };
   EXPECT_NE(error("infeasibility: {policy: nearest}\n").find("infeasibility.policy: expected fail, hold_last or least_violation"),
             std::string::npos);
   EXPECT_NE(error("infeasibility: {policy: least_violation, force_weight: 0}\n").find("infeasibility.force_weight"),

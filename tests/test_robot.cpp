@@ -244,14 +244,7 @@ TEST(Robot, StacksNamingUnknownLinksOrJointsFailAtTheField) {
   Registries registries = test::builtinRegistries();
   const std::string head = "robot: {urdf: examples/models/humanoid/humanoid.urdf}\ncontacts:\n";
   const std::string tail = "objectives: [{type: joint_torque}]\n";
-  auto error = [&](const std::string& contacts) {
-    try {
-      test::stackFromYaml(head + contacts + tail, registries);
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(loaded)");
-  };
+  auto error = [&](const std::string& contacts) { return test::stackErrorOf(head + contacts + tail, registries); };
   std::string e = error("  - {name: foot, type: point, friction: 0.5, link: left_sole}\n");
   EXPECT_NE(e.find("test.yaml:3:"), std::string::npos) << e;
   EXPECT_NE(e.find("contacts[0] (foot).link: the robot has no link 'left_sole'"), std::string::npos) << e;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "builtins.hpp"
+#include "forcedist/error.hpp"
 #include "forcedist/stack.hpp"
 
 namespace forcedist::test {
@@ -16,6 +17,16 @@ inline Registries builtinRegistries() {
 
 inline Stack stackFromYaml(const std::string& yaml, Registries& registries) {
   return loadStackFromString(yaml, "test.yaml", FORCEDIST_SOURCE_DIR, registries);
+}
+
+/// The ConfigError a stack's YAML raises, or "(loaded)" when it loads.
+inline std::string stackErrorOf(const std::string& yaml, Registries& registries) {
+  try {
+    stackFromYaml(yaml, registries);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(loaded)";
 }
 
 /// Every parameter at its declared default (a plugin built as a config would build it).
