@@ -6,7 +6,7 @@ namespace forcedist::contacts {
 ContactPlugin polygonPlugin() {
   ContactPlugin plugin;
   plugin.name = "polygon";
-  plugin.doc = "flat convex polygon, one 3D force per vertex, each in its exact friction cone";
+  plugin.doc = "flat convex polygon, one 3D force per vertex, each in its friction cone (or pyramid: friction_model)";
   plugin.params = polygonParams();
   plugin.build = [](const ContactCommon& common, const Params& params) {
     ConvexPolygon polygon = readPolygon(params);

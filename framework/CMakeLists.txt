@@ -2,6 +2,7 @@
 forcedist_layer_library(forcedist_framework framework
   SOURCES
     src/contact_model.cpp
+    src/friction_model.cpp
     src/activity_series.cpp
     src/contact_switching.cpp
     src/derivative_check.cpp

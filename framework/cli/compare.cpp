@@ -80,7 +80,8 @@ std::string formulationTable(const std::vector<Run>& runs) {
   for (const Run& run : runs) {
     const Program& program = *run.stack.program;
     // 6 wrench rows, every linear row, one per friction cone.
-    const size_t constraints = 6 + program.equalities().size() + program.inequalities().size() + program.forces().size();
+    const size_t constraints = 6 + program.equalities().size() + program.inequalities().size() +
+        static_cast<size_t>(std::count_if(program.forces().begin(), program.forces().end(), [](const ForceBlock& f) { return f.cone; }));
     std::vector<double> to_first, to_lines;
     for (size_t row = 0; row < run.cop_rows.size(); ++row)
       for (size_t c = 0; c < program.contacts().size(); ++c) {

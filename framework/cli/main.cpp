@@ -270,6 +270,8 @@ int runPlugins(const std::vector<std::string>& libraries) {
   }
   std::cout << "contact models (every contact also takes):\n";
   printParams(commonContactParams());
+  std::cout << "  friction_model as a map (`friction_model: pyramid` takes these defaults):\n";
+  printParams(frictionModelParams());
   printKind(registries.contacts);
   std::cout << "\nobjective terms (every term also takes):\n";
   printParams(commonTermParams());

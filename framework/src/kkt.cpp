@@ -65,6 +65,7 @@ KktResiduals kktResiduals(const Program& program, const Solution& s, Program::Wo
   double cone = 0;
   for (int j = 0; j < program.numForces(); ++j) {
     const ForceBlock& force = program.forces()[j];
+    if (!force.cone) continue;  // a friction pyramid's facets are inequalities (above)
     const Vector3d f = x.segment<3>(force.offset);
     const Vector3d sd = s.cone_dual.segment<3>(3 * j);
     cone = std::max(cone, f.head<2>().norm() - force.friction * f.z());
@@ -93,13 +94,13 @@ double marginOf(const Program& program, const Vector6d& y, bool with_bounds) {
     const ContactModel& contact = program.contacts()[ci];
     const Pose& pose = program.pose(static_cast<int>(ci));
     // Per unit of normal force, the cheapest direction in force j's cone costs
-    // c_z − μ ||c_xy||, with c = A_jᵀy = R_jᵀ (y_f + y_m × r_j); a contact's
-    // forces share one bound on Σ fz.
+    // c_z − μ ||c_xy|| (a pyramid: c_z + min over its edges of c_xy · e), with
+    // c = A_jᵀy = R_jᵀ (y_f + y_m × r_j); a contact's forces share one bound on Σ fz.
     double cheapest = std::numeric_limits<double>::infinity();
     for (const Vector3d& point : contact.forcePoints()) {
       const Vector3d r = pose.toWorld(point) - program.momentPoint();
       const Vector3d c = pose.rotation.transpose() * (y.head<3>() + y.tail<3>().cross(r));
-      cheapest = std::min(cheapest, c.z() - contact.friction() * c.head<2>().norm());
+      cheapest = std::min(cheapest, contact.frictionModel().cheapestPerUnitNormal(c, contact.friction()));
     }
     if (cheapest >= 0)
       total += with_bounds ? cheapest * contact.minNormalForce() : 0.0;
@@ -179,9 +180,11 @@ const char* infeasibilityCause(const Program& program, const Vector6d& y) {
   const Vector3d shear = F - F.dot(n) * n;
   if (shear.norm() > 0) {
     // Against the widest cone: (μ_max n − d, 0) costs μ_max − μ ≥ 0 per unit
-    // normal force at every point, and proves |F_t| > μ_max F_n.
+    // normal force at every point, and proves |F_t| > μ_max F_n (a pyramid
+    // counts with the cone through its edges).
     double mu_max = 0;
-    for (const ContactModel& c : program.contacts()) mu_max = std::max(mu_max, c.friction());
+    for (const ContactModel& c : program.contacts())
+      mu_max = std::max(mu_max, c.friction() * c.frictionModel().edgeReach());
     Vector6d widest = Vector6d::Zero();
     widest.head<3>() = mu_max * n - shear.normalized();
     if (marginOf(program, widest, false) > 0)
@@ -213,7 +216,9 @@ void recoverMultipliers(const Program& program, Solution& s, double force_scale,
   for (int j = 0; j < program.numForces(); ++j) {
     const ForceBlock& force = program.forces()[j];
     const Vector3d f = x.segment<3>(force.offset);
-    if (f.norm() <= eps) {
+    if (!force.cone) {  // a friction pyramid's facets are inequality rows
+      kind[j] = Kind::interior;
+    } else if (f.norm() <= eps) {
       kind[j] = Kind::apex;
       for (int a = 0; a < 3; ++a) apex_row[force.offset + a] = true;
     } else if (force.friction * f.z() - f.head<2>().norm() <= eps) {

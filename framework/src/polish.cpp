@@ -190,6 +190,7 @@ double worstViolation(const Program& program, const Solution& s, double scale) {
   const double dual_scale = std::max(1.0, s.cone_dual.size() ? s.cone_dual.cwiseAbs().maxCoeff() : 0.0);
   for (int j = 0; j < program.numForces(); ++j) {
     const ForceBlock& force = program.forces()[j];
+    if (!force.cone) continue;  // a friction pyramid's facets are rows (below)
     const Vector3d f = s.x.segment<3>(force.offset);
     const Vector3d sd = s.cone_dual.segment<3>(3 * j);
     worst = std::max(worst, (f.head<2>().norm() - force.friction * f.z()) / scale);
@@ -216,7 +217,8 @@ bool polishSolution(const Program& program, Solution& s, double force_scale, dou
   for (int j = 0; j < program.numForces(); ++j) {
     const ForceBlock& force = program.forces()[j];
     const Vector3d f = x.segment<3>(force.offset);
-    if (f.norm() <= eps) set.force[j] = ForceState::apex;
+    if (!force.cone) set.force[j] = ForceState::interior;  // its facets are rows of the set
+    else if (f.norm() <= eps) set.force[j] = ForceState::apex;
     else if (force.friction * f.z() - f.head<2>().norm() <= eps) set.force[j] = ForceState::surface;
     else set.force[j] = ForceState::interior;
   }
@@ -260,6 +262,7 @@ bool polishSolution(const Program& program, Solution& s, double force_scale, dou
     const double release = 1e-7;
     for (int j = 0; j < program.numForces() && !changed; ++j) {
       const ForceBlock& force = program.forces()[j];
+      if (!force.cone) continue;
       const Vector3d f = x_try.segment<3>(force.offset);
       const Vector3d sd = trial.cone_dual.segment<3>(3 * j);
       const double mu = force.friction;

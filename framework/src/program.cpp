@@ -85,8 +85,8 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
     const ContactModel& contact = contacts_[c];
     contact_offsets_.push_back(num_force_variables_);
     for (int j = 0; j < contact.numForces(); ++j) {
-      forces_.push_back(ForceBlock{static_cast<int>(c), num_force_variables_,
-                                   contact.forcePoints()[j], contact.friction()});
+      forces_.push_back(ForceBlock{static_cast<int>(c), num_force_variables_, contact.forcePoints()[j],
+                                   contact.friction(), contact.frictionModel().isCone()});
       for (const char* axis : axes)
         variable_names_.push_back(contact.name() + "[" + std::to_string(j) + "]." + axis);
       num_force_variables_ += 3;
@@ -118,6 +118,21 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
     for (const ContactExtras::Bilinear& b : contact.extras().bilinear)
       for (int k = 0; k < 3; ++k)
         bilinear_.push_back(BilinearEntry{3 + k, contact_offsets_[c] + b.a, contact_offsets_[c] + b.b, 0.0});
+  }
+
+  // A friction pyramid is k rows per force: n_i · (fx, fy) − c μ fz ≤ 0.
+  for (const ForceBlock& force : forces_) {
+    if (force.cone) continue;
+    const ContactModel& contact = contacts_[force.contact];
+    const FrictionModel& model = contact.frictionModel();
+    for (int i = 0; i < model.facets; ++i) {
+      const Vector2d normal = model.facetNormal(i);
+      LinearRow row;
+      row.indices = {force.offset, force.offset + 1, force.offset + 2};
+      row.coefficients = {normal.x(), normal.y(), -model.facetReach() * force.friction};
+      row.origin = contact.name() + ".friction_pyramid";
+      inequalities_.push_back(std::move(row));
+    }
   }
 
   // Normal-force bounds are linear rows on Σ fz of the contact.

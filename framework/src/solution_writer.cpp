@@ -94,7 +94,7 @@ class JsonlWriter final : public SolutionWriter {
       const ContactModel& contact = program_.contacts()[c];
       const ContactResult& r = contacts[c];
       o += (c ? "," : "") + jsonString(contact.name()) + ":{\"force\":" + jsonVector(r.force) +
-           ",\"moment\":" + jsonVector(r.moment);
+           ",\"moment\":" + jsonVector(r.moment) + ",\"friction_model\":\"" + contact.frictionModel().name() + "\"";
       if (contact.polygon()) o += ",\"cop\":" + jsonVector(r.cop) + ",\"cop_margin_m\":" + num(r.cop_margin);
       if (hasPhase(contact))
         o += ",\"phase\":\"" + std::string(toString(r.phase)) + "\",\"normal_force_limit\":" + num(r.normal_force_limit);

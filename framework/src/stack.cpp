@@ -42,10 +42,14 @@ const std::vector<ParamSpec>& commonContactParams() {
                                   "contact frame orientation, rad, R = Rz(yaw) Ry(pitch) Rx(roll)");
     rpy.default_value = Vector3d(Vector3d::Zero());
     s.push_back(rpy);
-    ParamSpec mu = requiredNumber("friction", "Coulomb friction coefficient μ (exact cone)");
+    ParamSpec mu = requiredNumber("friction", "Coulomb friction coefficient μ (of the exact cone, or of the pyramid that friction_model gives)");
     mu.min = 0;
     mu.min_exclusive = true;
     s.push_back(mu);
+    ParamSpec model = optionalParam("friction_model", ParamType::string,
+                                    "cone (exact), pyramid, or a map {type: pyramid, facets: 4, inner: true} (below)");
+    model.default_value = std::string("cone");
+    s.push_back(model);
     s.push_back(nonNegativeNumber("min_normal_force", 0.0, "lower bound on Σ fz, N"));
     ParamSpec max = optionalParam("max_normal_force", ParamType::number, "upper bound on Σ fz, N");
     max.min = 0;
@@ -119,6 +123,25 @@ const std::vector<ParamSpec>& commonInfeasibilityParams() {
     s.push_back(policy);
     s.push_back(positiveNumber("force_weight", 1.0, "least_violation: weight of the unmet force squared, per N²"));
     s.push_back(positiveNumber("moment_weight", 1.0, "least_violation: weight of the unmet moment squared, per (N·m)²"));
+    return s;
+  }();
+  return specs;
+}
+
+const std::vector<ParamSpec>& frictionModelParams() {
+  static const std::vector<ParamSpec> specs = [] {
+    std::vector<ParamSpec> s;
+    ParamSpec type = optionalParam("type", ParamType::string,
+                                   "cone (one second-order cone per force) or pyramid (linear rows per force)");
+    type.default_value = std::string("cone");
+    s.push_back(type);
+    ParamSpec facets = intParam("facets", 4, "pyramid: number of facets k (4: |fx|, |fy| ≤ c μ fz)");
+    facets.min = 3;
+    facets.max = kMaxPyramidFacets;
+    s.push_back(facets);
+    s.push_back(boolParam("inner", true,
+                          "pyramid: inscribed in the cone (c = cos(π/k), never more friction than μ); false: "
+                          "circumscribed (c = 1, never less)"));
     return s;
   }();
   return specs;
@@ -207,6 +230,7 @@ class Loader {
   void loadDds(const YAML::Node& node, Stack& stack, std::ostream& description);
   void loadPolicy(const YAML::Node& root, Stack& stack, std::ostream& description);
   void loadRobot(const YAML::Node& node, Stack& stack, std::ostream& description);
+  FrictionModel frictionModel(const YAML::Node& node, const std::string& path) const;
   /// A contact's frame on the robot from `link` and `offset:`, and a joint-named effort point.
   ContactAttachment attach(const YAML::Node& node, const std::string& path, const std::string& link,
                            const Robot& robot) const;
@@ -398,6 +422,32 @@ void Loader::describeParams(std::ostream& out, const std::vector<ParamSpec>& spe
   }
 }
 
+FrictionModel Loader::frictionModel(const YAML::Node& node, const std::string& path) const {
+  FrictionModel model;
+  std::string type;
+  Params params;
+  if (node.IsScalar()) {  // `friction_model: pyramid`: the defaults of the map
+    type = node.Scalar();
+    params = readParams(YAML::Node(YAML::NodeType::Map), frictionModelParams(), path);
+  } else {
+    requireMap(node, path);
+    params = readParams(node, frictionModelParams(), path);
+    type = params.string("type");
+  }
+  if (type == "cone") {
+    for (const char* key : {"facets", "inner"})
+      if (node.IsMap() && node[key]) fail(node[key], path + "." + key, "only a pyramid has facets (type: pyramid)");
+    return model;
+  }
+  if (type != "pyramid")
+    fail(node.IsMap() && node["type"] ? node["type"] : node, node.IsMap() ? path + ".type" : path,
+         "expected cone or pyramid, not '" + type + "'");
+  model.kind = FrictionModel::Kind::pyramid;
+  model.facets = params.integer("facets");
+  model.inner = params.boolean("inner");
+  return model;
+}
+
 void Loader::loadDds(const YAML::Node& node, Stack& stack, std::ostream& description) {
   const bool given = node && !node.IsNull();
   if (given) requireMap(node, "dds");
@@ -585,7 +635,7 @@ Stack Loader::load(const YAML::Node& root) {
     if (node["name"] && node["name"].IsScalar()) path += " (" + node["name"].Scalar() + ")";
     // `offset:` and `effort_point: {joint: …}` are maps: read here, not as parameters.
     Params params = readParamsExcept(node, specs, path, [](const std::string& key, const YAML::Node& value) {
-      return key == "offset" || (key == "effort_point" && value.IsMap());
+      return key == "offset" || (key == "effort_point" && value.IsMap()) || (key == "friction_model" && value.IsMap());
     });
 
     ContactCommon common;
@@ -608,6 +658,10 @@ Stack Loader::load(const YAML::Node& root) {
       common.pose = Pose::fromRpy(params.vec3("position"), params.vec3("rpy"));
     }
     common.friction = params.number("friction");
+    if (node["friction_model"]) {
+      common.friction_model = frictionModel(node["friction_model"], path + ".friction_model");
+      params.set("friction_model", common.friction_model.name());  // as the composed stack shows it
+    }
     common.min_normal_force = params.number("min_normal_force");
     if (params.has("max_normal_force")) {
       common.max_normal_force = params.number("max_normal_force");
@@ -731,10 +785,11 @@ Stack Loader::load(const YAML::Node& root) {
     }
     description << "; " << stack.switching->numVariants() << " programs\n";
   }
+  const auto cones = std::count_if(program.forces().begin(), program.forces().end(), [](const ForceBlock& f) { return f.cone; });
   description << "program: " << program.numVariables() << " variables ("
               << program.numForceVariables() << " of the contacts, "
               << program.numVariables() - program.numForceVariables() << " auxiliary), "
-              << program.numForces() << " friction cones, 6 wrench rows"
+              << cones << " friction cones, " << program.numForces() - cones << " friction pyramids, 6 wrench rows"
               << (program.bilinearWrench().empty() ? "" : " (bilinear: non-convex)") << ", "
               << program.equalities().size() << " linear equalities, "
               << program.inequalities().size() << " linear inequalities\n";

@@ -67,10 +67,15 @@ class AnalyticSolver final : public Solver {
       r.reason = metres ? "a CoP of the closed form lies outside its foot"
                  : row.origin.find("torsion") != std::string::npos
                      ? "the normal moment at the ZMP exceeds a foot's torsional friction"
+                 : row.origin.find("friction_pyramid") != std::string::npos
+                     ? "the tangential force exceeds friction"
                      : "a foot's normal force of the closed form leaves its bounds";
       rows_.push_back(r);
     }
-    for (int c = 0; c < 2; ++c) friction_[c] = program.contacts()[c].friction();
+    for (int c = 0; c < 2; ++c) {
+      friction_[c] = program.contacts()[c].friction();
+      friction_model_[c] = program.contacts()[c].frictionModel();
+    }
   }
 
   void solve(const Program& program, Solution& solution) noexcept override {
@@ -132,8 +137,7 @@ class AnalyticSolver final : public Solver {
       const Matrix3d& R = pose[c]->rotation;
       const Vector3d local_cop = R.transpose() * (Vector3d(cop[c].x(), cop[c].y(), z0) - pose[c]->position);
       const Vector3d local_force = R.transpose() * (share[c] * f);
-      if (local_force.head<2>().norm() > friction_[c] * local_force.z())
-        return "the tangential force exceeds friction";
+      if (friction_model_[c].violation(local_force, friction_[c]) > 0) return "the tangential force exceeds friction";
       double* v = x.data() + offset_[c];
       v[0] = local_force.x(), v[1] = local_force.y(), v[2] = local_force.z();
       v[3] = local_cop.x(), v[4] = local_cop.y();
@@ -166,6 +170,7 @@ class AnalyticSolver final : public Solver {
   int offset_[2] = {0, 0};
   Vector3d effort_[2];
   double friction_[2] = {0, 0};
+  FrictionModel friction_model_[2];
   std::vector<Row> rows_;
   std::vector<int> indices_;
   std::vector<double> coefficients_;

@@ -42,7 +42,10 @@ struct InequalityRow {
   std::vector<double> coefficients;
 };
 
+/// The cone of one force that has one (ForceBlock::cone; a friction
+/// pyramid's force has rows in lin_ instead).
 struct ConeSlot {
+  int force = 0;     ///< index into Program::forces()
   int offset = 0;    ///< index of fx in x
   int block = 0;
   int position = 0;  ///< index of fx inside the block
@@ -132,6 +135,9 @@ class InteriorPointSolver final : public Solver {
   void coldStart(const Program& program, const VectorXd* forces = nullptr);
   void warmStart();
   void forcesFromSlacks();
+  void pushInsidePyramids(const Program& program);
+  /// How far inside its cone (or pyramid) a non-quadratic φ's cold start puts each force, scaled units.
+  static constexpr double kStartPush = 1e-2;
   struct Measures {
     double primal = 0, dual = 0, gap = 0;
     /// The line search's merit: unnormalised (scaled units), so that a step
@@ -164,7 +170,7 @@ class InteriorPointSolver final : public Solver {
   void restoreBest();
 
   Options o_;
-  int n_ = 0, m_ = 0, num_forces_ = 0, num_lin_ = 0, num_eq_ = 0;
+  int n_ = 0, m_ = 0, num_cones_ = 0, num_lin_ = 0, num_eq_ = 0;
   bool quadratic_ = true;
   bool phase1_ = false;  ///< solving the least-violation problem (certificate search)
   bool may_bail_ = true;  ///< an attempt may stop early for phase 1 (see iterate)
@@ -218,6 +224,17 @@ class InteriorPointSolver final : public Solver {
   VectorXd polish_gamma_;  ///< per cone on its boundary: z = γ J s
   bool polished_ = false;  ///< this solve's answer was polished; base_ holds the interior point
   bool polish_enabled_ = true;
+  /// Primal and dual regularisations of the Newton system (scaled units),
+  /// tried in turn until it factors: the largest only rescues a system the
+  /// end game has made singular in rounding (a friction pyramid's many
+  /// rows at the apex of an unloaded force, next to flat internal forces),
+  /// where it costs a little step accuracy instead of the solve.
+  static constexpr double kRegularizations[] = {1e-13, 1e-10, 1e-7};
+  /// The largest KKT measure of a best iterate polished after a failed
+  /// factorisation (at a degenerate optimum, e.g. a friction pyramid's
+  /// unloaded force with all its facets active, the gap closes linearly while
+  /// the active rows' z/s ratios grow past what the factorisation resolves).
+  static constexpr double kPolishReachAfterFailure = 1e-4;
   static constexpr int kMaxPolishSize = 640;  ///< unknowns of the dense system (3.3 MB)
   /// Relative margins at which both sides of a pair count as on their boundaries:
   /// the first guesses, then the second (see polishActiveSet).
@@ -237,7 +254,8 @@ void InteriorPointSolver::setup(const Program& program) {
   applicable_ = whyNotApplicable(program).empty();
   if (!applicable_) return;  // solve() answers not_applicable
   n_ = program.numVariables();
-  num_forces_ = program.numForces();
+  num_cones_ = static_cast<int>(std::count_if(program.forces().begin(), program.forces().end(),
+                                               [](const ForceBlock& f) { return f.cone; }));
   eq_ = program.equalities();
   num_eq_ = static_cast<int>(eq_.size());
   m_ = 6 + num_eq_;
@@ -294,8 +312,10 @@ void InteriorPointSolver::setup(const Program& program) {
   }
 
   cones_.clear();
-  for (const ForceBlock& f : program.forces())
-    cones_.push_back({f.offset, kkt_.blockOf(f.offset), kkt_.positionOf(f.offset), f.friction});
+  for (int j = 0; j < program.numForces(); ++j) {
+    const ForceBlock& f = program.forces()[j];
+    if (f.cone) cones_.push_back({j, f.offset, kkt_.blockOf(f.offset), kkt_.positionOf(f.offset), f.friction});
+  }
   lin_.clear();
   for (const LinearRow& row : program.inequalities()) {
     InequalityRow r;
@@ -330,28 +350,28 @@ void InteriorPointSolver::setup(const Program& program) {
   for (VectorXd* v : {&gradient_, &x_original_, &rhs_x_, &phase1_x_}) resize(*v, n_);
   for (VectorXd* v : {&b_, &rhs_y_}) resize(*v, m_);
   for (VectorXd* v : {&h_, &lambda_lin_, &ratio_lin_, &inv_s_lin_, &inv_z_lin_, &q_lin_}) resize(*v, num_lin_);
-  res_.resize(n_, m_, num_lin_, num_forces_);
+  res_.resize(n_, m_, num_lin_, num_cones_);
   int largest_block = 1;
   for (int bi = 0; bi < kkt_.numBlocks(); ++bi)
     largest_block = std::max(largest_block, static_cast<int>(kkt_.block(bi).vars.size()));
   block_scratch_ = VectorXd::Zero(largest_block);
   block_hessian_scratch_ = VectorXd::Zero(largest_block);
   hessian_times_dx_ = VectorXd::Zero(n_);
-  for (PrimalDual* v : {&it_, &best_, &previous_, &d_, &base_}) v->resize(n_, m_, num_lin_, num_forces_);
-  scaling_.resize(num_forces_);
+  for (PrimalDual* v : {&it_, &best_, &previous_, &d_, &base_}) v->resize(n_, m_, num_lin_, num_cones_);
+  scaling_.resize(num_cones_);
   // (A dense system: beyond ~40 contacts it would cost megabytes, and the polish is skipped.)
-  const int polish_size = n_ + m_ + num_lin_ + 3 * num_forces_;
+  const int polish_size = n_ + m_ + num_lin_ + 3 * num_cones_;
   polish_enabled_ = polish_size <= kMaxPolishSize;
   const int storage = polish_enabled_ ? polish_size : 0;
   polish_jacobian_ = MatrixXd::Zero(storage, storage);
   polish_residual_ = VectorXd::Zero(storage);
   polish_unknowns_ = VectorXd::Zero(storage);
   polish_pivots_.assign(storage, 0);
-  polish_kind_.assign(num_forces_ + num_lin_, 0);
-  polish_gamma_ = VectorXd::Zero(num_forces_);
-  polish_flips_.assign(num_forces_, 0);
-  jnorm2_s_ = VectorXd::Ones(num_forces_);
-  jnorm2_z_ = VectorXd::Ones(num_forces_);
+  polish_kind_.assign(num_cones_ + num_lin_, 0);
+  polish_gamma_ = VectorXd::Zero(num_cones_);
+  polish_flips_.assign(num_cones_, 0);
+  jnorm2_s_ = VectorXd::Ones(num_cones_);
+  jnorm2_z_ = VectorXd::Ones(num_cones_);
 
   // The Hessian at a generic point: the cache for quadratic stacks, and the
   // reference that makes the scaled objective O(1).
@@ -447,7 +467,7 @@ void InteriorPointSolver::computeResiduals() {
     gap += pair;
     largest_pair_ = std::max(largest_pair_, std::abs(pair));
   }
-  for (int j = 0; j < num_forces_; ++j) {
+  for (int j = 0; j < num_cones_; ++j) {
     const ConeSlot& c = cones_[j];
     const auto z = it_.z_cone.segment<3>(3 * j);
     const double pair = it_.s_cone.segment<3>(3 * j).dot(z);
@@ -456,13 +476,13 @@ void InteriorPointSolver::computeResiduals() {
     res_.x.segment<3>(c.offset) -= applyDt(z, c.mu);
     res_.cone.segment<3>(3 * j) = it_.s_cone.segment<3>(3 * j) - applyD(it_.x.segment<3>(c.offset), c.mu);
   }
-  mu_ = gap / std::max(1, num_lin_ + num_forces_);
+  mu_ = gap / std::max(1, num_lin_ + num_cones_);
 }
 
 // K_b = scaled Hessian + Σ D_jᵀ W_j⁻² D_j + Σ g_l (z_l / s_l) g_lᵀ, factored.
 bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
   const double hessian_scale = phase1_ ? 0.0 : c_ * F_ * F_;
-  for (int j = 0; j < num_forces_; ++j) {
+  for (int j = 0; j < num_cones_; ++j) {
     soc::Scaling& sc = scaling_[j];
     if (identity_scaling) {
       sc.W.setIdentity();
@@ -487,7 +507,7 @@ bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
     ratio_lin_[l] = z * inv_s_lin_[l];
   }
 
-  for (double reg : {1e-13, 1e-10, 1e-7}) {
+  for (double reg : kRegularizations) {
     for (int bi = 0; bi < kkt_.numBlocks(); ++bi) {
       BlockKkt::Block& b = kkt_.block(bi);
       const int nb = static_cast<int>(b.vars.size());
@@ -498,7 +518,7 @@ bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
           })))
         b.matrix() = hessian_scale * hessian_[bi];
     }
-    for (int j = 0; j < num_forces_; ++j) {
+    for (int j = 0; j < num_cones_; ++j) {
       const ConeSlot& c = cones_[j];
       // (Dᵀ M D)_ab = σ_a σ_b M_π(a)π(b) with π = (1, 2, 0), σ = (1, 1, μ).
       const int pi[3] = {1, 2, 0};
@@ -527,7 +547,7 @@ bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
 void InteriorPointSolver::newtonDirection(const Residuals& r, PrimalDual& d) {
   rhs_x_ = -r.x;
   rhs_y_ = -r.y;
-  for (int j = 0; j < num_forces_; ++j) {
+  for (int j = 0; j < num_cones_; ++j) {
     const ConeSlot& c = cones_[j];
     const soc::Scaling& sc = scaling_[j];
     const Vector3d u = soc::divide(sc.lambda, r.c_cone.segment<3>(3 * j));
@@ -553,7 +573,7 @@ void InteriorPointSolver::newtonDirection(const Residuals& r, PrimalDual& d) {
   // end; this way both residuals stay exact and complementarity, which the
   // next iteration re-centres anyway, takes the rounding.
   stationarityOf(r, d, rhs_x_);
-  for (int j = 0; j < num_forces_; ++j) {
+  for (int j = 0; j < num_cones_; ++j) {
     const ConeSlot& c = cones_[j];
     const Vector3d t = rhs_x_.segment<3>(c.offset);
     d.z_cone.segment<3>(3 * j) = Vector3d(t.z() / c.mu, t.x(), t.y());  // D⁻ᵀ t
@@ -604,14 +624,14 @@ void InteriorPointSolver::expandGapAlongDirection() {
     g1 += it_.s_lin[l] * d_.z_lin[l] + d_.s_lin[l] * it_.z_lin[l];
     g2 += d_.s_lin[l] * d_.z_lin[l];
   }
-  for (int j = 0; j < num_forces_; ++j) {
+  for (int j = 0; j < num_cones_; ++j) {
     const auto s = it_.s_cone.segment<3>(3 * j), z = it_.z_cone.segment<3>(3 * j);
     const auto ds = d_.s_cone.segment<3>(3 * j), dz = d_.z_cone.segment<3>(3 * j);
     g0 += s.dot(z);
     g1 += s.dot(dz) + ds.dot(z);
     g2 += ds.dot(dz);
   }
-  const double pairs = std::max(1, num_lin_ + num_forces_);
+  const double pairs = std::max(1, num_lin_ + num_cones_);
   gap_along_[0] = g0 / pairs;
   gap_along_[1] = g1 / pairs;
   gap_along_[2] = g2 / pairs;
@@ -626,7 +646,7 @@ double InteriorPointSolver::largestPairAfter(double alpha) const {
   double largest = 0;
   for (int l = 0; l < num_lin_; ++l)
     largest = std::max(largest, std::abs((it_.s_lin[l] + alpha * d_.s_lin[l]) * (it_.z_lin[l] + alpha * d_.z_lin[l])));
-  for (int j = 0; j < num_forces_; ++j)
+  for (int j = 0; j < num_cones_; ++j)
     largest = std::max(largest, std::abs((it_.s_cone.segment<3>(3 * j) + alpha * d_.s_cone.segment<3>(3 * j))
                                              .dot(it_.z_cone.segment<3>(3 * j) + alpha * d_.z_cone.segment<3>(3 * j))));
   return largest;
@@ -637,7 +657,7 @@ bool InteriorPointSolver::isCentred(double alpha) const {
   const double floor = beta * complementarityAfter(alpha);
   for (int l = 0; l < num_lin_; ++l)
     if ((it_.s_lin[l] + alpha * d_.s_lin[l]) * (it_.z_lin[l] + alpha * d_.z_lin[l]) < floor) return false;
-  for (int j = 0; j < num_forces_; ++j) {
+  for (int j = 0; j < num_cones_; ++j) {
     const Vector3d s = it_.s_cone.segment<3>(3 * j) + alpha * d_.s_cone.segment<3>(3 * j);
     const Vector3d z = it_.z_cone.segment<3>(3 * j) + alpha * d_.z_cone.segment<3>(3 * j);
     if (soc::scaledMinEigenvalueSquared(s, z) < floor) return false;
@@ -651,7 +671,7 @@ double InteriorPointSolver::maxStep(const PrimalDual& d, double limit) const {
     rate = std::max(rate, -d.s_lin[l] * inv_s_lin_[l]);
     rate = std::max(rate, -d.z_lin[l] * inv_z_lin_[l]);
   }
-  for (int j = 0; j < num_forces_; ++j) {
+  for (int j = 0; j < num_cones_; ++j) {
     rate = soc::maxBoundaryRate(rate, it_.s_cone.segment<3>(3 * j), jnorm2_s_[j], d.s_cone.segment<3>(3 * j));
     rate = soc::maxBoundaryRate(rate, it_.z_cone.segment<3>(3 * j), jnorm2_z_[j], d.z_cone.segment<3>(3 * j));
   }
@@ -687,7 +707,7 @@ void InteriorPointSolver::coldStart(const Program& program, const VectorXd* forc
   it_.z_lin = d_.z_lin.array() + shift_z;
   it_.s_cone = d_.s_cone;
   it_.z_cone = d_.z_cone;
-  for (int j = 0; j < num_forces_; ++j) {
+  for (int j = 0; j < num_cones_; ++j) {
     it_.s_cone[3 * j] += shift_s;
     it_.z_cone[3 * j] += shift_z;
   }
@@ -699,12 +719,13 @@ void InteriorPointSolver::coldStart(const Program& program, const VectorXd* forc
     // (The forces of the start are kept, just pushed inside: slacks shifted by
     // CVXOPT's common multiple of e would carry ~F/μ of extra load each.)
     if (forces) it_.x = *forces;
-    for (int j = 0; j < num_forces_; ++j) {
+    for (int j = 0; j < num_cones_; ++j) {
       Vector3d s = applyD(it_.x.segment<3>(cones_[j].offset), cones_[j].mu);
-      soc::pushInside(s, 1e-2);
+      soc::pushInside(s, kStartPush);
       it_.s_cone.segment<3>(3 * j) = s;
     }
     forcesFromSlacks();
+    pushInsidePyramids(program);
     x_original_ = F_ * it_.x;
     program.startAuxiliaries(x_original_, workspace_);
     it_.x = x_original_ / F_;
@@ -717,9 +738,25 @@ void InteriorPointSolver::coldStart(const Program& program, const VectorXd* forc
 // 0 along Newton steps. A non-quadratic term may then rely on positive
 // normal forces (cop_margin's perspective needs a positive load).
 void InteriorPointSolver::forcesFromSlacks() {
-  for (int j = 0; j < num_forces_; ++j) {
+  for (int j = 0; j < num_cones_; ++j) {
     const Vector3d s = it_.s_cone.segment<3>(3 * j);
     it_.x.segment<3>(cones_[j].offset) = Vector3d(s[1], s[2], s[0] / cones_[j].mu);
+  }
+}
+
+// The same for forces in friction pyramids (their facets are rows of lin_):
+// each strictly inside, with a normal force of at least the cones' push.
+void InteriorPointSolver::pushInsidePyramids(const Program& program) {
+  for (const ForceBlock& force : program.forces()) {
+    if (force.cone) continue;
+    const FrictionModel& model = program.contacts()[force.contact].frictionModel();
+    auto f = it_.x.segment<3>(force.offset);
+    f.z() = std::max(f.z(), kStartPush);
+    // Shear at most half of what the facets allow.
+    const double allowed = 0.5 * model.facetReach() * force.friction * f.z();
+    double reach = 0;
+    for (int i = 0; i < model.facets; ++i) reach = std::max(reach, model.facetNormal(i).dot(f.head<2>()));
+    if (reach > allowed) f.head<2>() *= allowed / reach;
   }
 }
 
@@ -740,7 +777,7 @@ void InteriorPointSolver::warmStart() {
     it_.s_lin[l] = std::max(s, pushFor(z));
     it_.z_lin[l] = std::max(z, pushFor(s));
   }
-  for (int j = 0; j < num_forces_; ++j) {
+  for (int j = 0; j < num_cones_; ++j) {
     Vector3d s = it_.s_cone.segment<3>(3 * j), z = it_.z_cone.segment<3>(3 * j);
     const double s_size = s.norm(), z_size = z.norm();
     soc::pushInside(s, pushFor(z_size));
@@ -791,7 +828,12 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     evaluate(program, false);
     computeResiduals();
     // A stall short of the tolerance: the active-set polish (time permitting).
-    if (best_merit_ > tol && best_merit_ <= o_.certify_tolerance && best_primal_ <= 0.1 * tol)
+    // An attempt that ends in a Newton system too ill-conditioned to factor
+    // polishes from further away (the polish solves the wrench rows exactly):
+    // its end game was still closing the gap.
+    const bool failed = outcome == Outcome::numerical_error;
+    if (best_merit_ > tol && best_merit_ <= (failed ? kPolishReachAfterFailure : o_.certify_tolerance) &&
+        (failed || best_primal_ <= 0.1 * tol))
       polishActiveSet(program, start);
     // The wrench residual is held to the tight tolerance even then: users read it.
     if (best_merit_ <= o_.certify_tolerance && best_primal_ <= 0.1 * tol) return Outcome::optimal;
@@ -846,7 +888,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     if (!assembleAndFactor(false)) return finish(Outcome::numerical_error);
     // Predictor: the affine-scaling direction (rc = λ ∘ λ).
     for (int l = 0; l < num_lin_; ++l) res_.c_lin[l] = lambda_lin_[l] * lambda_lin_[l];
-    for (int j = 0; j < num_forces_; ++j)
+    for (int j = 0; j < num_cones_; ++j)
       res_.c_cone.segment<3>(3 * j) = soc::product(scaling_[j].lambda, scaling_[j].lambda);
     newtonDirection(res_, d_);
     const double step_affine = maxStep(d_, 1e300);  // to the boundary
@@ -890,7 +932,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     if (!affine_only) {
       // Corrector: centring σμ and Mehrotra's second-order term (W⁻¹Δs_a) ∘ (W Δz_a).
       for (int l = 0; l < num_lin_; ++l) res_.c_lin[l] += d_.s_lin[l] * d_.z_lin[l] - sigma * mu_;
-      for (int j = 0; j < num_forces_; ++j) {
+      for (int j = 0; j < num_cones_; ++j) {
         const soc::Scaling& sc = scaling_[j];
         Vector3d rc = soc::product(sc.W_inv * d_.s_cone.segment<3>(3 * j), sc.W * d_.z_cone.segment<3>(3 * j));
         rc[0] -= sigma * mu_;
@@ -903,7 +945,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     if (!affine_only && complementarityAfter(alpha) > mu_) {
       // The second-order term misled (far from the path it can): a plain centred step.
       for (int l = 0; l < num_lin_; ++l) res_.c_lin[l] = lambda_lin_[l] * lambda_lin_[l] - std::max(sigma, 0.1) * mu_;
-      for (int j = 0; j < num_forces_; ++j) {
+      for (int j = 0; j < num_cones_; ++j) {
         res_.c_cone.segment<3>(3 * j) = soc::product(scaling_[j].lambda, scaling_[j].lambda);
         res_.c_cone[3 * j] -= std::max(sigma, 0.1) * mu_;
       }
@@ -970,7 +1012,7 @@ double InteriorPointSolver::dualScale() const {
 InteriorPointSolver::Measures InteriorPointSolver::measure() const {
   Measures m;
   m.primal = std::max({res_.y.cwiseAbs().maxCoeff(), num_lin_ ? res_.lin.cwiseAbs().maxCoeff() : 0.0,
-                       num_forces_ ? res_.cone.cwiseAbs().maxCoeff() : 0.0}) / b_norm_;
+                       num_cones_ ? res_.cone.cwiseAbs().maxCoeff() : 0.0}) / b_norm_;
   // (Phase 1 minimises ½||A x − b||², whose scale is 1.)
   m.dual = res_.x.cwiseAbs().maxCoeff() / dualScale();
   const double objective_scale = std::max(phase1_ ? 1.0 : c_, std::abs(c_ * objective_));
@@ -1015,7 +1057,7 @@ void InteriorPointSolver::largestExcursion(const PrimalDual& p, double& s_out, d
     s_out = std::max(s_out, -p.s_lin[l]);
     z_out = std::max(z_out, -p.z_lin[l]);
   }
-  for (int j = 0; j < num_forces_; ++j) {
+  for (int j = 0; j < num_cones_; ++j) {
     const auto s = p.s_cone.segment<3>(3 * j), z = p.z_cone.segment<3>(3 * j);
     s_out = std::max(s_out, s.tail<2>().norm() - s[0]);
     z_out = std::max(z_out, z.tail<2>().norm() - z[0]);
@@ -1103,7 +1145,7 @@ bool InteriorPointSolver::polishFrom(const Program& program, std::chrono::steady
 bool InteriorPointSolver::classifyForPolish(double dual_scale, double flat) {
   const double small = 1e-6;
   bool ambiguous = false;
-  for (int j = 0; j < num_forces_; ++j) {
+  for (int j = 0; j < num_cones_; ++j) {
     const auto s = it_.s_cone.segment<3>(3 * j), z = it_.z_cone.segment<3>(3 * j);
     const double ns = s.norm(), nz = z.norm();
     const double margin = std::max((s[0] - s.tail<2>().norm()) / std::max(ns, 1e-300),
@@ -1120,7 +1162,7 @@ bool InteriorPointSolver::classifyForPolish(double dual_scale, double flat) {
     }
   }
   for (int l = 0; l < num_lin_; ++l)
-    polish_kind_[num_forces_ + l] = it_.s_lin[l] / b_norm_ < it_.z_lin[l] / dual_scale ? kActiveRow : kFreeRow;
+    polish_kind_[num_cones_ + l] = it_.s_lin[l] / b_norm_ < it_.z_lin[l] / dual_scale ? kActiveRow : kFreeRow;
   std::fill(polish_flips_.begin(), polish_flips_.end(), 0);
   return ambiguous;
 }
@@ -1131,15 +1173,15 @@ bool InteriorPointSolver::classifyForPolish(double dual_scale, double flat) {
 // boundary γ_j.
 bool InteriorPointSolver::solveActiveSet() {
   int N = n_ + m_;
-  for (int j = 0; j < num_forces_; ++j) N += polish_kind_[j] == kUnloaded ? 3 : polish_kind_[j] == kOnBoundary ? 1 : 0;
-  for (int l = 0; l < num_lin_; ++l) N += polish_kind_[num_forces_ + l] == kActiveRow ? 1 : 0;
+  for (int j = 0; j < num_cones_; ++j) N += polish_kind_[j] == kUnloaded ? 3 : polish_kind_[j] == kOnBoundary ? 1 : 0;
+  for (int l = 0; l < num_lin_; ++l) N += polish_kind_[num_cones_ + l] == kActiveRow ? 1 : 0;
   VectorXd& u = polish_unknowns_;
   u.head(n_) = base_.x;
   u.segment(n_, m_) = base_.y;
   int k = n_ + m_;
   for (int l = 0; l < num_lin_; ++l)
-    if (polish_kind_[num_forces_ + l] == kActiveRow) u[k++] = std::max(base_.z_lin[l], 0.0);
-  for (int j = 0; j < num_forces_; ++j) {
+    if (polish_kind_[num_cones_ + l] == kActiveRow) u[k++] = std::max(base_.z_lin[l], 0.0);
+  for (int j = 0; j < num_cones_; ++j) {
     const Vector3d s = base_.s_cone.segment<3>(3 * j), z = base_.z_cone.segment<3>(3 * j);
     if (polish_kind_[j] == kUnloaded) {
       u.segment<3>(k) = z;
@@ -1193,7 +1235,7 @@ bool InteriorPointSolver::solveActiveSet() {
     F.segment(n_, m_) -= b_;
     k = n_ + m_;
     for (int l = 0; l < num_lin_; ++l) {
-      if (polish_kind_[num_forces_ + l] != kActiveRow) continue;
+      if (polish_kind_[num_cones_ + l] != kActiveRow) continue;
       const InequalityRow& row = lin_[l];
       const std::vector<int>& vars = kkt_.block(row.block).vars;
       double gx = 0;
@@ -1206,7 +1248,7 @@ bool InteriorPointSolver::solveActiveSet() {
       }
       F[k++] = gx - h_[l];
     }
-    for (int j = 0; j < num_forces_; ++j) {
+    for (int j = 0; j < num_cones_; ++j) {
       const int o = cones_[j].offset;
       const double mu = cones_[j].mu;
       const Vector3d f = x.segment<3>(o);
@@ -1267,9 +1309,9 @@ bool InteriorPointSolver::solveActiveSet() {
   k = n_ + m_;
   for (int l = 0; l < num_lin_; ++l) {
     it_.s_lin[l] = h_[l] - rowTimes(lin_[l], kkt_.block(lin_[l].block).vars, it_.x);
-    it_.z_lin[l] = polish_kind_[num_forces_ + l] == kActiveRow ? u[k++] : 0.0;
+    it_.z_lin[l] = polish_kind_[num_cones_ + l] == kActiveRow ? u[k++] : 0.0;
   }
-  for (int j = 0; j < num_forces_; ++j) {
+  for (int j = 0; j < num_cones_; ++j) {
     const Vector3d sd = applyD(it_.x.segment<3>(cones_[j].offset), cones_[j].mu);
     it_.s_cone.segment<3>(3 * j) = sd;
     polish_gamma_[j] = 0;
@@ -1289,7 +1331,7 @@ bool InteriorPointSolver::solveActiveSet() {
 // After solveActiveSet: flips every guess its result contradicts; false when none.
 bool InteriorPointSolver::flipContradictedGuesses() {
   bool flipped = false;
-  for (int j = 0; j < num_forces_; ++j) {
+  for (int j = 0; j < num_cones_; ++j) {
     const auto s = it_.s_cone.segment<3>(3 * j);
     const double outside = s.tail<2>().norm() - s[0];
     if (polish_kind_[j] == kFree && outside > 1e-12 * s.norm()) {
@@ -1309,7 +1351,7 @@ bool InteriorPointSolver::flipContradictedGuesses() {
     }
   }
   for (int l = 0; l < num_lin_; ++l) {
-    int& kind = polish_kind_[num_forces_ + l];
+    int& kind = polish_kind_[num_cones_ + l];
     if (kind == kFreeRow && it_.s_lin[l] < -1e-12 * b_norm_) {
       kind = kActiveRow;
       flipped = true;
@@ -1336,8 +1378,9 @@ void InteriorPointSolver::writeSolution(Solution& solution, Outcome outcome, int
   solution.wrench_dual = dual * it_.y.head<6>();
   for (int e = 0; e < num_eq_; ++e) solution.equality_dual[e] = dual * it_.y[6 + e];
   solution.inequality_dual = dual * it_.z_lin;
-  for (int j = 0; j < num_forces_; ++j)
-    solution.cone_dual.segment<3>(3 * j) = dual * applyDt(it_.z_cone.segment<3>(3 * j), cones_[j].mu);
+  solution.cone_dual.setZero();  // a pyramid's force has none: its facets' multipliers are inequality_dual's
+  for (int j = 0; j < num_cones_; ++j)
+    solution.cone_dual.segment<3>(3 * cones_[j].force) = dual * applyDt(it_.z_cone.segment<3>(3 * j), cones_[j].mu);
   switch (outcome) {
     case Outcome::optimal:
       solution.status = Status::optimal;
@@ -1448,7 +1491,7 @@ SolverPlugin interiorPointSolverPlugin() {
   SolverPlugin plugin;
   plugin.name = "interior_point";
   plugin.doc =
-      "primal-dual interior point with exact friction cones, per-contact elimination; real-time "
+      "primal-dual interior point with exact friction cones (or pyramids' rows), per-contact elimination; real-time "
       "(no allocation, bounded iterations)";
   plugin.params = {
       positiveNumber("tolerance", 1e-8, "relative KKT residuals (as in kkt.hpp) at which iterations stop"),

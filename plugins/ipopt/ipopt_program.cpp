@@ -36,7 +36,9 @@ IpoptProgram::IpoptProgram(const Program& program, Mode mode)
   for (const LinearRow* row : ineq_rows_) ineq_length_.push_back(rowInMetres(*row));
   num_eq_ = static_cast<int>(eq_rows_.size());
   num_ineq_ = static_cast<int>(ineq_rows_.size());
-  num_cones_ = program.numForces();
+  for (int j = 0; j < program.numForces(); ++j)
+    if (program.forces()[j].cone) cone_forces_.push_back(j);
+  num_cones_ = static_cast<int>(cone_forces_.size());
 
   // The wrench rows' columns: the forces, and in optimize mode also the
   // auxiliaries (a wrench slack's are not zero).
@@ -61,9 +63,9 @@ IpoptProgram::IpoptProgram(const Program& program, Mode mode)
     for (int r = 0; r < n_; ++r)
       for (int c = 0; c <= r; ++c) addEntry(r, c);
   }
-  for (const ForceBlock& force : program.forces())
+  for (int j : cone_forces_)
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c <= r; ++c) addEntry(force.offset + r, force.offset + c);
+      for (int c = 0; c <= r; ++c) addEntry(program.forces()[j].offset + r, program.forces()[j].offset + c);
   if (optimize)
     for (const BilinearEntry& e : program.bilinearWrench()) addEntry(e.i, e.j);
   wrench_jacobian_ = Matrix6Xd::Zero(6, program.numVariables());
@@ -91,8 +93,8 @@ void IpoptProgram::prepare(double scale, const VectorXd* warm_x, const VectorXd*
     const double share = 1.0 / std::max(1, program_.numForces());
     for (const ForceBlock& force : program_.forces()) start_x_[force.offset + 2] = share;
   }
-  for (const ForceBlock& force : program_.forces())
-    start_x_[force.offset + 2] = std::max(start_x_[force.offset + 2], 1e-8);
+  for (int j : cone_forces_)
+    start_x_[program_.forces()[j].offset + 2] = std::max(start_x_[program_.forces()[j].offset + 2], 1e-8);
   has_warm_multipliers_ = warm_lambda && warm_z;
   if (has_warm_multipliers_) {
     start_lambda_ = *warm_lambda;
@@ -123,7 +125,7 @@ bool IpoptProgram::get_bounds_info(Index n, Number* x_l, Number* x_u, Index, Num
     x_u[i] = kInfinity;
   }
   if (cone_form == ConeForm::quotient)
-    for (const ForceBlock& force : program_.forces()) x_l[force.offset + 2] = 0.0;
+    for (int j : cone_forces_) x_l[program_.forces()[j].offset + 2] = 0.0;
   const Vector6d& w = program_.wrenchTarget();
   for (int r = 0; r < num_wrench_; ++r) g_l[wrenchRow() + r] = g_u[wrenchRow() + r] = w[r] / scale_;
   for (int k = 0; k < num_eq_; ++k)
@@ -213,7 +215,7 @@ bool IpoptProgram::eval_g(Index, const Number* xs, bool, Index, Number* g) {
   for (int k = 0; k < num_eq_; ++k) g[equalityRow() + k] = row_value(*eq_rows_[k]);
   for (int k = 0; k < num_ineq_; ++k) g[inequalityRow() + k] = row_value(*ineq_rows_[k]);
   for (int j = 0; j < num_cones_; ++j) {
-    const ForceBlock& force = program_.forces()[j];
+    const ForceBlock& force = program_.forces()[cone_forces_[j]];
     double value = 0;
     if (!coneValue(force, xs + force.offset, value)) return false;  // Ipopt shortens the step
     g[coneRow() + j] = value;
@@ -233,7 +235,7 @@ bool IpoptProgram::eval_jac_g(Index, const Number* xs, bool, Index, Index, Index
     for (int e = 0; e < num_ineq_; ++e)
       for (int i : ineq_rows_[e]->indices) rows[k] = inequalityRow() + e, cols[k++] = i;
     for (int j = 0; j < num_cones_; ++j)
-      for (int a = 0; a < 3; ++a) rows[k] = coneRow() + j, cols[k++] = program_.forces()[j].offset + a;
+      for (int a = 0; a < 3; ++a) rows[k] = coneRow() + j, cols[k++] = program_.forces()[cone_forces_[j]].offset + a;
     return true;
   }
   if (num_wrench_) {
@@ -252,7 +254,7 @@ bool IpoptProgram::eval_jac_g(Index, const Number* xs, bool, Index, Index, Index
   for (int e = 0; e < num_ineq_; ++e)
     for (double a : ineq_rows_[e]->coefficients) values[k++] = a;
   for (int j = 0; j < num_cones_; ++j) {
-    const ForceBlock& force = program_.forces()[j];
+    const ForceBlock& force = program_.forces()[cone_forces_[j]];
     const Vector3d dg = coneGradient(force, Vector3d(xs[force.offset], xs[force.offset + 1], xs[force.offset + 2]));
     if (!dg.allFinite()) return false;
     for (int a = 0; a < 3; ++a) values[k++] = dg[a];
@@ -279,7 +281,7 @@ bool IpoptProgram::eval_h(Index, const Number* xs, bool, Number obj_factor, Inde
       values[hessianIndex(e.i, e.j)] += lambda_in[wrenchRow() + e.row] * e.coefficient * (e.i == e.j ? 2.0 : 1.0) *
                                         variableScale(e.i) * variableScale(e.j) / scale_;
   for (int j = 0; j < num_cones_; ++j) {
-    const ForceBlock& force = program_.forces()[j];
+    const ForceBlock& force = program_.forces()[cone_forces_[j]];
     const int o = force.offset;
     const Matrix3d Hg = coneHessian(force, Vector3d(xs[o], xs[o + 1], xs[o + 2]));
     if (!Hg.allFinite()) return false;

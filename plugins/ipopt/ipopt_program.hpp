@@ -72,6 +72,9 @@ class IpoptProgram final : public Ipopt::TNLP {
   int equalityRow() const { return num_wrench_; }
   int inequalityRow() const { return num_wrench_ + num_eq_; }
   int coneRow() const { return num_wrench_ + num_eq_ + num_ineq_; }
+  /// The forces with a cone row, in row order (a friction pyramid's force has
+  /// its facets among the inequality rows instead).
+  const std::vector<int>& coneForces() const { return cone_forces_; }
 
   // --- Ipopt::TNLP ---
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac,
@@ -116,6 +119,7 @@ class IpoptProgram final : public Ipopt::TNLP {
   int num_wrench_ = 6, num_eq_ = 0, num_ineq_ = 0, num_cones_ = 0;
   int wrench_columns_ = 0;  // variables the wrench rows are written over
   std::vector<const LinearRow*> eq_rows_, ineq_rows_;
+  std::vector<int> cone_forces_;
   std::vector<bool> is_length_, eq_length_, ineq_length_;  // rows in metres keep their scale
   double scale_ = 1;
   VectorXd start_x_, start_lambda_, start_z_;

@@ -323,12 +323,14 @@ class IpoptSolver final : public Solver {
       s.equality_dual[k] = scale * scale / p.equalityScale(static_cast<int>(k)) * lambda[p.equalityRow() + k];
     for (Eigen::Index k = 0; k < s.inequality_dual.size(); ++k)
       s.inequality_dual[k] = scale * scale / p.inequalityScale(static_cast<int>(k)) * lambda[p.inequalityRow() + k];
-    for (int j = 0; j < program.numForces(); ++j) {
+    s.cone_dual.setZero();  // a friction pyramid's force has none: its facets are inequality rows
+    for (size_t r = 0; r < p.coneForces().size(); ++r) {
+      const int j = p.coneForces()[r];
       const ForceBlock& force = program.forces()[j];
       const Vector3d dg = p.coneGradient(force, p.x.segment<3>(force.offset));
       // Ipopt's λ ≤ 0 for g ≥ 0; the bound fz ≥ 0 adds z_L along the normal.
       s.cone_dual.segment<3>(3 * j) =
-          scale * (-lambda[p.coneRow() + j] * dg + Vector3d(0, 0, p.z_lower[force.offset + 2]));
+          scale * (-lambda[p.coneRow() + static_cast<int>(r)] * dg + Vector3d(0, 0, p.z_lower[force.offset + 2]));
     }
   }
 

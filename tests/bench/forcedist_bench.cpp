@@ -16,8 +16,12 @@
 // on every instance (paper: 73 ms mean, 620 ms worst) against Contact Vertices
 // with `interior_point`, and the `analytic` closed form in solves per second
 // on one core (batches of the instances it answers; paper: over 1 MHz).
+// Last (`--only friction`), the friction models: the exact cone against 4- and
+// 8-facet pyramids, inner and outer, on the reaching motion (times, and the
+// answers' objective and CoPs against the cone's on the same rows).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -171,6 +175,84 @@ void runCase(const std::string& name, const std::function<Stack()>& make_fast, S
   }
 }
 
+/// `path`'s stack with every contact's `friction: …` line followed by `friction_model: model`.
+Stack stackWithFrictionModel(const std::string& path, const std::string& model, Registries& registries) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::string yaml, line;
+  while (std::getline(in, line)) {
+    yaml += line + '\n';
+    const size_t indent = line.find_first_not_of(' ');
+    if (indent != std::string::npos && line.compare(indent, 9, "friction:") == 0)
+      yaml += std::string(indent, ' ') + "friction_model: " + model + '\n';
+  }
+  return loadStackFromString(yaml, path, path.substr(0, path.find_last_of('/')), registries);
+}
+
+/// The friction models on the reaching motion, warm started with interior_point,
+/// one after another in this process: times, and the answers against the
+/// exact cone's on the same rows (objective, CoPs).
+void runFrictionModels(const std::string& root, const std::vector<Wrench>& wrenches) {
+  const char* models[] = {"cone", "{type: pyramid, facets: 4, inner: true}", "{type: pyramid, facets: 4, inner: false}",
+                          "{type: pyramid, facets: 8, inner: true}", "{type: pyramid, facets: 8, inner: false}"};
+  std::printf("\n%-26s %-15s %6s %10s %10s %10s %7s %5s %9s %13s %15s   %s\n", "case", "friction", "rows", "median us",
+              "p99 us", "max us", "iter", "max", "vs cone", "objective", "CoP to cone mm", "statuses");
+  for (const char* name : {"double_support", "hands_and_feet"}) {
+    const std::string path = root + "/examples/stacks/" + name + ".yaml";
+    std::vector<double> cone_objective, cone_us;
+    std::vector<std::vector<Vector2d>> cone_cops;
+    for (const char* model : models) {
+      Registries registries;
+      cli::registerAllBuiltins(registries);
+      Stack stack = stackWithFrictionModel(path, model, registries);
+      const Program& program = *stack.program;
+      Solution s = makeSolution(program);
+      Figures f;
+      std::vector<double> objective;
+      std::vector<std::vector<Vector2d>> cops;
+      for (const Wrench& w : wrenches) {
+        stack.program->setWrench(w);
+        const Status status = solveStackInstance(stack, 0, s);
+        ++f.statuses[toString(status)];
+        f.us.push_back(s.solve_us);
+        f.iterations.push_back(s.iterations);
+        objective.push_back(status == Status::optimal ? s.objective : std::nan(""));
+        std::vector<Vector2d> row;
+        for (size_t c = 0; c < program.contacts().size(); ++c)
+          if (program.contacts()[c].polygon()) row.push_back(s.contacts[c].cop);
+        cops.push_back(row);
+      }
+      if (cone_us.empty()) cone_us = f.us, cone_objective = objective, cone_cops = cops;
+      double relative = 0, distance = 0, farthest = 0;
+      int compared = 0, cop_count = 0;
+      for (size_t k = 0; k < wrenches.size(); ++k) {
+        if (!(std::isfinite(objective[k]) && std::isfinite(cone_objective[k]))) continue;
+        relative += (objective[k] - cone_objective[k]) / std::max(1.0, cone_objective[k]);
+        ++compared;
+        for (size_t c = 0; c < cops[k].size(); ++c) {
+          if (!(cops[k][c].allFinite() && cone_cops[k][c].allFinite())) continue;
+          const double d = 1e3 * (cops[k][c] - cone_cops[k][c]).norm();
+          distance += d;
+          farthest = std::max(farthest, d);
+          ++cop_count;
+        }
+      }
+      double mean_iterations = 0;
+      int max_iterations = 0;
+      for (int it : f.iterations) mean_iterations += it, max_iterations = std::max(max_iterations, it);
+      mean_iterations /= static_cast<double>(std::max<size_t>(1, f.iterations.size()));
+      char objective_text[32], cop_text[32];
+      std::snprintf(objective_text, sizeof objective_text, "%+.2e", relative / std::max(1, compared));
+      std::snprintf(cop_text, sizeof cop_text, "%.2f / %.1f", distance / std::max(1, cop_count), farthest);
+      std::printf("%-26s %-15s %6zu %10.1f %10.1f %10.1f %7.2f %5d %8.2fx %13s %15s   %s\n",
+                  (std::string("reaching/") + name).c_str(), program.contacts()[0].frictionModel().name().c_str(),
+                  f.us.size(), percentile(f.us, 0.5), percentile(f.us, 0.99), percentile(f.us, 1.0), mean_iterations,
+                  max_iterations, percentile(f.us, 0.5) / percentile(cone_us, 0.5), objective_text, cop_text,
+                  statusText(f).c_str());
+    }
+  }
+}
+
 /// A bundled stack with the built-in plugins.
 Stack builtinStack(const std::string& path) {
   static Registries registries = [] {
@@ -303,6 +385,7 @@ int main(int argc, char** argv) {
     }
     if (wanted("reaching/foot_cops")) runFootCops(root, reaching);
     if (wanted("reaching/analytic")) runAnalytic(root, reaching);
+    if (wanted("friction")) runFrictionModels(root, reaching);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "forcedist_bench: %s\n", e.what());
     return 1;

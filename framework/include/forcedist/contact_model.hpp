@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "forcedist/friction_model.hpp"
 #include "forcedist/polygon.hpp"
 #include "forcedist/pose.hpp"
 
@@ -14,6 +15,7 @@ struct ContactCommon {
   std::string name;
   Pose pose;                                  ///< contact frame in world; local z = contact normal
   double friction = 0.7;                      ///< Coulomb coefficient μ: ||(fx, fy)|| ≤ μ fz
+  FrictionModel friction_model;               ///< the exact cone, or a pyramid of linear rows
   double min_normal_force = 0.0;              ///< N, bound on the contact's total normal force
   double max_normal_force = std::numeric_limits<double>::infinity();  ///< N
   std::optional<Vector3d> effort_point;       ///< m, local frame (e.g. the ankle centre)
@@ -57,8 +59,8 @@ struct ContactExtras {
 };
 
 /// Immutable description of one contact: a set of force points in the local
-/// frame, each with one 3D force in the local frame and its own exact friction
-/// cone, plus optional extra variables (ContactExtras). Contact plugins only
+/// frame, each with one 3D force in the local frame within its own friction
+/// cone or pyramid (FrictionModel), plus optional extra variables (ContactExtras). Contact plugins only
 /// decide the points, the extras and, for area contacts, the polygon.
 class ContactModel {
  public:
@@ -72,6 +74,7 @@ class ContactModel {
   const std::string& name() const { return common_.name; }
   const Pose& pose() const { return common_.pose; }
   double friction() const { return common_.friction; }
+  const FrictionModel& frictionModel() const { return common_.friction_model; }
   double minNormalForce() const { return common_.min_normal_force; }
   double maxNormalForce() const { return common_.max_normal_force; }
   const std::optional<Vector3d>& effortPoint() const { return common_.effort_point; }

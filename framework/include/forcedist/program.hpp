@@ -4,7 +4,8 @@
 //   minimize    Σ_k weight_k · term_k(x)
 //   subject to  A x = w                  (6 wrench rows, paper eq. 13–16)
 //               E x = e, G x ≤ h         (normal-force bounds, term constraints)
-//               f_j ∈ K_j                (one exact friction cone per force)
+//               f_j ∈ K_j                (one exact friction cone per force, or
+//                                         a friction pyramid's rows in G x ≤ h)
 //
 // x = [variables of contact 0 | contact 1 | … | auxiliaries of the terms]; a
 // contact's variables are its forces, 3 numbers each in its own frame (N),
@@ -37,6 +38,9 @@ struct ForceBlock {
   int offset = 0;       ///< index of fx in x
   Vector3d point;       ///< application point, contact frame, m
   double friction = 0;  ///< μ
+  /// True when the force has its exact cone; false for a friction pyramid,
+  /// whose facets are rows of inequalities() and which solvers give no cone.
+  bool cone = true;
 };
 
 /// A sparse linear row Σ coefficients[k] x[indices[k]] (= or ≤) rhs.

@@ -55,6 +55,11 @@ Stack loadStackFromString(const std::string& yaml_text, const std::string& sourc
 
 /// Parameters shared by every contact, handled by the framework.
 const std::vector<ParamSpec>& commonContactParams();
+/// A contact's `friction_model:` map (FrictionModel).
+const std::vector<ParamSpec>& frictionModelParams();
+/// The most facets a friction pyramid may have: beyond it the rows cost more
+/// than the exact cone they approach.
+constexpr int kMaxPyramidFacets = 64;
 /// Parameters of `robot:` handled by the framework (a robot plugin adds its own).
 const std::vector<ParamSpec>& commonRobotParams();
 /// Parameters of `dds:` (domain, topics, partition, transport, QoS, security).
