@@ -126,6 +126,27 @@ TEST(Cli, ReachingMotionWithTheDoubleSupportStackIsAllOptimal) {
   EXPECT_NE(r.err.find("4580 rows: 4580 optimal (interior_point)"), std::string::npos) << r.err;
 }
 
+TEST(Cli, ThePyramidExampleIsAllOptimalAndEverySolutionRecordsItsFrictionModel) {
+  const std::string stack = std::string(FORCEDIST_SOURCE_DIR) + "/examples/stacks/double_support_pyramid.yaml";
+  const std::string out = std::string(FORCEDIST_BINARY_DIR) + "/test_cli_output/pyramid.jsonl";
+  const CliRun r = run("solve " + stack + " --quiet --out " + out);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("4580 rows: 4580 optimal (interior_point)"), std::string::npos) << r.err;
+  std::ifstream in(out);
+  int rows = 0;
+  for (std::string line; std::getline(in, line); ++rows) {
+    size_t count = 0;
+    for (size_t at = line.find("\"friction_model\":\"pyramid4_inner\""); at != std::string::npos;
+         at = line.find("\"friction_model\":\"pyramid4_inner\"", at + 1))
+      ++count;
+    ASSERT_EQ(count, 2u) << "line " << rows + 1 << ": " << line.substr(0, 300);
+  }
+  EXPECT_EQ(rows, 4580);
+  const std::string one_row = scratch("one_row.csv", "t,fx,fy,fz,nx,ny,nz\n0,0,0,600,0,-10,0\n");
+  const CliRun cone = run("solve " + kStack + " --wrenches " + one_row);
+  EXPECT_NE(cone.out.find("\"friction_model\":\"cone\""), std::string::npos) << cone.out.substr(0, 300);
+}
+
 TEST(Cli, ASeriesActiveColumnMakesAndBreaksAContactAndCsvRecordsItsPhase) {
   // examples/stacks/hand_touch.yaml: right_hand.active is 1 from t = 0.5 to
   // 1.5 s; its ramp (0.2 s, max_normal_force 150 N) moves the hand's bound by
