@@ -6,6 +6,17 @@
 // are this term's auxiliary variables; at an optimum they are the minimum
 // vertex force and the maximum edge force (eq. 20–23).
 //
+// A surface contact (the Foot CoPs form) has no vertex forces but its CoP c as
+// a variable; its edge penalty is written over the CoP's distance to each edge,
+//
+//   ρ1 ℓ Σ_e exp(−r1 m_e(c) / w_e),   ℓ = fz + ε,
+//
+// m_e(c) = n_e · (v_e − c) (n_e the edge's outward normal) and w_e the
+// polygon's width across edge e: a CoP on edge e gives ρ1 ℓ as F_max = L
+// does, one at a rectangle's centre e^{−r1/2} per edge as F_max = L/2 does.
+// It has no f_min part, and ℓ times a function of c is not convex (nor is the
+// Foot CoPs form: only ipopt takes it).
+//
 // Two guards keep the term finite and smooth everywhere a solver may look,
 // without moving any optimum:
 // - ℓ = L + ε (ε = `load_epsilon`, 1 mN by default). The perspective ℓ e(F/ℓ)
@@ -42,8 +53,31 @@ struct SafeExp {
   }
 };
 
-// The margins are written over vertex forces: polygon contacts (not surface ones).
+// The margins are written over vertex forces (polygon contacts) or over a CoP
+// variable (surface contacts).
 bool hasVertexForces(const ContactModel& c) { return c.polygon() && c.extras().variables.empty(); }
+
+/// Local index of the contact's extra variable `name` (after its forces), or −1.
+int extraIndex(const ContactModel& c, const char* name) {
+  for (size_t k = 0; k < c.extras().variables.size(); ++k)
+    if (c.extras().variables[k].name == name) return 3 * c.numForces() + static_cast<int>(k);
+  return -1;
+}
+
+bool hasCopVariables(const ContactModel& c) {
+  return c.polygon() && c.numForces() == 1 && extraIndex(c, "cop_x") >= 0 && extraIndex(c, "cop_y") >= 0;
+}
+
+/// A surface contact's edge penalty: where its variables are, and its edges.
+struct Surface {
+  struct Edge {
+    Vector2d normal;  ///< outward, unit
+    double offset;    ///< n · v on the edge's line
+    double rate;      ///< r1 / (the polygon's width across the edge)
+  };
+  int fz = 0, cop_x = 0, cop_y = 0;  ///< local indices
+  std::vector<Edge> edges;
+};
 
 class CopMargin final : public ObjectiveTerm {
  public:
@@ -54,15 +88,20 @@ class CopMargin final : public ObjectiveTerm {
 
  protected:
   void doBind(TermBinder& binder) override {
-    const std::vector<int> chosen =
-        selectContacts(binder, names_, hasVertexForces);
+    const std::vector<int> chosen = selectContacts(
+        binder, names_, [](const ContactModel& c) { return hasVertexForces(c) || hasCopVariables(c); });
     if (chosen.empty())
-      throw ParamError("contacts", "no polygon contact, so cop_margin has no CoP to keep inside");
+      throw ParamError("contacts", "no polygon or surface contact, so cop_margin has no CoP to keep inside");
     for (int index : chosen) {
       const ContactModel& contact = binder.contacts()[index];
+      if (hasCopVariables(contact)) {
+        bindSurface(binder, index);
+        continue;
+      }
       if (!hasVertexForces(contact))
         throw ParamError("contacts", "contact '" + contact.name() + "' is a " + contact.type() +
-                                         " contact; cop_margin needs a polygon contact (forces at its vertices)");
+                                         " contact; cop_margin needs a polygon contact (forces at its vertices) "
+                                         "or a surface contact (a CoP variable)");
       Block b;
       b.forces = binder.useContactForces(index);
       b.vertices = contact.numForces();
@@ -98,11 +137,63 @@ class CopMargin final : public ObjectiveTerm {
     }
   }
 
+  bool isConvex() const override { return surfaces_.empty(); }
+
+  void bindSurface(TermBinder& binder, int index) {
+    const ContactModel& contact = binder.contacts()[index];
+    const int first = binder.useContactForces(index);
+    Surface b;
+    b.fz = first + 2;
+    b.cop_x = first + extraIndex(contact, "cop_x");
+    b.cop_y = first + extraIndex(contact, "cop_y");
+    const std::vector<Vector2d>& v = contact.polygon()->vertices();
+    const int m = static_cast<int>(v.size());
+    for (int k = 0; k < m; ++k) {
+      const Vector2d along = v[(k + 1) % m] - v[k];
+      Surface::Edge e;
+      e.normal = Vector2d(along.y(), -along.x()).normalized();  // outward: vertices are CCW
+      e.offset = e.normal.dot(v[k]);
+      double width = 0;
+      for (const Vector2d& p : v) width = std::max(width, e.offset - e.normal.dot(p));
+      e.rate = k_.r1 / width;
+      b.edges.push_back(e);
+    }
+    surfaces_.push_back(std::move(b));
+  }
+
+  // ρ1 ℓ Σ_e e(t_e), t_e = (r1 / w_e)(n_e · c − n_e · v_e), ℓ = fz + ε.
+  bool evalSurface(const Surface& b, const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian) const {
+    const double load = x[b.fz] + k_.load_epsilon;
+    if (!(load > 0)) return false;
+    const Vector2d c(x[b.cop_x], x[b.cop_y]);
+    const int cop[2] = {b.cop_x, b.cop_y};
+    for (const Surface::Edge& e : b.edges) {
+      const SafeExp p(e.rate * (e.normal.dot(c) - e.offset));
+      value += k_.rho1 * load * p.value;
+      if (gradient) {
+        (*gradient)[b.fz] += k_.rho1 * p.value;
+        for (int a = 0; a < 2; ++a) (*gradient)[cop[a]] += k_.rho1 * load * p.slope * e.rate * e.normal[a];
+      }
+      if (hessian) {
+        for (int a = 0; a < 2; ++a) {
+          const double cross = k_.rho1 * p.slope * e.rate * e.normal[a];
+          (*hessian)(cop[a], b.fz) += cross;
+          (*hessian)(b.fz, cop[a]) += cross;
+          for (int d = 0; d < 2; ++d)
+            (*hessian)(cop[a], cop[d]) += k_.rho1 * load * p.curvature * e.rate * e.rate * e.normal[a] * e.normal[d];
+        }
+      }
+    }
+    return true;
+  }
+
   bool doEval(const VectorXd& x, double& value, VectorXd* gradient,
               MatrixXd* hessian) const override {
     value = 0;
     if (gradient) gradient->setZero();
     if (hessian) hessian->setZero();
+    for (const Surface& b : surfaces_)
+      if (!evalSurface(b, x, value, gradient, hessian)) return false;
     for (const Block& b : blocks_) {
       double load = k_.load_epsilon;
       for (int j = 0; j < b.vertices; ++j) load += x[b.forces + 3 * j + 2];
@@ -141,9 +232,11 @@ class CopMargin final : public ObjectiveTerm {
   struct Block {
     int forces = 0, vertices = 0, f_min = 0, F_max = 0;
   };
+
   Rates k_;
   std::vector<std::string> names_;
   std::vector<Block> blocks_;
+  std::vector<Surface> surfaces_;
 };
 
 }  // namespace
@@ -152,8 +245,8 @@ TermPlugin copMarginPlugin() {
   TermPlugin plugin;
   plugin.name = "cop_margin";
   plugin.doc =
-      "paper eq. 22 + 23: ρ0 exp(−r0 f_min) + ρ1 L exp(r1 (F_max/L − 1)) per polygon contact, "
-      "keeps CoPs off the edges";
+      "paper eq. 22 + 23: ρ0 exp(−r0 f_min) + ρ1 L exp(r1 (F_max/L − 1)) per polygon contact "
+      "(a surface contact: ρ1 L Σ_edges exp(−r1 distance/width)), keeps CoPs off the edges";
   ParamSpec rho0 = optionalParam("rho0", ParamType::number, "weight of the minimum-vertex-force penalty "
                                                             "(default: rho1 × foot_load)");
   rho0.min = 0;
@@ -170,7 +263,7 @@ TermPlugin copMarginPlugin() {
                                          "the default rho0"),
       positiveNumber("load_epsilon", 1e-3, "N added to each contact's load L so the term stays smooth "
                                            "when a contact carries nothing"),
-      contactsParam("every polygon contact"),
+      contactsParam("every polygon and surface contact"),
   };
   plugin.build = [](const Params& params) {
     CopMargin::Rates k;

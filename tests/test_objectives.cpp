@@ -395,6 +395,96 @@ TEST(CopMargin, APointContactIsRejectedByName) {
   }
 }
 
+namespace {
+
+/// Two surface contacts (the Foot CoPs form), the 22 × 12 cm feet, with cop_margin at `params`.
+MarginFixture surfaceMarginProgram(const Params& params) {
+  Registries registries = test::builtinRegistries();
+  Stack feet = test::stackFromYaml(R"(
+contacts:
+  - {name: left_foot, type: surface, position: [0, 0.1, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0], friction: 0.7}
+  - {name: right_foot, type: surface, position: [0, -0.1, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0], friction: 0.7}
+objectives: [{type: force_norm}]
+solver: {type: ipopt}
+)", registries);
+  const auto& plugin = registries.objectives.get("cop_margin");
+  return {Program(feet.program->contacts(), {TermItem{"cop_margin", "cop_margin", 1.0, plugin.build(params)}})};
+}
+
+}  // namespace
+
+TEST(CopMargin, OverASurfaceContactItIsTheLoadTimesEachEdgesPenaltyOfTheCopsDistance) {
+  MarginFixture f = surfaceMarginProgram(marginParams());
+  const ObjectiveTerm& term = f.term();
+  EXPECT_FALSE(term.isConvex());  // ℓ times a function of the CoP: for NLP solvers, like the Foot CoPs form
+  EXPECT_EQ(f.program.numVariables(), f.program.numForceVariables());  // no auxiliaries, no rows
+  ASSERT_EQ(term.localSize(), 12);  // per foot [fx fy fz cop_x cop_y normal_moment]
+  const double rho1 = 10, r1 = 30, eps = 1e-3;
+  // At the rectangle's centre every edge is half its width away: e^{−r1/2} each;
+  // on the front edge that edge's penalty is e^0 = 1, the back one's e^{−r1}.
+  VectorXd x = VectorXd::Zero(12);
+  x << 5, -3, 300, 0.03, 0.0, 0.4, 2, 1, 100, 0.14, 0.0, -0.2;
+  double value = 0;
+  ASSERT_TRUE(term.eval(x, value, nullptr, nullptr));
+  const double centre = 4 * std::exp(-r1 / 2);
+  const double front = 1 + std::exp(-r1) + 2 * std::exp(-r1 / 2);
+  EXPECT_NEAR(value, rho1 * (300 + eps) * centre + rho1 * (100 + eps) * front, 1e-12 * value);
+  // Derivatives against finite differences, from loaded to nearly unloaded feet, CoPs inside and out.
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    for (int c = 0; c < 2; ++c) {
+      const double fz = trial < 20 ? 300 * std::abs(u(rng)) + 1 : 1e-2 * std::abs(u(rng));
+      x.segment<6>(6 * c) << 50 * u(rng), 50 * u(rng), fz, 0.03 + 0.15 * u(rng), 0.09 * u(rng), u(rng);
+    }
+    // (A small step: the step is relative to the forces, hundreds of N, and the
+    // penalty's rate in the CoP is r1 / width ≈ 250 per m.)
+    const DerivativeReport r = checkDerivatives(term, x, 1e-8);
+    ASSERT_TRUE(r.evaluated) << "trial " << trial;
+    EXPECT_TRUE(r.outputs_written);
+    EXPECT_LT(r.gradient_error, 1e-7) << "trial " << trial;
+    EXPECT_LT(r.hessian_error, 1e-6) << "trial " << trial;
+    EXPECT_LT(r.asymmetry, 1e-14);
+  }
+  x[2] = -1;  // a pulling foot is outside the term's domain
+  EXPECT_FALSE(term.eval(x, value, nullptr, nullptr));
+}
+
+TEST(CopMargin, OverSurfaceContactsIpoptKeepsTheFootCopsCopsOffTheEdges) {
+  Registries registries = test::builtinRegistries();
+  const std::string feet = R"(
+contacts:
+  - {name: left_foot, type: surface, position: [0, 0.1, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0], friction: 0.7, effort_point: [0, 0, 0.08]}
+  - {name: right_foot, type: surface, position: [0, -0.1, 0], rectangle: [0.22, 0.12], rectangle_center: [0.03, 0], friction: 0.7, effort_point: [0, 0, 0.08]}
+solver: {type: ipopt}
+objectives:
+  - {type: ankle_effort}
+)";
+  Stack plain = test::stackFromYaml(feet, registries);
+  Stack margin = test::stackFromYaml(feet + "  - {type: cop_margin, r1: 30}\n", registries);
+  Solution a = makeSolution(*plain.program), b = makeSolution(*margin.program);
+  double plain_worst = 1, margin_worst = 1;
+  for (int k = 0; k < 12; ++k) {
+    // The weight over a ZMP that walks from the toes' side to the heels' (x from 0.12 to −0.06 m).
+    const double zmp = 0.12 - 0.18 * k / 11.0;
+    Wrench w;
+    w.force = Vector3d(0, 0, 600);
+    w.moment = Vector3d(zmp, 0.02, 0).cross(w.force);
+    plain.program->setWrench(w);
+    margin.program->setWrench(w);
+    ASSERT_TRUE(isFeasible(solveStackInstance(plain, 0, a))) << a.reason;
+    ASSERT_TRUE(isFeasible(solveStackInstance(margin, 0, b))) << b.reason;
+    EXPECT_LT(b.wrench_residual, 1e-8);
+    for (int c = 0; c < 2; ++c) {
+      plain_worst = std::min(plain_worst, a.contacts[c].cop_margin);
+      margin_worst = std::min(margin_worst, b.contacts[c].cop_margin);
+      EXPECT_GE(b.contacts[c].cop_margin, -1e-9);  // inside its foot
+    }
+  }
+  EXPECT_LT(plain_worst, 1e-3);     // ankle effort alone puts a CoP on an edge…
+  EXPECT_GT(margin_worst, 10e-3);   // …the margin term keeps every CoP 1 cm inside
+}
+
 TEST(CopTracking, IsTheLoadWeightedDistanceOfEachCopToItsPointAndPullsTheCopsThere) {
   Registries registries = test::builtinRegistries();
   const auto& plugin = registries.objectives.get("cop_tracking");
