@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <new>
 #include <random>
 #include <sstream>
@@ -205,4 +206,45 @@ TEST(InteriorPoint, BudgetsStopTheSolveWithAStatusAndTheNextSolveRecovers) {
   Solution s = makeSolution(*stack.program);
   stack.program->setWrench(rows[100].wrench);
   EXPECT_EQ(solveInstance(*stack.program, *stack.solver, s), Status::optimal);
+}
+
+// Shear near the friction limit, every row from a cold start (hands and feet:
+// the net shear 0.9–1.0 × the feet's μ times the weight): where a foot's vertex
+// forces all sit on their cones, the optimum is degenerate and the end game's
+// factorisation can break down. Every feasible answer must keep the wrench and
+// the cones, stalls are polished from where they stop (certified or reported
+// suboptimal with their feasible forces), and a breakdown with a feasible best
+// iterate is not a numerical_error.
+TEST(InteriorPoint, ColdRowsAtTheFrictionLimitEndCertifiedOrFeasible) {
+  Registries registries = test::builtinRegistries();
+  Stack stack = reachingStack(registries, "solver: {type: interior_point, warm_start: false}", "hands_and_feet");
+  Solution s = makeSolution(*stack.program);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> angle(0, 2 * M_PI), ratio(0.9, 1.0), x(-0.05, 0.12), y(-0.1, 0.1);
+  constexpr double kWeight = 600, kFeetFriction = 0.7;
+  std::map<Status, int> statuses;
+  for (int k = 0; k < 2000; ++k) {
+    const double a = angle(rng), r = kFeetFriction * ratio(rng);
+    Wrench w;
+    w.force = Vector3d(r * kWeight * std::cos(a), r * kWeight * std::sin(a), kWeight);
+    w.moment = Vector3d(x(rng), y(rng), 0).cross(w.force);
+    stack.program->setWrench(w);
+    const Status status = solveStackInstance(stack, 0, s);
+    ++statuses[status];
+    if (status == Status::infeasible) {
+      EXPECT_GT(infeasibilityMargin(*stack.program, s.certificate), 0.0) << "row " << k;
+      continue;
+    }
+    if (!isFeasible(status)) continue;
+    EXPECT_LT(s.wrench_residual, 1e-8) << "row " << k;
+    for (const ForceBlock& force : stack.program->forces()) {
+      const Vector3d f = s.x.segment<3>(force.offset);
+      EXPECT_LT(f.head<2>().norm() - force.friction * f.z(), 1e-6) << "row " << k;
+    }
+  }
+  // Measured: 1850 optimal, 147 suboptimal (within 7e-6 of Ipopt's objective
+  // on a sample), 3 numerical_error; before stalls were polished from 1e-4 and
+  // breakdowns with a feasible iterate reported so: 1759 / 225 / 16.
+  EXPECT_GE(statuses[Status::optimal], 1800);
+  EXPECT_LE(statuses[Status::numerical_error], 8);
 }

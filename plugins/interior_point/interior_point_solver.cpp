@@ -230,10 +230,11 @@ class InteriorPointSolver final : public Solver {
   /// rows at the apex of an unloaded force, next to flat internal forces),
   /// where it costs a little step accuracy instead of the solve.
   static constexpr double kRegularizations[] = {1e-13, 1e-10, 1e-7};
-  /// The largest KKT measure of a best iterate polished after a failed
-  /// factorisation (at a degenerate optimum, e.g. a friction pyramid's
-  /// unloaded force with all its facets active, the gap closes linearly while
-  /// the active rows' z/s ratios grow past what the factorisation resolves).
+  /// The largest KKT measure of a best iterate polished after a stall or a
+  /// failed factorisation (at a degenerate optimum, e.g. a friction pyramid's
+  /// unloaded force with all its facets active, or a foot whose vertex forces
+  /// all sit at the friction limit, the gap closes linearly while the active
+  /// constraints' z/s ratios grow past what the factorisation resolves).
   static constexpr double kPolishReachAfterFailure = 1e-4;
   static constexpr int kMaxPolishSize = 640;  ///< unknowns of the dense system (3.3 MB)
   /// Relative margins at which both sides of a pair count as on their boundaries:
@@ -828,17 +829,19 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     evaluate(program, false);
     computeResiduals();
     // A stall short of the tolerance: the active-set polish (time permitting).
-    // An attempt that ends in a Newton system too ill-conditioned to factor
-    // polishes from further away (the polish solves the wrench rows exactly):
-    // its end game was still closing the gap.
-    const bool failed = outcome == Outcome::numerical_error;
+    // An attempt that stalls, or ends in a Newton system too ill-conditioned to
+    // factor, polishes from further away (the polish solves the wrench rows
+    // exactly): its end game was still closing the gap.
+    const bool failed = outcome == Outcome::numerical_error || outcome == Outcome::stalled;
     if (best_merit_ > tol && best_merit_ <= (failed ? kPolishReachAfterFailure : o_.certify_tolerance) &&
         (failed || best_primal_ <= 0.1 * tol))
       polishActiveSet(program, start);
     // The wrench residual is held to the tight tolerance even then: users read it.
     if (best_merit_ <= o_.certify_tolerance && best_primal_ <= 0.1 * tol) return Outcome::optimal;
-    // Out of iterations with a feasible best iterate: an answer, just not a certified one.
-    if (outcome == Outcome::max_iterations && best_primal_ <= 0.1 * tol) return Outcome::stalled;
+    // Out of iterations, or a factorisation broken down, with a feasible best
+    // iterate: an answer, just not a certified one.
+    if ((outcome == Outcome::max_iterations || outcome == Outcome::numerical_error) && best_primal_ <= 0.1 * tol)
+      return Outcome::stalled;
     return outcome;
   };
   bool evaluated = false;  // the step has left the iterate evaluated (line search, quadratic model)

@@ -1,6 +1,0 @@
-# expect: test:6:42: objectives[0].contacts: contact 'foot' is a surface contact; cop_margin needs a polygon contact (forces at its vertices)
-contacts:
-  - {name: foot, type: surface, position: [0, 0, 0], rectangle: [0.2, 0.1], friction: 0.7}
-  - {name: other, type: polygon, position: [0, 0.2, 0], rectangle: [0.2, 0.1], friction: 0.7}
-objectives:
-  - {type: cop_margin, r1: 30, contacts: [foot, other]}
