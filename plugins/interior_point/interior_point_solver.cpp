@@ -151,8 +151,12 @@ class InteriorPointSolver final : public Solver {
   void advanceQuadraticModel(double alpha);
   double lineSearch(const Program& program, double alpha, double descent);
   /// `patience`: iterations without a better iterate before the attempt stops.
+  /// `polish_stalls`: a stall is polished from as far as a breakdown is
+  /// (kPolishReachAfterFailure); off for a warm attempt, whose stall the cold
+  /// attempt takes up (a polished warm stall would hand its poorly centred
+  /// iterate to the next instance's warm start).
   Outcome iterate(const Program& program, int& iterations, std::chrono::steady_clock::time_point start,
-                  int patience = 20);
+                  int patience = 20, bool polish_stalls = true);
   bool certifiesInfeasibility(const Program& program, bool thorough);
   void writeSolution(Solution& solution, Outcome outcome, int iterations) const;
   void remember();
@@ -813,8 +817,9 @@ bool InteriorPointSolver::certifiesInfeasibility(const Program& program, bool th
 
 InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program, int& iterations,
                                                            std::chrono::steady_clock::time_point start,
-                                                           int patience) {
+                                                           int patience, bool polish_stalls) {
   const double tol = o_.tolerance;
+  polished_ = false;  // set by this attempt's polish only: an earlier attempt's is not the answer's
   // Solution::wrench_residual's normalisation, max(1, ||w||∞), in scaled units.
   b_norm_ = std::max(1.0 / F_, b_.cwiseAbs().maxCoeff());
   best_merit_ = std::numeric_limits<double>::infinity();
@@ -832,7 +837,7 @@ InteriorPointSolver::Outcome InteriorPointSolver::iterate(const Program& program
     // An attempt that stalls, or ends in a Newton system too ill-conditioned to
     // factor, polishes from further away (the polish solves the wrench rows
     // exactly): its end game was still closing the gap.
-    const bool failed = outcome == Outcome::numerical_error || outcome == Outcome::stalled;
+    const bool failed = outcome == Outcome::numerical_error || (polish_stalls && outcome == Outcome::stalled);
     if (best_merit_ > tol && best_merit_ <= (failed ? kPolishReachAfterFailure : o_.certify_tolerance) &&
         (failed || best_primal_ <= 0.1 * tol))
       polishActiveSet(program, start);
@@ -1446,7 +1451,7 @@ void InteriorPointSolver::solve(const Program& program, Solution& solution) noex
   if (o_.warm_start && has_previous_) {
     warmStart();
     // A warm start that stops improving is abandoned early for a cold one.
-    outcome = iterate(program, iterations, start, 8);
+    outcome = iterate(program, iterations, start, 8, false);
   }
   // A cold start when there was no previous answer or the warm one failed
   // (a stall too: a start pushed against a boundary can stall where a cold one does not).
