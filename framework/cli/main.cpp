@@ -1,4 +1,4 @@
-// The `forcedist` command: solve | compare | check | plugins | simulate | serve.
+// The `forcedist` command: solve | compare | export | check | plugins | simulate | serve.
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -10,9 +10,11 @@
 #include "builtins.hpp"
 #include "compare.hpp"
 #include "cop_plot.hpp"
+#include "export.hpp"
 #include "progress_bar.hpp"
 #include "output_file.hpp"
 #include "serve.hpp"
+#include "series_input.hpp"
 #include "simulate.hpp"
 #include "forcedist/activity_series.hpp"
 #include "forcedist/error.hpp"
@@ -42,44 +44,10 @@ int runSolve(const SolveOptions& opt) {
   Registries registries;
   registerAllBuiltins(registries);
   Stack stack = loadStack(opt.config, registries);
-  // One row of input, whatever its kind: a wrench, or a robot state (robot stacks).
-  struct InputRow {
-    int line = 0;
-    double t = 0;
-    std::string error;
-  };
-  std::vector<InputRow> rows;
-  std::vector<WrenchRow> wrench_rows;
-  std::vector<RobotRow> robot_rows;
-  std::string series_path;
   Program& program = *stack.program;
-  if (stack.binding) {
-    if (!opt.wrenches.empty())
-      throw ConfigError(opt.config + ": a stack with `robot:` takes a motion series (--motion CSV), not wrenches");
-    series_path = opt.motion.empty() ? stack.motion_path : opt.motion;
-    if (series_path.empty())
-      throw ConfigError(opt.config + ": no motion series: give --motion CSV or `motion:` in the config");
-    robot_rows = readRobotSeries(series_path, *stack.robot);
-    for (const RobotRow& r : robot_rows) rows.push_back({r.line, r.t, r.error});
-  } else {
-    if (!opt.motion.empty())
-      throw ConfigError(opt.config + ": --motion needs a stack with `robot:`");
-    series_path = opt.wrenches.empty() ? stack.wrenches_path : opt.wrenches;
-    if (series_path.empty())
-      throw ConfigError(opt.config + ": no wrench series: give --wrenches CSV or `wrenches:` in the config");
-    wrench_rows = readWrenchSeries(series_path, stack.reference_point);
-    for (const WrenchRow& r : wrench_rows) rows.push_back({r.line, r.t, r.error});
-  }
-  // Contact switching's `NAME.active` columns, by line (a stack without switchable contacts refuses them).
-  const std::vector<ActivityRow> activity = readActivitySeries(series_path, program);
-  std::map<int, const ActivityRow*> activity_at;
-  for (const ActivityRow& a : activity) activity_at[a.line] = &a;
-  auto prepare = [&](size_t i) {
-    if (stack.binding)
-      stack.binding->apply(robot_rows[i].state, robot_rows[i].acceleration, stack.reference_point, program);
-    else
-      program.setWrench(wrench_rows[i].wrench);
-  };
+  SeriesInput input(stack, opt.config, opt.wrenches, opt.motion);
+  const std::vector<SeriesInput::Row>& rows = input.rows();
+  const std::string& series_path = input.path();
 
   OutputFormat format = OutputFormat::jsonl;
   if (!opt.format.empty())
@@ -114,11 +82,9 @@ int runSolve(const SolveOptions& opt) {
   constexpr int kMessagesPerReason = 3;
 
   for (size_t i = 0; i < rows.size(); ++i) {
-    const InputRow& row = rows[i];
+    const SeriesInput::Row& row = rows[i];
     trace.t.push_back(row.t);
-    const auto switches = activity_at.find(row.line);
-    const ActivityRow* switched = switches == activity_at.end() ? nullptr : switches->second;
-    const std::string& error = row.error.empty() && switched ? switched->error : row.error;
+    const std::string& error = row.error;
     if (!error.empty()) {
       std::cerr << series_path << ':' << error << '\n';
       writer->writeBadRow(row.t, row.line, error);
@@ -131,12 +97,7 @@ int runSolve(const SolveOptions& opt) {
       progress.update(i + 1);
       continue;
     }
-    if (switched)
-      for (size_t c = 0; c < switched->active.size(); ++c) {
-        if (switched->active[c] >= 0) stack.switching->setActive(static_cast<int>(c), switched->active[c] == 1);
-        if (switched->imposed[c].allFinite()) stack.switching->setImposedForce(static_cast<int>(c), switched->imposed[c]);
-      }
-    prepare(i);
+    input.apply(i);
     const Status status = solveStackInstance(stack, row.t, solution);
     ++counts[status];
     writer->write(row.t, row.line, solution);
@@ -332,6 +293,17 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--plot", compare.plot, "write an SVG: one top view of the CoPs per stack, and the table");
   compare_cmd->add_option("--table", compare.table, "also write the table to this Markdown file");
 
+  ExportOptions export_options;
+  auto* export_cmd = app.add_subcommand(
+      "export", "write every instance of a series as a standard conic QP (CVXOPT's coneqp form, JSON Lines), "
+                "with forcedist's answer beside it, to run another solver on the same instances (docs/export.md)");
+  export_cmd->add_option("config", export_options.config, "stack config (YAML)")->required()->check(CLI::ExistingFile);
+  export_cmd->add_option("--wrenches", export_options.wrenches, "wrench series CSV (default: the config's `wrenches:`)")
+      ->check(CLI::ExistingFile);
+  export_cmd->add_option("--motion", export_options.motion, "motion series CSV, for a stack with `robot:`")
+      ->check(CLI::ExistingFile);
+  export_cmd->add_option("--out", export_options.out, "output file (default: stdout)");
+
   std::string check_config;
   auto* check_cmd = app.add_subcommand("check", "validate a stack config and print the composed stack");
   check_cmd->add_option("config", check_config, "stack config (YAML)")->required()->check(CLI::ExistingFile);
@@ -368,6 +340,7 @@ int main(int argc, char** argv) {
     if (*solve_cmd) return runSolve(solve);
     if (*compare_cmd) return runCompare(compare);
     if (*check_cmd) return runCheck(check_config);
+    if (*export_cmd) return runExport(export_options);
     if (*simulate_cmd) return runSimulate(simulate);
     if (*serve_cmd) return runServe(serve_config, serve_dds);
     if (*plugins_cmd) return runPlugins(libraries);

@@ -27,12 +27,6 @@ std::string torque(double v) {
 
 // A certificate keeps every bit (17 digits): near the boundary of the
 // certificate set, the sign of its margin depends on the last ones.
-std::string exact(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 // Contacts whose phase the switching decides (switchable or managed) report it.
 bool hasPhase(const ContactModel& c) { return c.common().switchable || c.common().managed; }
@@ -75,7 +69,7 @@ class JsonlWriter final : public SolutionWriter {
     if (program_.hasWrenchSlack()) o += ",\"unmet_wrench\":" + jsonVector(s.unmet_wrench);
     if (s.has_certificate) {
       o += ",\"certificate\":[";
-      for (int k = 0; k < 6; ++k) o += (k ? "," : "") + exact(s.certificate[k]);
+      for (int k = 0; k < 6; ++k) o += (k ? "," : "") + exactNumber(s.certificate[k]);
       o += "]";
     }
     o += contactsAndTorques(s.contacts, s.joint_torques);
@@ -208,6 +202,13 @@ std::unique_ptr<SolutionWriter> makeSolutionWriter(OutputFormat format, std::ost
                                                    const Program& program, bool fallbacks) {
   if (format == OutputFormat::csv) return std::make_unique<CsvWriter>(out, program, fallbacks);
   return std::make_unique<JsonlWriter>(out, program);
+}
+
+std::string exactNumber(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
 }
 
 }  // namespace forcedist

@@ -17,6 +17,10 @@ class SolutionWriter {
   virtual void writeBadRow(double t, int line, const std::string& error) = 0;
 };
 
+/// v with every digit a double holds (%.17g), "null" when not finite: the
+/// JSON of a number that must read back exactly (certificates, exports).
+std::string exactNumber(double v);
+
 enum class OutputFormat { jsonl, csv };
 OutputFormat parseOutputFormat(const std::string& name);  ///< throws std::invalid_argument
 /// `fallbacks`: the stack has an infeasibility policy (CSV then gains its
