@@ -4,6 +4,7 @@ forcedist_layer_library(forcedist_framework framework
     src/contact_model.cpp
     src/friction_model.cpp
     src/activity_series.cpp
+    src/batch.cpp
     src/conic_export.cpp
     src/contact_switching.cpp
     src/derivative_check.cpp

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -38,7 +39,7 @@ CliRun run(const std::string& args) {
 
 std::string scratch(const std::string& name, const std::string& text) {
   const std::string path = std::string(FORCEDIST_BINARY_DIR) + "/test_cli_output/" + name;
-  std::system(("mkdir -p " + std::string(FORCEDIST_BINARY_DIR) + "/test_cli_output").c_str());
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
   std::ofstream(path) << text;
   return path;
 }
@@ -145,6 +146,67 @@ TEST(Cli, ThePyramidExampleIsAllOptimalAndEverySolutionRecordsItsFrictionModel) 
   const std::string one_row = scratch("one_row.csv", "t,fx,fy,fz,nx,ny,nz\n0,0,0,600,0,-10,0\n");
   const CliRun cone = run("solve " + kStack + " --wrenches " + one_row);
   EXPECT_NE(cone.out.find("\"friction_model\":\"cone\""), std::string::npos) << cone.out.substr(0, 300);
+}
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// A JSONL output without its timings (the only field that differs between runs).
+std::string withoutTimes(std::string text) {
+  for (size_t at = text.find("\"solve_us\":"); at != std::string::npos; at = text.find("\"solve_us\":", at)) {
+    const size_t end = text.find(',', at);
+    text.erase(at, end + 1 - at);
+  }
+  return text;
+}
+
+}  // namespace
+
+TEST(Cli, SeveralSeriesSolvedAtOnceGiveEachSeriesItsOwnRunsAnswers) {
+  const std::string dir = std::string(FORCEDIST_BINARY_DIR) + "/test_cli_output/many";
+  std::system(("rm -rf " + dir).c_str());
+  const std::string reaching = std::string(FORCEDIST_SOURCE_DIR) + "/examples/motions/reaching.csv";
+  // Two different series (the second is the first's last 1000 rows) and a broken one.
+  const std::string text = slurp(reaching);
+  std::string tail = text.substr(0, text.find('\n') + 1);
+  std::vector<std::string> lines;
+  std::stringstream in(text.substr(tail.size()));
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  for (size_t k = lines.size() - 1000; k < lines.size(); ++k) tail += lines[k] + '\n';
+  const std::string late = scratch("late.csv", tail);
+  const std::string broken = scratch("broken.csv", "t,fx,fy\n0,1,2\n");
+  const std::string stack = std::string(FORCEDIST_SOURCE_DIR) + "/examples/stacks/hands_and_feet.yaml";
+  const CliRun r = run("solve " + stack + " --wrenches " + reaching + " " + late + " --out-dir " + dir + " --jobs 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("2 series, 2 jobs"), std::string::npos) << r.err;
+  for (const auto& [series, output] : {std::pair{reaching, dir + "/reaching.jsonl"}, std::pair{late, dir + "/late.jsonl"}}) {
+    const std::string alone = std::string(FORCEDIST_BINARY_DIR) + "/test_cli_output/alone.jsonl";
+    ASSERT_EQ(run("solve " + stack + " --quiet --wrenches " + series + " --out " + alone).code, 0);
+    const std::string together = slurp(output);
+    EXPECT_EQ(countLines(together), series == late ? 1000 : 4580);
+    EXPECT_EQ(withoutTimes(together), withoutTimes(slurp(alone))) << series;  // warm starts never crossed series
+  }
+  // A broken series is reported and the others still solved; exit 2.
+  const CliRun b = run("solve " + stack + " --wrenches " + broken + " " + late + " --out-dir " + dir + " --jobs 2");
+  EXPECT_EQ(b.code, 2) << b.err;
+  EXPECT_NE(b.err.find("broken.csv"), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find("header lacks column 'fz'"), std::string::npos) << b.err;
+  EXPECT_EQ(countLines(slurp(dir + "/late.jsonl")), 1000);
+  // Options that take one series are refused with several, and the reverse.
+  EXPECT_EQ(run("solve " + stack + " --wrenches " + reaching + " " + late).code, 2);
+  EXPECT_NE(run("solve " + stack + " --wrenches " + reaching + " " + late).err.find("--out-dir"), std::string::npos);
+  EXPECT_EQ(run("solve " + stack + " --wrenches " + reaching + " " + late + " --out-dir " + dir + " --out x.jsonl").code, 2);
+  EXPECT_EQ(run("solve " + stack + " --wrenches " + late + " --out-dir " + dir).code, 2);
+  const std::string twin = scratch("twin/late.csv", tail);
+  const CliRun same = run("solve " + stack + " --wrenches " + late + " " + twin + " --out-dir " + dir);
+  EXPECT_EQ(same.code, 2);
+  EXPECT_NE(same.err.find("same file name"), std::string::npos) << same.err;
 }
 
 TEST(Cli, ASeriesActiveColumnMakesAndBreaksAContactAndCsvRecordsItsPhase) {

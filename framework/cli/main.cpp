@@ -15,7 +15,9 @@
 #include "output_file.hpp"
 #include "serve.hpp"
 #include "series_input.hpp"
+#include "series_tally.hpp"
 #include "simulate.hpp"
+#include "solve_many.hpp"
 #include "forcedist/activity_series.hpp"
 #include "forcedist/error.hpp"
 #include "forcedist/plugin_loader.hpp"
@@ -29,8 +31,6 @@
 
 namespace forcedist::cli {
 namespace {
-
-constexpr int kExitOk = 0, kExitInternal = 1, kExitBadInput = 2;
 
 struct SolveOptions {
   std::string config, wrenches, motion, out, format, plot;
@@ -68,10 +68,7 @@ int runSolve(const SolveOptions& opt) {
     if (!publisher->waitForSubscriber(std::chrono::milliseconds(static_cast<int>(opt.publish_wait_s * 1000))))
       std::cerr << "publishing on " << dds.solutionTopic() << " with no subscriber yet\n";
   }
-  std::map<Status, int> counts;
-  int bad_rows = 0;
-  std::vector<double> times, iterations;
-  double worst_residual = 0;
+  SeriesTally tally;
   SeriesSummary summary(program);  // the smallest CoP margin of each polygon contact
   SeriesTrace trace;
   trace.cop.resize(program.contacts().size());
@@ -88,8 +85,7 @@ int runSolve(const SolveOptions& opt) {
     if (!error.empty()) {
       std::cerr << series_path << ':' << error << '\n';
       writer->writeBadRow(row.t, row.line, error);
-      ++bad_rows;
-      ++counts[Status::invalid_input];
+      tally.addBadRow();
       for (size_t c = 0; c < program.contacts().size(); ++c) {
         trace.cop[c].push_back(Vector2d::Constant(nan));
         trace.normal_force[c].push_back(nan);
@@ -99,7 +95,7 @@ int runSolve(const SolveOptions& opt) {
     }
     input.apply(i);
     const Status status = solveStackInstance(stack, row.t, solution);
-    ++counts[status];
+    tally.add(status, solution);
     writer->write(row.t, row.line, solution);
     if (publisher) publisher->publish(solution, i + 1, static_cast<std::int64_t>(std::llround(row.t * 1e9)));
     if (status != Status::optimal && !opt.quiet) {
@@ -109,13 +105,7 @@ int runSolve(const SolveOptions& opt) {
       if (++messages[what] <= kMessagesPerReason)
         std::cerr << series_path << ":line " << row.line << ": t=" << row.t << ": " << what << '\n';
     }
-    if (status == Status::invalid_input) ++bad_rows;
     const bool solved = isFeasible(status);
-    if (solved) {
-      times.push_back(solution.solve_us);
-      iterations.push_back(solution.iterations);
-      worst_residual = std::max(worst_residual, solution.wrench_residual);
-    }
     summary.add(solution);
     for (size_t c = 0; c < program.contacts().size(); ++c) {
       trace.cop[c].push_back(solved ? solution.contacts[c].cop : Vector2d::Constant(nan));
@@ -135,21 +125,7 @@ int runSolve(const SolveOptions& opt) {
   for (const auto& [what, count] : messages)
     if (count > kMessagesPerReason)
       std::cerr << series_path << ": " << count - kMessagesPerReason << " more rows: " << what << '\n';
-  std::cerr << rows.size() << " rows:";
-  const char* separator = " ";
-  for (const auto& [status, count] : counts) {
-    std::cerr << separator << count << ' ' << toString(status);
-    separator = ", ";
-  }
-  std::cerr << " (" << stack.solver_type << ")\n";
-  const TimingStats t = timingStats(times);
-  const TimingStats it = timingStats(iterations);
-  char line[256];
-  std::snprintf(line, sizeof line,
-                "solve time: median %.1f us, p99 %.1f us, max %.1f us; iterations: median %.0f, max "
-                "%.0f; worst wrench residual %.1e\n",
-                t.median, t.p99, t.max, it.median, it.max, worst_residual);
-  std::cerr << line;
+  std::cerr << tally.statusLine(stack.solver_type) << '\n' << tally.timingLine() << '\n';
   std::string margins;
   const std::vector<ContactSummary> contacts = summary.contacts();
   for (size_t c = 0; c < contacts.size(); ++c)
@@ -160,11 +136,7 @@ int runSolve(const SolveOptions& opt) {
   if (!opt.out.empty()) std::cerr << "solutions: " << opt.out << '\n';
   if (!opt.plot.empty()) std::cerr << "plot: " << opt.plot << '\n';
 
-  for (const auto& [status, count] : counts)
-    if (status == Status::numerical_error || status == Status::max_iterations) return kExitInternal;
-  // Rows outside what the stack answers: bad input, infeasible, or beyond the solver's assumptions.
-  if (bad_rows > 0 || counts.count(Status::infeasible) || counts.count(Status::not_applicable)) return kExitBadInput;
-  return kExitOk;
+  return tally.exitCode();
 }
 
 int runCheck(const std::string& config) {
@@ -262,12 +234,21 @@ int main(int argc, char** argv) {
   auto* solve_cmd = app.add_subcommand(
       "solve", "solve a wrench series (or, with `robot:`, a motion series) with a stack config");
   solve_cmd->add_option("config", solve.config, "stack config (YAML)")->required()->check(CLI::ExistingFile);
-  solve_cmd->add_option("--wrenches", solve.wrenches, "wrench series CSV (default: the config's `wrenches:`)")
+  std::vector<std::string> solve_wrenches, solve_motions;
+  solve_cmd->add_option("--wrenches", solve_wrenches,
+                        "wrench series CSV (default: the config's `wrenches:`); several: each to --out-dir")
       ->check(CLI::ExistingFile);
-  solve_cmd->add_option("--motion", solve.motion,
-                        "robot motion series CSV, for a stack with `robot:` (default: the config's `motion:`)")
+  solve_cmd->add_option("--motion", solve_motions,
+                        "robot motion series CSV, for a stack with `robot:` (default: the config's `motion:`); several: "
+                        "each to --out-dir")
       ->check(CLI::ExistingFile);
   solve_cmd->add_option("--out", solve.out, "solutions file (default: stdout)");
+  std::string solve_out_dir;
+  int solve_jobs = 0;
+  solve_cmd->add_option("--out-dir", solve_out_dir,
+                        "with several series: the directory each one's solutions go to, as <series name>.jsonl (or .csv)");
+  solve_cmd->add_option("--jobs", solve_jobs, "with several series: how many to solve at once (default: one per core)")
+      ->check(CLI::PositiveNumber);
   solve_cmd->add_option("--format", solve.format, "jsonl or csv (default: from --out's extension, else jsonl)")
       ->check(CLI::IsMember({"jsonl", "csv"}));
   solve_cmd->add_option("--plot", solve.plot, "write an SVG of each polygon's CoP trace and the normal forces");
@@ -337,7 +318,21 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitBadInput;
   }
   try {
-    if (*solve_cmd) return runSolve(solve);
+    if (*solve_cmd) {
+      if (!solve_wrenches.empty() && !solve_motions.empty())
+        throw forcedist::ConfigError("give wrench series (--wrenches) or motion series (--motion), not both");
+      const std::vector<std::string>& series = solve_motions.empty() ? solve_wrenches : solve_motions;
+      if (series.size() <= 1) {
+        if (!solve_out_dir.empty()) throw forcedist::ConfigError("--out-dir is for several series; give --out for one");
+        if (!solve_wrenches.empty()) solve.wrenches = solve_wrenches.front();
+        if (!solve_motions.empty()) solve.motion = solve_motions.front();
+        return runSolve(solve);
+      }
+      if (solve_out_dir.empty()) throw forcedist::ConfigError("several series need --out-dir (one solutions file each)");
+      if (!solve.out.empty() || !solve.plot.empty() || solve.publish)
+        throw forcedist::ConfigError("--out, --plot and --publish take one series; with several, each goes to --out-dir");
+      return runSolveMany({solve.config, series, !solve_motions.empty(), solve_out_dir, solve.format, solve_jobs});
+    }
     if (*compare_cmd) return runCompare(compare);
     if (*check_cmd) return runCheck(check_config);
     if (*export_cmd) return runExport(export_options);

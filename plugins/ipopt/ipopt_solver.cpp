@@ -24,6 +24,10 @@ class IpoptSolver final : public Solver {
  public:
   explicit IpoptSolver(IpoptOptions options) : options_(options) {}
 
+  // Debian's Ipopt factors with MUMPS, which is not thread-safe (Ipopt 3.14
+  // guards its calls, yet parallel instances have been seen to crash in it).
+  bool runsConcurrently() const override { return false; }
+
   void setup(const Program& program) override {
     convex_ = program.isConvex();
     optimize_ = new IpoptProgram(program, IpoptProgram::Mode::optimize);

@@ -21,6 +21,10 @@ class Solver {
   virtual void solve(const Program& program, Solution& solution) noexcept = 0;
   /// Forget the previous instance (the next solve starts cold).
   virtual void resetWarmStart() {}
+  /// False when two instances of this solver may not solve at the same time
+  /// in one process (a library with global state underneath): runBatch's
+  /// callers then run one series at a time.
+  virtual bool runsConcurrently() const { return true; }
 };
 
 /// The one entry point for an instance: checks the input, times the solver,
