@@ -1,10 +1,13 @@
 // The forcedist command as a user runs it: exit codes, bad rows reported with
 // their line while the rest is solved, both output formats, the plot.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -207,6 +210,46 @@ TEST(Cli, SeveralSeriesSolvedAtOnceGiveEachSeriesItsOwnRunsAnswers) {
   const CliRun same = run("solve " + stack + " --wrenches " + late + " " + twin + " --out-dir " + dir);
   EXPECT_EQ(same.code, 2);
   EXPECT_NE(same.err.find("same file name"), std::string::npos) << same.err;
+}
+
+namespace {
+
+/// Peak resident memory (kB) of `forcedist args`, run as a child of its own.
+long peakMemoryKb(const std::string& args) {
+  const std::string command = "exec " + std::string(FORCEDIST_CLI) + " " + args + " >/dev/null 2>&1";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  struct rusage usage {};
+  wait4(pid, &status, 0, &usage);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? usage.ru_maxrss : -1;
+}
+
+std::string generatedSeries(const std::string& name, int rows) {
+  std::string text = "t,fx,fy,fz,nx,ny,nz\n";
+  char line[128];
+  for (int k = 0; k < rows; ++k) {
+    const double t = 1e-3 * k, x = 0.04 * std::sin(0.3 * t), y = 0.05 * std::cos(0.2 * t);
+    std::snprintf(line, sizeof line, "%.3f,0,0,600,%.6f,%.6f,0\n", t, 600 * y, -600 * x);
+    text += line;
+  }
+  return scratch(name, text);
+}
+
+}  // namespace
+
+// A series is read and solved one row at a time: ten times the rows, the
+// same memory (a series held whole costs ~290 bytes a row: +26 MB here).
+TEST(Cli, SolvingALongerSeriesTakesNoMoreMemory) {
+  const std::string shorter = generatedSeries("rows_10k.csv", 10000), longer = generatedSeries("rows_100k.csv", 100000);
+  const long small = peakMemoryKb("solve " + kStack + " --quiet --format csv --out /dev/null --wrenches " + shorter);
+  const long large = peakMemoryKb("solve " + kStack + " --quiet --format csv --out /dev/null --wrenches " + longer);
+  ASSERT_GT(small, 0);
+  ASSERT_GT(large, 0);
+  EXPECT_LT(large, small + 4096) << "10k rows: " << small << " kB, 100k rows: " << large << " kB";
 }
 
 TEST(Cli, ASeriesActiveColumnMakesAndBreaksAContactAndCsvRecordsItsPhase) {

@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "forcedist/error.hpp"
+#include "forcedist/series_reader.hpp"
 #include "forcedist/wrench_series.hpp"
+#include "test_support.hpp"
 
 using namespace forcedist;
 
@@ -89,4 +93,73 @@ TEST(WrenchSeries, AHeaderWithoutRowsIsAnError) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("w.csv: no data rows after the header (line 1)"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+
+std::string scratchFile(const std::string& name, const std::string& text) {
+  const std::string path = std::string(FORCEDIST_BINARY_DIR) + "/test_series_" + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+/// A two-foot program, for the reader's switching columns.
+Program twoFeet() {
+  Registries registries = test::builtinRegistries();
+  Stack stack = test::stackFromYaml("contacts:\n" + test::twoFeetContacts() + "objectives: [{type: ankle_effort}]\n",
+                                    registries);
+  return Program(stack.program->contacts(), {});
+}
+
+}  // namespace
+
+TEST(SeriesReader, StreamsTheRowsTheWholeFileReaderReads) {
+  const std::string text =
+      "\xEF\xBB\xBF"
+      "t,fx,fy,fz,nx,ny,nz\r\n0,0,0,600,1,2,3\r\n# comment\r\n0.01,0,0,abc,0,0,0\r\n\r\n0.02,1,2\r\n0.03,0,0,590,0,0,0";
+  const std::string path = scratchFile("stream.csv", text);
+  const Program program = twoFeet();
+  const std::vector<WrenchRow> whole = readWrenchSeries(path, Vector3d(0, 0, 0.1));
+  SeriesReader reader(path, program, nullptr, Vector3d(0, 0, 0.1));
+  size_t k = 0;
+  for (; reader.next(); ++k) {
+    ASSERT_LT(k, whole.size());
+    EXPECT_EQ(reader.line(), whole[k].line);
+    EXPECT_EQ(reader.error(), whole[k].error);
+    EXPECT_EQ(reader.wrenchRow().wrench.force, whole[k].wrench.force);
+    EXPECT_EQ(reader.wrenchRow().wrench.reference_point, whole[k].wrench.reference_point);
+    EXPECT_EQ(reader.activity(), nullptr);  // no switching columns
+  }
+  EXPECT_EQ(k, 4u);
+  EXPECT_DOUBLE_EQ(reader.progress(), 1.0);
+  // Old Mac line ends, line for line as the whole-file reader.
+  const std::string mac = scratchFile("mac.csv", "t,fx,fy,fz,nx,ny,nz\r0,0,0,600,0,0,0\r0.01,0,0,590,0,0,0\r");
+  SeriesReader cr(mac, program, nullptr, Vector3d::Zero());
+  ASSERT_TRUE(cr.next());
+  ASSERT_TRUE(cr.next());
+  EXPECT_EQ(cr.line(), 3);
+  EXPECT_EQ(cr.wrenchRow().wrench.force.z(), 590);
+  EXPECT_FALSE(cr.next());
+}
+
+TEST(SeriesReader, ALineLongerThanTheLimitIsARefusedRowNotMemory) {
+  const std::string path = scratchFile("long.csv", "t,fx,fy,fz,nx,ny,nz\n0," + std::string(3 << 20, '1') +
+                                                       ",0,600,0,0,0\n0.01,0,0,590,0,0,0\n");
+  const Program program = twoFeet();
+  SeriesReader reader(path, program, nullptr, Vector3d::Zero());
+  ASSERT_TRUE(reader.next());
+  EXPECT_NE(reader.error().find("line 2: longer than 1048576 bytes"), std::string::npos) << reader.error().substr(0, 200);
+  ASSERT_TRUE(reader.next());  // the next line is read again
+  EXPECT_TRUE(reader.error().empty()) << reader.error();
+  EXPECT_EQ(reader.wrenchRow().wrench.force.z(), 590);
+}
+
+TEST(SeriesReader, FileLevelProblemsAreConfigErrors) {
+  const Program program = twoFeet();
+  EXPECT_THROW(SeriesReader("/dev/zero", program, nullptr, Vector3d::Zero()), ConfigError);
+  EXPECT_THROW(SeriesReader("/no/such.csv", program, nullptr, Vector3d::Zero()), ConfigError);
+  EXPECT_THROW(SeriesReader(scratchFile("bad_header.csv", "t,fx\n0,1\n"), program, nullptr, Vector3d::Zero()),
+               ConfigError);
+  SeriesReader empty(scratchFile("empty.csv", "t,fx,fy,fz,nx,ny,nz\n# nothing\n"), program, nullptr, Vector3d::Zero());
+  EXPECT_THROW(empty.next(), ConfigError);  // a header alone is not "all solved"
 }

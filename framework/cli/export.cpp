@@ -28,19 +28,20 @@ int runExport(const ExportOptions& opt) {
   Program::Workspace workspace = program.makeWorkspace();
   Solution solution = makeSolution(program);
   int bad_rows = 0, written = 0;
-  for (size_t i = 0; i < input.rows().size(); ++i) {
-    const SeriesInput::Row& row = input.rows()[i];
-    if (!row.error.empty()) {
-      std::cerr << input.path() << ':' << row.error << '\n';
+  while (input.next()) {
+    const double t = input.t();
+    const int line = input.line();
+    if (!input.error().empty()) {
+      std::cerr << input.path() << ':' << input.error() << '\n';
       ++bad_rows;
       continue;
     }
-    input.apply(i);
+    input.apply();
     // Solved as `solve` does, so that a term that reads the previous answer
     // (force_rate) sees the same one; the answer goes beside the instance.
     const std::string instance = conicInstanceMembers(program, workspace);
-    const Status status = solveStackInstance(stack, row.t, solution);
-    out << "{\"t\":" << exactNumber(row.t) << ",\"line\":" << row.line << ',' << instance
+    const Status status = solveStackInstance(stack, t, solution);
+    out << "{\"t\":" << exactNumber(t) << ",\"line\":" << line << ',' << instance
         << ",\"forcedist\":{\"status\":\"" << toString(status) << "\",\"objective\":"
         << (isFeasible(status) ? exactNumber(solution.objective) : std::string("null")) << ",\"x\":[";
     for (int k = 0; k < program.numVariables(); ++k) out << (k ? "," : "") << exactNumber(solution.x[k]);

@@ -46,7 +46,6 @@ int runSolve(const SolveOptions& opt) {
   Stack stack = loadStack(opt.config, registries);
   Program& program = *stack.program;
   SeriesInput input(stack, opt.config, opt.wrenches, opt.motion);
-  const std::vector<SeriesInput::Row>& rows = input.rows();
   const std::string& series_path = input.path();
 
   OutputFormat format = OutputFormat::jsonl;
@@ -70,49 +69,54 @@ int runSolve(const SolveOptions& opt) {
   }
   SeriesTally tally;
   SeriesSummary summary(program);  // the smallest CoP margin of each polygon contact
+  // Only a plot keeps something per row: without one, memory does not grow with the series.
+  const bool tracing = plot.enabled();
   SeriesTrace trace;
   trace.cop.resize(program.contacts().size());
   trace.normal_force.resize(program.contacts().size());
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  ProgressBar progress(rows.size());
+  auto traceRow = [&](double t, bool solved) {
+    if (!tracing) return;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    trace.t.push_back(t);
+    for (size_t c = 0; c < program.contacts().size(); ++c) {
+      trace.cop[c].push_back(solved ? solution.contacts[c].cop : Vector2d::Constant(nan));
+      trace.normal_force[c].push_back(solved ? solution.contacts[c].normal_force : nan);
+    }
+  };
+  constexpr size_t kProgressSteps = 1000;  // the bar follows the bytes read
+  ProgressBar progress(kProgressSteps);
   std::map<std::string, int> messages;  // status and reason → rows
   constexpr int kMessagesPerReason = 3;
 
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const SeriesInput::Row& row = rows[i];
-    trace.t.push_back(row.t);
-    const std::string& error = row.error;
+  for (std::uint64_t index = 1; input.next(); ++index) {
+    const double t = input.t();
+    const int line = input.line();
+    const std::string& error = input.error();
     if (!error.empty()) {
       std::cerr << series_path << ':' << error << '\n';
-      writer->writeBadRow(row.t, row.line, error);
+      writer->writeBadRow(t, line, error);
       tally.addBadRow();
-      for (size_t c = 0; c < program.contacts().size(); ++c) {
-        trace.cop[c].push_back(Vector2d::Constant(nan));
-        trace.normal_force[c].push_back(nan);
-      }
-      progress.update(i + 1);
+      traceRow(t, false);
+      progress.update(static_cast<size_t>(input.progress() * (kProgressSteps - 1)));
       continue;
     }
-    input.apply(i);
-    const Status status = solveStackInstance(stack, row.t, solution);
+    input.apply();
+    const Status status = solveStackInstance(stack, t, solution);
     tally.add(status, solution);
-    writer->write(row.t, row.line, solution);
-    if (publisher) publisher->publish(solution, i + 1, static_cast<std::int64_t>(std::llround(row.t * 1e9)));
+    writer->write(t, line, solution);
+    if (publisher) publisher->publish(solution, index, static_cast<std::int64_t>(std::llround(t * 1e9)));
     if (status != Status::optimal && !opt.quiet) {
       // The first few rows of each status and reason in full; the rest counted at the end.
       const std::string what =
           std::string(toString(status)) + (solution.reason && *solution.reason ? std::string(": ") + solution.reason : "");
       if (++messages[what] <= kMessagesPerReason)
-        std::cerr << series_path << ":line " << row.line << ": t=" << row.t << ": " << what << '\n';
+        std::cerr << series_path << ":line " << line << ": t=" << t << ": " << what << '\n';
     }
-    const bool solved = isFeasible(status);
     summary.add(solution);
-    for (size_t c = 0; c < program.contacts().size(); ++c) {
-      trace.cop[c].push_back(solved ? solution.contacts[c].cop : Vector2d::Constant(nan));
-      trace.normal_force[c].push_back(solved ? solution.contacts[c].normal_force : nan);
-    }
-    progress.update(i + 1);
+    traceRow(t, isFeasible(status));
+    progress.update(static_cast<size_t>(input.progress() * (kProgressSteps - 1)));
   }
+  progress.update(kProgressSteps);
 
   writer.reset();  // a format's closing text, if any, goes out before the check
   solutions.finish();

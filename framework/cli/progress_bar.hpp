@@ -20,7 +20,7 @@ class ProgressBar {
     last_ = now;
     const int width = 40, filled = static_cast<int>(width * done / total_);
     std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] "
-              << done << '/' << total_ << std::flush;
+              << 100 * done / total_ << " %" << std::flush;
     if (done == total_) std::cerr << "\r" << std::string(width + 24, ' ') << "\r" << std::flush;
   }
 

@@ -1,16 +1,13 @@
 #pragma once
 // The input series of a CLI run, whatever its kind: a wrench series, or with
-// `robot:` a motion series; plus contact switching's columns of either.
-// `solve` and `export` read it the same way and set each row's instance the
-// same way.
-#include <map>
+// `robot:` a motion series; plus contact switching's columns of either. Read
+// one row at a time (SeriesReader), so a series of any length runs in bounded
+// memory; `solve` and `export` set each row's instance the same way.
+#include <memory>
 #include <string>
-#include <vector>
 
-#include "forcedist/activity_series.hpp"
-#include "forcedist/robot_series.hpp"
+#include "forcedist/series_reader.hpp"
 #include "forcedist/stack.hpp"
-#include "forcedist/wrench_series.hpp"
 
 namespace forcedist::cli {
 
@@ -20,25 +17,22 @@ class SeriesInput {
   /// ConfigError for the wrong kind for the stack or a missing series.
   SeriesInput(Stack& stack, const std::string& config, const std::string& wrenches, const std::string& motion);
 
-  struct Row {
-    int line = 0;
-    double t = 0;
-    std::string error;  ///< the row's own error, or its switching columns'
-  };
-  const std::vector<Row>& rows() const { return rows_; }
   const std::string& path() const { return path_; }
-  /// Sets row i's instance on the stack (switching columns, then the wrench or
-  /// the robot's state); the row must have no error.
-  void apply(size_t i);
+  /// Reads the next row; false at the end of the series.
+  bool next() { return reader_->next(); }
+  int line() const { return reader_->line(); }
+  double t() const { return reader_->t(); }
+  /// Why the row (or its switching columns) could not be read; empty when it could.
+  const std::string& error() const { return reader_->error(); }
+  double progress() const { return reader_->progress(); }
+  /// Sets the current row's instance on the stack (switching columns, then
+  /// the wrench or the robot's state); the row must have no error.
+  void apply();
 
  private:
   Stack& stack_;
   std::string path_;
-  std::vector<Row> rows_;
-  std::vector<WrenchRow> wrench_rows_;
-  std::vector<RobotRow> robot_rows_;
-  std::vector<ActivityRow> activity_;
-  std::map<int, const ActivityRow*> activity_at_;
+  std::unique_ptr<SeriesReader> reader_;
 };
 
 }  // namespace forcedist::cli

@@ -56,16 +56,15 @@ int runSolveMany(const SolveManyOptions& opt) {
     auto writer = makeSolutionWriter(format, file.stream(), *stack.program, stack.policy != Stack::Policy::fail);
     Solution solution = makeSolution(*stack.program);
     SeriesTally tally;
-    for (size_t i = 0; i < input.rows().size(); ++i) {
-      const SeriesInput::Row& row = input.rows()[i];
-      if (!row.error.empty()) {
-        writer->writeBadRow(row.t, row.line, row.error);
+    while (input.next()) {
+      if (!input.error().empty()) {
+        writer->writeBadRow(input.t(), input.line(), input.error());
         tally.addBadRow();
         continue;
       }
-      input.apply(i);
-      tally.add(solveStackInstance(stack, row.t, solution), solution);
-      writer->write(row.t, row.line, solution);
+      input.apply();
+      tally.add(solveStackInstance(stack, input.t(), solution), solution);
+      writer->write(input.t(), input.line(), solution);
     }
     writer.reset();
     file.finish();

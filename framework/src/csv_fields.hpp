@@ -14,16 +14,6 @@
 
 namespace forcedist::csv {
 
-/// The series text as the parsers read it: without a UTF-8 byte-order mark,
-/// and with old Mac line endings (CR only) turned into newlines.
-inline std::string normalizedText(const std::string& text) {
-  std::string out = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? text.substr(3) : text;
-  if (out.find('\n') == std::string::npos)
-    for (char& c : out)
-      if (c == '\r') c = '\n';
-  return out;
-}
-
 /// Splits at commas and trims blanks, a trailing CR and one pair of
 /// surrounding double quotes from each field (no field may hold a comma).
 inline std::vector<std::string> splitFields(const std::string& line) {
@@ -92,6 +82,65 @@ inline std::string readFile(const std::string& path, const std::string& what) {
   return text.str();
 }
 
+/// A series read one line at a time: a UTF-8 byte-order mark at its start is
+/// dropped, and lines end at LF, CRLF or, when the first line ends so, a lone
+/// CR (old Mac files). A line longer than kMaxLineLength is cut there and the
+/// rest of it skipped (the row is then refused, not read into memory).
+class LineReader {
+ public:
+  static constexpr size_t kMaxLineLength = 1 << 20;
+
+  explicit LineReader(std::istream& in) : in_(in) {
+    if (in_.peek() == 0xEF) {
+      char bom[3] = {};
+      in_.read(bom, 3);
+      if (!(bom[0] == '\xEF' && bom[1] == '\xBB' && bom[2] == '\xBF')) {
+        in_.clear();
+        in_.seekg(0);
+      }
+    }
+  }
+
+  /// The next line without its end; false at the end of the input.
+  bool next(std::string& line) {
+    line.clear();
+    truncated_ = false;
+    int c = in_.get();
+    if (c == std::char_traits<char>::eof()) return false;
+    for (; c != std::char_traits<char>::eof(); c = in_.get()) {
+      if (c == '\n') break;
+      if (c == '\r') {
+        if (in_.peek() == '\n') {
+          in_.get();
+          break;
+        }
+        if (cr_lines_ || !decided_) {
+          cr_lines_ = true;
+          decided_ = true;
+          break;
+        }
+      }
+      if (line.size() < kMaxLineLength)
+        line.push_back(static_cast<char>(c));
+      else
+        truncated_ = true;
+    }
+    decided_ = true;
+    ++number_;
+    return true;
+  }
+  int number() const { return number_; }
+  /// The last line was longer than kMaxLineLength.
+  bool truncated() const { return truncated_; }
+  /// Bytes read so far (for progress).
+  std::streamoff position() { return in_.tellg(); }
+
+ private:
+  std::istream& in_;
+  int number_ = 0;
+  bool decided_ = false, cr_lines_ = false, truncated_ = false;
+};
+
 /// A series' header: its columns by name, and the line it stood on.
 struct Header {
   std::vector<std::string> names;
@@ -102,15 +151,15 @@ struct Header {
 /// Reads lines up to the first that carries data and takes it as the header
 /// (`line_number` counts what was read). Throws ConfigError on an empty
 /// series or a column named twice; `what` names the series in the message.
-inline Header readHeader(std::istream& in, int& line_number, const std::string& source, const std::string& what) {
+inline Header readHeader(LineReader& in, const std::string& source, const std::string& what) {
   Header header;
   std::string line;
-  while (std::getline(in, line)) {
-    ++line_number;
+  while (in.next(line)) {
     if (isBlankOrComment(line)) continue;
     header.names = splitFields(line);
     break;
   }
+  const int line_number = in.number();
   header.line = line_number;
   if (header.names.empty()) throw ConfigError(source + ": empty " + what + " (a header is required)");
   for (size_t i = 0; i < header.names.size(); ++i) {
