@@ -242,7 +242,7 @@ std::string generatedSeries(const std::string& name, int rows) {
 }  // namespace
 
 // A series is read and solved one row at a time: ten times the rows, the
-// same memory (a series held whole costs ~290 bytes a row: +26 MB here).
+// same memory (held whole, it would cost ~290 bytes a row: 26 MB more here).
 TEST(Cli, SolvingALongerSeriesTakesNoMoreMemory) {
   const std::string shorter = generatedSeries("rows_10k.csv", 10000), longer = generatedSeries("rows_100k.csv", 100000);
   const long small = peakMemoryKb("solve " + kStack + " --quiet --format csv --out /dev/null --wrenches " + shorter);

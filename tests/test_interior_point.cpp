@@ -243,8 +243,7 @@ TEST(InteriorPoint, ColdRowsAtTheFrictionLimitEndCertifiedOrFeasible) {
     }
   }
   // Measured: 1850 optimal, 147 suboptimal (within 7e-6 of Ipopt's objective
-  // on a sample), 3 numerical_error; before stalls were polished from 1e-4 and
-  // breakdowns with a feasible iterate reported so: 1759 / 225 / 16.
+  // on a sample), 3 numerical_error (docs/formulation.md, "Degenerate optima").
   EXPECT_GE(statuses[Status::optimal], 1800);
   EXPECT_LE(statuses[Status::numerical_error], 8);
 }
