@@ -97,7 +97,7 @@ int runSolve(const SolveOptions& opt) {
       writer->writeBadRow(t, line, error);
       tally.addBadRow();
       traceRow(t, false);
-      progress.update(static_cast<size_t>(input.progress() * (kProgressSteps - 1)));
+      if (progress.enabled()) progress.update(static_cast<size_t>(input.progress() * (kProgressSteps - 1)));
       continue;
     }
     input.apply();
@@ -114,7 +114,7 @@ int runSolve(const SolveOptions& opt) {
     }
     summary.add(solution);
     traceRow(t, isFeasible(status));
-    progress.update(static_cast<size_t>(input.progress() * (kProgressSteps - 1)));
+    if (progress.enabled()) progress.update(static_cast<size_t>(input.progress() * (kProgressSteps - 1)));
   }
   progress.update(kProgressSteps);
 

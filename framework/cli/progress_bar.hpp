@@ -13,6 +13,8 @@ namespace forcedist::cli {
 class ProgressBar {
  public:
   explicit ProgressBar(size_t total) : total_(total), enabled_(isatty(STDERR_FILENO) && total > 0) {}
+  /// False when stderr is not a terminal: nothing is drawn (callers may skip computing `done`).
+  bool enabled() const { return enabled_; }
   void update(size_t done) {
     if (!enabled_) return;
     const auto now = std::chrono::steady_clock::now();

@@ -90,16 +90,7 @@ class LineReader {
  public:
   static constexpr size_t kMaxLineLength = 1 << 20;
 
-  explicit LineReader(std::istream& in) : in_(in) {
-    if (in_.peek() == 0xEF) {
-      char bom[3] = {};
-      in_.read(bom, 3);
-      if (!(bom[0] == '\xEF' && bom[1] == '\xBB' && bom[2] == '\xBF')) {
-        in_.clear();
-        in_.seekg(0);
-      }
-    }
-  }
+  explicit LineReader(std::istream& in) : in_(in) {}
 
   /// The next line without its end; false at the end of the input.
   bool next(std::string& line) {
@@ -126,6 +117,7 @@ class LineReader {
         truncated_ = true;
     }
     decided_ = true;
+    if (number_ == 0 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);  // (works on a pipe too)
     ++number_;
     return true;
   }
