@@ -1,5 +1,6 @@
 #include "forcedist/stack.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -852,17 +853,73 @@ Status solveStackInstance(Stack& stack, double t, Solution& solution) noexcept {
   return status;
 }
 
+namespace {
+
+/// Follows the documents of a YAML stream without building them: whether a
+/// document holds anything, and where it starts.
+class DocumentScan final : public YAML::EventHandler {
+ public:
+  YAML::Mark start;    ///< where the document starts
+  YAML::Mark first;    ///< where its first value is (when it has one)
+  bool content = false;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    start = mark;
+    content = false;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { found(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override { found(mark); }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    found(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    found(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void found(const YAML::Mark& mark) {
+    if (!content) first = mark;
+    content = true;
+  }
+};
+
+/// Empty documents after the first that are skipped before the rest is refused.
+constexpr int kMaxEmptyDocuments = 1000;
+
+std::string at(const std::string& source, const YAML::Mark& mark) {
+  return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+/// ConfigError when `text` holds more than one document (empty ones aside).
+/// yaml-cpp 0.7's LoadAll never returns on some malformed text (a line that
+/// starts with ',' below a deeper block: it yields empty documents forever,
+/// allocating): here a document that starts where the previous one did is
+/// text the parser cannot read.
+void requireOneDocument(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentScan scan;
+  if (!parser.HandleNextDocument(scan)) return;
+  YAML::Mark previous = scan.start;
+  for (int d = 0; parser.HandleNextDocument(scan); ++d) {
+    if (scan.content) throw ConfigError(at(source, scan.first) + ": a second YAML document (after ---): a config is one document");
+    if ((scan.start.pos == previous.pos && d > 0) || d >= kMaxEmptyDocuments)
+      throw ConfigError(at(source, scan.start) + ": YAML syntax: text the YAML parser cannot read");
+    previous = scan.start;
+  }
+}
+
+}  // namespace
+
 Stack loadStackFromString(const std::string& text, const std::string& source_name,
                           const std::string& base_dir, Registries& registries) {
   YAML::Node root;
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (!documents.empty()) root = documents.front();
-    for (size_t d = 1; d < documents.size(); ++d)
-      if (documents[d] && !documents[d].IsNull())
-        throw ConfigError(source_name + ":" + std::to_string(documents[d].Mark().line + 1) + ":" +
-                          std::to_string(documents[d].Mark().column + 1) +
-                          ": a second YAML document (after ---): a config is one document");
+    requireOneDocument(text, source_name);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
                       std::to_string(e.mark.column + 1) + ": YAML syntax: " + e.msg);
