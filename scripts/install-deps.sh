@@ -12,4 +12,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libdart-utils-urdf-dev libdart-collision-ode-dev libtinyxml2-dev \
   libfastrtps-dev libfastcdr-dev fastddsgen \
   cyclonedds-dev cyclonedds-tools openssl \
-  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-cvxopt >/dev/null
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-cvxopt \
+  clang libclang-rt-14-dev >/dev/null

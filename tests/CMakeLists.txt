@@ -73,6 +73,18 @@ if(TARGET forcedist_cyclone_client)
   add_dependencies(test_dds forcedist_cyclone_client)
 endif()
 
+# Fuzzing: the YAML loader and the CSV readers under libFuzzer for 60 s each,
+# built with Clang in a tree of their own (tests/fuzz), when Clang and its
+# fuzzer runtime are installed (scripts/install-deps.sh installs them).
+find_program(FORCEDIST_CLANGXX NAMES clang++ clang++-14)
+file(GLOB libfuzzer /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a)
+if(FORCEDIST_CLANGXX AND libfuzzer)
+  add_test(NAME Fuzz.ConfigAndSeriesFor60sEach
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+            -DCLANG=${FORCEDIST_CLANGXX} -DSECONDS=60 -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.cmake)
+  set_tests_properties(Fuzz.ConfigAndSeriesFor60sEach PROPERTIES TIMEOUT 1500)
+endif()
+
 # Packaging: install to a scratch prefix, then build examples/plugin out of tree.
 add_test(NAME packaging_out_of_tree_plugin
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
