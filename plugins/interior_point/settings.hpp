@@ -1,0 +1,119 @@
+#pragma once
+// Every number that steers the interior-point method, named once: the user's
+// options (the plugin's parameters) and the tuned constants, each with why
+// its value. Tolerances are relative (the solver works in units where the load
+// is 1 and the objective O(1)); "scaled units" below means those units.
+
+namespace forcedist::plugins::interior_point {
+
+/// The plugin's parameters (interiorPointSolverPlugin lists them for users).
+struct Settings {
+  double tolerance = 1e-8;          ///< relative KKT residuals at which iterations stop
+  int max_iterations = 50;          ///< per attempt
+  double time_budget_us = 0;        ///< 0: no budget
+  bool warm_start = true;
+  double warm_margin = 1e-4;        ///< how far inside the cones a warm start is pushed (scaled units)
+  double certify_tolerance = 1e-7;  ///< a stalled best iterate at or below this is optimal
+  double step_fraction = 0.99;      ///< of the step to the cone boundary
+};
+
+/// The tuned constants. The reaching motion's iteration counts and the
+/// batteries' statuses are what they were tuned on (CHANGELOG.md has the figures).
+namespace tuning {
+
+// --- termination ---
+/// The wrench residual is held to this fraction of the tolerance: it is cheap
+/// to reduce, and it is the figure users read.
+constexpr double kPrimalToleranceFraction = 0.1;
+/// A non-quadratic φ moves its Hessian under every step: the last factor down
+/// to the tolerance costs most of an iteration, and this multiple is enough.
+constexpr double kNonQuadraticToleranceFactor = 5;
+/// Once the best iterate is certifiable, only a gain to this fraction of the
+/// best merit counts as progress (a crawl there ends optimal anyway, later).
+constexpr double kCertifiableProgress = 0.9;
+/// Iterations without progress before an attempt stops: cold, warm (a warm
+/// start that stops improving is abandoned early for a cold one), certifiable.
+constexpr int kPatienceCold = 20, kPatienceWarm = 8, kPatienceCertifiable = 2;
+/// An attempt whose primal residual stays above kBailResidual × tolerance and
+/// shrank by less than kBailShrink over kBailWindow iterations (from iteration
+/// kBailFirst) looks infeasible: phase 1 certifies that in a few iterations.
+constexpr int kBailFirst = 6, kBailWindow = 5, kPrimalHistory = 8;
+constexpr double kBailResidual = 1e3, kBailShrink = 0.7;
+
+// --- the step ---
+/// Mehrotra's centring σ = (1 − α_aff)^kCentringExponent.
+constexpr double kCentringExponent = 3;
+/// The first step of an attempt is taken affine (no corrector) from this α_aff.
+constexpr double kAffineOnlyStep = 0.999;
+/// A non-quadratic φ keeps σμ ≥ κ ||r_x||∞ (κ in scaled units, at most
+/// kLagCentringMax): its stationarity lags, and complementarity racing ahead
+/// pins pairs to the boundary with the multipliers still wrong.
+constexpr double kLagCentring = 5e-5, kLagCentringMax = 0.5;
+/// The plain centred step taken when the second-order term misleads: σ at least this.
+constexpr double kFallbackCentring = 0.1;
+/// The central path's neighbourhood: every pair's product ≥ β × the mean.
+constexpr double kNeighbourhood = 1e-3;
+/// Step cuts back into the neighbourhood: factor and how many, quadratic φ
+/// (finer: a hand's cone near its apex otherwise cuts every step hard) and not.
+constexpr double kCutQuadratic = 0.9, kCutNonQuadratic = 0.7;
+constexpr int kCutsQuadratic = 20, kCutsNonQuadratic = 8;
+/// A quadratic φ's gap may not grow along a step: halvings allowed.
+constexpr int kGapHalvings = 8;
+/// The non-quadratic line search on the merit: halvings and Armijo's slope.
+constexpr int kLineSearchHalvings = 6;
+constexpr double kArmijo = 0.01;
+
+// --- starting points ---
+/// How far inside its cone (or pyramid) a non-quadratic φ's cold start puts each force.
+constexpr double kStartPush = 1e-2;
+/// The smallest inequality slack of a non-quadratic cold start.
+constexpr double kStartRowSlack = 1e-3;
+/// CVXOPT's start: s or z already inside when they leave their cones by at most this.
+constexpr double kStartInsideSlack = 1e-8;
+/// A warm start pushes each side of a pair inside by up to warm_margin, less
+/// when its partner is large: the pushed pair's product stays within
+/// warm_margin × kWarmPairProduct, so an inactive row's or an unloaded hand's
+/// large multiplier does not start the solve far off the central path.
+constexpr double kWarmPairProduct = 1e-2;
+
+// --- the Newton system ---
+/// Primal and dual regularisations (scaled units), tried in turn until the
+/// system factors: the largest only rescues a system the end game has made
+/// singular in rounding (a friction pyramid's many rows at the apex of an
+/// unloaded force, next to flat internal forces), at a little step accuracy.
+constexpr double kRegularizations[] = {1e-13, 1e-10, 1e-7};
+
+// --- infeasibility ---
+/// A certificate's margin must exceed this × the force scale (rounding only).
+constexpr double kCertificateMargin = 1e-12;
+/// Tilts of a boundary certificate towards pushing on the contacts, tried in turn.
+constexpr double kCertificateTilts[] = {1e-8, 1e-6, 1e-4, 1e-2};
+
+// --- the active-set polish ---
+/// The largest KKT measure of a best iterate polished after a stall or a
+/// failed factorisation (at a degenerate optimum, e.g. a friction pyramid's
+/// unloaded force with all its facets active, or a foot whose vertex forces
+/// all sit at the friction limit, the gap closes linearly while the active
+/// constraints' z/s ratios grow past what the factorisation resolves).
+constexpr double kPolishReachAfterFailure = 1e-4;
+/// Unknowns of the dense polish system (3.3 MB); beyond it the polish is off.
+constexpr int kMaxPolishSize = 640;
+/// Relative margins at which both sides of a pair count as on their
+/// boundaries: the first guesses, then the second.
+constexpr double kBoundaryMargin = 1e-6, kBoundaryMarginWide = 1e-4;
+/// A side this small (relative) vanishes outright.
+constexpr double kVanishing = 1e-6;
+/// Rounds of guesses, and Newton steps per round.
+constexpr int kPolishRounds = 4, kPolishNewtonSteps = 6;
+/// The chord's Jacobian is taken again where a step gained less than this factor.
+constexpr double kChordRefactor = 0.5;
+/// The polish Newton stops at this residual relative to its unknowns.
+constexpr double kPolishConverged = 1e-15;
+/// Regularisation of the polish's Jacobian (not of its fixed point): the
+/// optimum need not be unique (ankle effort has a line of optima).
+constexpr double kPolishRegularization = 1e-9;
+/// A guess is contradicted when its constraint is violated by more than this (relative).
+constexpr double kContradiction = 1e-12;
+
+}  // namespace tuning
+}  // namespace forcedist::plugins::interior_point

@@ -1,0 +1,174 @@
+// Setup: the program's structure as the interior-point method uses it, and
+// every buffer solve() needs (it allocates nothing after this).
+#include <algorithm>
+#include <random>
+#include <stdexcept>
+
+#include "interior_point.hpp"
+
+namespace forcedist::plugins::interior_point {
+
+void InteriorPointSolver::setup(const Program& program) {
+  applicable_ = whyNotApplicable(program).empty();
+  if (!applicable_) return;  // solve() answers not_applicable
+  n_ = program.numVariables();
+  num_cones_ = static_cast<int>(std::count_if(program.forces().begin(), program.forces().end(),
+                                               [](const ForceBlock& f) { return f.cone; }));
+  eq_ = program.equalities();
+  num_eq_ = static_cast<int>(eq_.size());
+  m_ = 6 + num_eq_;
+  num_lin_ = static_cast<int>(program.inequalities().size());
+  quadratic_ = program.isQuadratic();
+  workspace_ = program.makeWorkspace();
+
+  buildBlocks(program);
+  buildConesAndRows(program);
+  sizeWorkspace();
+
+  // The Hessian at a generic point: the cache for quadratic stacks, and the
+  // reference that makes the scaled objective O(1).
+  F_ = 1.0;
+  c_ = 1.0;
+  for (int i = 0; i < n_; ++i) it_.x[i] = 1.0;
+  if (!evaluate(program, true)) throw std::runtime_error("the objective cannot be evaluated at a test point");
+  hessian_reference_ = 1e-12;
+  for (const MatrixXd& H : hessian_)
+    if (H.size()) hessian_reference_ = std::max(hessian_reference_, H.diagonal().cwiseAbs().maxCoeff());
+  has_previous_ = false;
+}
+
+// Blocks: each contact's forces, whatever an inequality row ties, and every
+// pair a term's Hessian couples (found at two random points: a structural
+// zero is zero at both, an entry that merely vanishes at one is not); then
+// where each term's Hessian entries land in the blocks.
+void InteriorPointSolver::buildBlocks(const Program& program) {
+  VariablePartition partition(n_);
+  for (size_t c = 0; c < program.contacts().size(); ++c) {
+    const int begin = program.contactOffset(static_cast<int>(c));
+    const int end = program.contactOffset(static_cast<int>(c) + 1);
+    for (int i = begin + 1; i < end; ++i) partition.join(begin, i);
+  }
+  for (const LinearRow& row : program.inequalities())
+    for (size_t k = 1; k < row.indices.size(); ++k) partition.join(row.indices[0], row.indices[k]);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.5, 1.5);
+  const auto& terms = program.terms();
+  std::vector<std::vector<bool>> pattern(terms.size());  // per term, L × L column-major: an entry seen non-zero
+  for (size_t k = 0; k < terms.size(); ++k) {
+    const std::vector<int>& indices = program.termIndices(static_cast<int>(k));
+    const int L = static_cast<int>(indices.size());
+    pattern[k].assign(static_cast<size_t>(L) * L, false);
+    for (int trial = 0; trial < 2; ++trial) {
+      VectorXd& xl = workspace_.local_x[k];
+      for (int a = 0; a < L; ++a) xl[a] = u(rng);
+      double value = 0;
+      if (!terms[k].term->eval(xl, value, &workspace_.local_gradient[k], &workspace_.local_hessian[k]))
+        throw std::runtime_error("objective term '" + terms[k].name + "' failed at a test point");
+      const MatrixXd& H = workspace_.local_hessian[k];
+      for (int a = 0; a < L; ++a)
+        for (int b = 0; b < L; ++b)
+          if (H(a, b) != 0.0 || H(b, a) != 0.0) {
+            pattern[k][static_cast<size_t>(b) * L + a] = true;
+            if (a != b) partition.join(indices[a], indices[b]);
+          }
+    }
+  }
+  kkt_.setup(partition.groups(), n_, m_);
+
+  term_hessian_.assign(terms.size(), {});
+  for (size_t k = 0; k < terms.size(); ++k) {
+    const std::vector<int>& indices = program.termIndices(static_cast<int>(k));
+    const int L = static_cast<int>(indices.size());
+    for (int b = 0; b < L; ++b)
+      for (int a = 0; a < L; ++a)
+        if (pattern[k][static_cast<size_t>(b) * L + a] && kkt_.blockOf(indices[a]) == kkt_.blockOf(indices[b]))
+          term_hessian_[k].push_back({kkt_.blockOf(indices[a]), kkt_.positionOf(indices[a]),
+                                      kkt_.positionOf(indices[b]), b * L + a});
+  }
+}
+
+// The cones, the inequality rows in block positions, the terms' equality
+// rows as constant columns of A, and the quadratic terms' constant Hessian.
+void InteriorPointSolver::buildConesAndRows(const Program& program) {
+  cones_.clear();
+  for (int j = 0; j < program.numForces(); ++j) {
+    const ForceBlock& f = program.forces()[j];
+    if (f.cone) cones_.push_back({j, f.offset, kkt_.blockOf(f.offset), kkt_.positionOf(f.offset), f.friction});
+  }
+  lin_.clear();
+  for (const LinearRow& row : program.inequalities()) {
+    InequalityRow r;
+    r.block = kkt_.blockOf(row.indices.front());
+    for (int i : row.indices) r.positions.push_back(kkt_.positionOf(i));
+    r.coefficients = row.coefficients;
+    lin_.push_back(std::move(r));
+  }
+  for (int e = 0; e < num_eq_; ++e)
+    for (size_t k = 0; k < eq_[e].indices.size(); ++k) {
+      const int g = eq_[e].indices[k];
+      kkt_.block(kkt_.blockOf(g)).At(kkt_.positionOf(g), 6 + e) += eq_[e].coefficients[k];
+    }
+
+  hessian_.clear();
+  for (int b = 0; b < kkt_.numBlocks(); ++b) {
+    const int nb = static_cast<int>(kkt_.block(b).vars.size());
+    hessian_.push_back(MatrixXd::Zero(nb, nb));
+  }
+  hessian_fixed_ = hessian_;
+  const auto& terms = program.terms();
+  for (size_t k = 0; k < terms.size(); ++k) {
+    if (!terms[k].term->isQuadratic()) continue;
+    double value = 0;
+    workspace_.local_x[k].setOnes();
+    if (!terms[k].term->eval(workspace_.local_x[k], value, &workspace_.local_gradient[k], &workspace_.local_hessian[k]))
+      throw std::runtime_error("objective term '" + terms[k].name + "' failed at a test point");
+    addTermHessian(static_cast<int>(k), terms[k].weight, hessian_fixed_);
+  }
+}
+
+void InteriorPointSolver::sizeWorkspace() {
+  auto resize = [](VectorXd& v, int size) { v = VectorXd::Zero(size); };
+  for (VectorXd* v : {&gradient_, &x_original_, &rhs_x_, &phase1_x_}) resize(*v, n_);
+  for (VectorXd* v : {&b_, &rhs_y_}) resize(*v, m_);
+  for (VectorXd* v : {&h_, &lambda_lin_, &ratio_lin_, &inv_s_lin_, &inv_z_lin_, &q_lin_}) resize(*v, num_lin_);
+  res_.resize(n_, m_, num_lin_, num_cones_);
+  int largest_block = 1;
+  for (int bi = 0; bi < kkt_.numBlocks(); ++bi)
+    largest_block = std::max(largest_block, static_cast<int>(kkt_.block(bi).vars.size()));
+  block_scratch_ = VectorXd::Zero(largest_block);
+  block_hessian_scratch_ = VectorXd::Zero(largest_block);
+  hessian_times_dx_ = VectorXd::Zero(n_);
+  for (PrimalDual* v : {&it_, &best_, &previous_, &d_, &base_}) v->resize(n_, m_, num_lin_, num_cones_);
+  scaling_.resize(num_cones_);
+  // (A dense system: beyond ~40 contacts it would cost megabytes, and the polish is skipped.)
+  const int polish_size = n_ + m_ + num_lin_ + 3 * num_cones_;
+  polish_enabled_ = polish_size <= tuning::kMaxPolishSize;
+  const int storage = polish_enabled_ ? polish_size : 0;
+  polish_jacobian_ = MatrixXd::Zero(storage, storage);
+  polish_residual_ = VectorXd::Zero(storage);
+  polish_unknowns_ = VectorXd::Zero(storage);
+  polish_pivots_.assign(storage, 0);
+  polish_kind_.assign(num_cones_ + num_lin_, 0);
+  polish_gamma_ = VectorXd::Zero(num_cones_);
+  polish_flips_.assign(num_cones_, 0);
+  jnorm2_s_ = VectorXd::Ones(num_cones_);
+  jnorm2_z_ = VectorXd::Ones(num_cones_);
+}
+
+// The instance's units: forces in the program's force scale, the objective O(1).
+void InteriorPointSolver::setScaling(const Program& program) {
+  F_ = program.forceScale();
+  c_ = 1.0 / (F_ * F_ * hessian_reference_);
+  const Vector6d& w = program.wrenchTarget();
+
+  const Matrix6Xd& A = program.wrenchMap();
+  for (int bi = 0; bi < kkt_.numBlocks(); ++bi) {
+    BlockKkt::Block& b = kkt_.block(bi);
+    for (size_t k = 0; k < b.vars.size(); ++k) b.At.row(k).head<6>() = A.col(b.vars[k]).transpose();
+  }
+  b_.head<6>() = w / F_;
+  for (int e = 0; e < num_eq_; ++e) b_[6 + e] = eq_[e].rhs / F_;
+  for (int l = 0; l < num_lin_; ++l) h_[l] = program.inequalities()[static_cast<size_t>(l)].rhs / F_;
+}
+
+}  // namespace forcedist::plugins::interior_point
