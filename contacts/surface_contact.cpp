@@ -28,6 +28,7 @@ ContactExtras surfaceExtras(const ConvexPolygon& polygon, double torsional_frict
       {kCopY, kFz, Vector3d(1, 0, 0)},
       {kCopY, kFx, Vector3d(0, 0, -1)},
   };
+  extras.cop = ContactExtras::CopVariables{kCopX, kCopY, kNormalMoment};
   // CoP inside the polygon (eq. 10): per CCW edge, outward normal · (c − v_k) ≤ 0.
   const auto& v = polygon.vertices();
   for (int k = 0; k < polygon.size(); ++k) {

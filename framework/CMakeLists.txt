@@ -8,7 +8,7 @@ forcedist_layer_library(forcedist_framework framework
     src/conic_export.cpp
     src/contact_switching.cpp
     src/derivative_check.cpp
-    src/kkt.cpp
+    src/certificates.cpp
     src/objective_term.cpp
     src/params.cpp
     src/plugin_loader.cpp

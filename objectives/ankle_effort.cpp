@@ -18,6 +18,10 @@ class AnkleEffort final : public ObjectiveTerm {
       : names_(std::move(names)), weights_(axis_weights) {}
   bool isQuadratic() const override { return surfaces_.empty(); }
   bool isConvex() const override { return surfaces_.empty(); }
+  std::optional<EffortForm> effortForm() const override {
+    if (weights_.x() != weights_.y() || weights_.y() != weights_.z()) return std::nullopt;  // anisotropic
+    return EffortForm{weights_.x()};
+  }
 
  protected:
   void doBind(TermBinder& binder) override {
@@ -29,7 +33,11 @@ class AnkleEffort final : public ObjectiveTerm {
       const ContactModel& contact = binder.contacts()[index];
       if (!contact.effortPoint())
         throw ParamError("contacts", "contact '" + contact.name() + "' has no effort_point");
-      if (contact.type() == "surface") {
+      if (const ContactExtras::CopVariables* cop = contact.copVariables()) {
+        // Read as [f | cop_x cop_y n_z] (the surface contact's layout).
+        if (cop->x != 3 || cop->y != 4 || cop->normal_moment != 5 || contact.numVariables() != 6)
+          throw ParamError("contacts", "contact '" + contact.name() + "' keeps its CoP variables in another layout "
+                                       "than [force | cop_x cop_y normal_moment]; ankle_effort reads that one");
         surfaces_.push_back(SurfaceBlock{binder.useContactForces(index), *contact.effortPoint()});
         continue;
       }

@@ -55,18 +55,7 @@ struct SafeExp {
 
 // The margins are written over vertex forces (polygon contacts) or over a CoP
 // variable (surface contacts).
-bool hasVertexForces(const ContactModel& c) { return c.polygon() && c.extras().variables.empty(); }
-
-/// Local index of the contact's extra variable `name` (after its forces), or −1.
-int extraIndex(const ContactModel& c, const char* name) {
-  for (size_t k = 0; k < c.extras().variables.size(); ++k)
-    if (c.extras().variables[k].name == name) return 3 * c.numForces() + static_cast<int>(k);
-  return -1;
-}
-
-bool hasCopVariables(const ContactModel& c) {
-  return c.polygon() && c.numForces() == 1 && extraIndex(c, "cop_x") >= 0 && extraIndex(c, "cop_y") >= 0;
-}
+bool hasCopVariable(const ContactModel& c) { return c.copVariables() != nullptr; }
 
 /// A surface contact's edge penalty: where its variables are, and its edges.
 struct Surface {
@@ -89,16 +78,16 @@ class CopMargin final : public ObjectiveTerm {
  protected:
   void doBind(TermBinder& binder) override {
     const std::vector<int> chosen = selectContacts(
-        binder, names_, [](const ContactModel& c) { return hasVertexForces(c) || hasCopVariables(c); });
+        binder, names_, [](const ContactModel& c) { return c.hasVertexForces() || hasCopVariable(c); });
     if (chosen.empty())
       throw ParamError("contacts", "no polygon or surface contact, so cop_margin has no CoP to keep inside");
     for (int index : chosen) {
       const ContactModel& contact = binder.contacts()[index];
-      if (hasCopVariables(contact)) {
+      if (hasCopVariable(contact)) {
         bindSurface(binder, index);
         continue;
       }
-      if (!hasVertexForces(contact))
+      if (!contact.hasVertexForces())
         throw ParamError("contacts", "contact '" + contact.name() + "' is a " + contact.type() +
                                          " contact; cop_margin needs a polygon contact (forces at its vertices) "
                                          "or a surface contact (a CoP variable)");
@@ -143,9 +132,10 @@ class CopMargin final : public ObjectiveTerm {
     const ContactModel& contact = binder.contacts()[index];
     const int first = binder.useContactForces(index);
     Surface b;
-    b.fz = first + 2;
-    b.cop_x = first + extraIndex(contact, "cop_x");
-    b.cop_y = first + extraIndex(contact, "cop_y");
+    const ContactExtras::CopVariables& cop = *contact.copVariables();
+    b.fz = first + 2;  // the CoP's one force
+    b.cop_x = first + cop.x;
+    b.cop_y = first + cop.y;
     const std::vector<Vector2d>& v = contact.polygon()->vertices();
     const int m = static_cast<int>(v.size());
     for (int k = 0; k < m; ++k) {

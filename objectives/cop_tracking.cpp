@@ -14,8 +14,6 @@
 namespace forcedist::objectives {
 namespace {
 
-bool hasVertexForces(const ContactModel& c) { return c.polygon() && c.extras().variables.empty(); }
-
 /// The area centroid of a convex polygon.
 Vector2d centroidOf(const ConvexPolygon& polygon) {
   const auto& v = polygon.vertices();
@@ -38,11 +36,11 @@ class CopTracking final : public ObjectiveTerm {
 
  protected:
   void doBind(TermBinder& binder) override {
-    const std::vector<int> chosen = selectContacts(binder, names_, hasVertexForces);
+    const std::vector<int> chosen = selectContacts(binder, names_, [](const ContactModel& c) { return c.hasVertexForces(); });
     if (chosen.empty()) throw ParamError("contacts", "no polygon contact, so cop_tracking has no CoP to move");
     for (int index : chosen) {
       const ContactModel& contact = binder.contacts()[static_cast<size_t>(index)];
-      if (!hasVertexForces(contact))
+      if (!contact.hasVertexForces())
         throw ParamError("contacts", "contact '" + contact.name() + "' is a " + contact.type() +
                                          " contact; cop_tracking needs a polygon contact (forces at its vertices)");
       const Vector2d target = point_ ? *point_ : centroidOf(*contact.polygon());

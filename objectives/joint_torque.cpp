@@ -21,7 +21,7 @@ class JointTorque final : public ObjectiveTerm {
     // τ_a depends on every contact's wrench, so the term sees every contact.
     for (size_t c = 0; c < binder.contacts().size(); ++c) {
       const ContactModel& contact = binder.contacts()[c];
-      if (!contact.extras().bilinear.empty())
+      if (!contact.momentIsLinear())
         throw ParamError("type", "joint_torque cannot take contact '" + contact.name() + "' (type " +
                                      contact.type() + "): its moment is bilinear in its variables");
       contacts_.push_back({static_cast<int>(c), binder.useContactForces(static_cast<int>(c))});

@@ -196,6 +196,39 @@ TEST(Analytic, EachBrokenAssumptionIsNotApplicableWithItsReason) {
   EXPECT_NE(std::string(s.reason).find("two surface contacts"), std::string::npos) << s.reason;
 }
 
+// The closed form minimises the paper's isotropic ankle effort: equal axis
+// weights w scale its objective by w (Ipopt agrees), unequal ones change the
+// optimum, and the stack is refused with the reason.
+TEST(Analytic, TakesEqualAnkleEffortAxisWeightsAndRefusesUnequalOnes) {
+  Registries registries = test::builtinRegistries();
+  std::mt19937 rng(17);
+  Feet feet = randomLevelFeet(rng);
+  auto withWeights = [&](const std::string& solver, const std::string& weights) {
+    std::string yaml = feetYaml(feet, solver);
+    const std::string plain = "{type: ankle_effort}";
+    yaml.replace(yaml.find(plain), plain.size(), "{type: ankle_effort, axis_weights: " + weights + "}");
+    return yaml;
+  };
+  const Vector3d between = 0.5 * (feet.position[0] + feet.position[1]) + Vector3d(0.02, 0, 0);
+  const Wrench w = throughZmp(rng, between, 600);
+  Stack unit = test::stackFromYaml(withWeights("{type: analytic}", "[1, 1, 1]"), registries);
+  Stack doubled = test::stackFromYaml(withWeights("{type: analytic}", "[2, 2, 2]"), registries);
+  Stack reference = test::stackFromYaml(withWeights("{type: ipopt}", "[2, 2, 2]"), registries);
+  Solution a = makeSolution(*unit.program), b = makeSolution(*doubled.program), n = makeSolution(*reference.program);
+  ASSERT_EQ(solveWith(unit, w, a), Status::optimal) << a.reason;
+  ASSERT_EQ(solveWith(doubled, w, b), Status::optimal) << b.reason;
+  ASSERT_TRUE(isFeasible(solveWith(reference, w, n))) << n.reason;
+  EXPECT_NEAR(b.objective, 2 * a.objective, 1e-9 * b.objective);
+  EXPECT_NEAR(b.objective, n.objective, 1e-6 * n.objective);
+  for (int c = 0; c < 2; ++c) EXPECT_LE((a.contacts[c].cop - b.contacts[c].cop).norm(), 1e-12);
+  try {
+    test::stackFromYaml(withWeights("{type: analytic}", "[1, 3, 1]"), registries);
+    ADD_FAILURE() << "unequal axis weights accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("equal axis weights"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Analytic, TenThousandSolvesAllocateNothing) {
   Registries registries = test::builtinRegistries();
   const std::string path = test::sourcePath("examples/stacks/table1/analytic.yaml");

@@ -13,7 +13,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "forcedist/kkt.hpp"
+#include "forcedist/certificates.hpp"
 #include "forcedist/wrench_series.hpp"
 #include "test_support.hpp"
 

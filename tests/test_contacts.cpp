@@ -57,3 +57,47 @@ TEST(PolygonContact, NeedsExactlyOneShape) {
     EXPECT_NE(std::string(e.what()).find("exactly one of `vertices` and `rectangle`"), std::string::npos);
   }
 }
+
+// Terms and solvers ask a contact what it is (its attributes), never its type's name.
+TEST(ContactModel, AttributesSayWhatEachBuiltInContactIs) {
+  Registries r = test::builtinRegistries();
+  Stack s = test::stackFromYaml(stack("rectangle: [0.2, 0.1]"), r);
+  const ContactModel& foot = s.program->contacts()[0];
+  const ContactModel& hand = s.program->contacts()[1];
+  EXPECT_TRUE(foot.hasVertexForces());
+  EXPECT_TRUE(foot.momentIsLinear());
+  EXPECT_EQ(foot.copVariables(), nullptr);
+  EXPECT_FALSE(hand.hasVertexForces());  // no polygon
+  EXPECT_TRUE(hand.momentIsLinear());
+  EXPECT_EQ(hand.copVariables(), nullptr);
+  Stack cops = test::stackFromYaml(
+      "contacts:\n  - {name: sole, type: surface, position: [0, 0, 0], rectangle: [0.2, 0.1], friction: 0.6}\n"
+      "objectives: [{type: force_norm}]\nsolver: {type: ipopt}\n",
+      r);
+  const ContactModel& sole = cops.program->contacts()[0];
+  EXPECT_FALSE(sole.hasVertexForces());
+  EXPECT_FALSE(sole.momentIsLinear());
+  ASSERT_NE(sole.copVariables(), nullptr);
+  // The indices name the variables the contact declares.
+  const std::vector<std::string>& names = cops.program->variableNames();
+  EXPECT_EQ(names[sole.copVariables()->x], "sole.cop_x");
+  EXPECT_EQ(names[sole.copVariables()->y], "sole.cop_y");
+  EXPECT_EQ(names[sole.copVariables()->normal_moment], "sole.normal_moment");
+}
+
+TEST(ContactModel, AVariableCopMustBeOneForcesExtraOnAPolygon) {
+  ContactCommon common;
+  common.name = "c";
+  ConvexPolygon square({Vector2d(0.1, 0.1), Vector2d(-0.1, 0.1), Vector2d(-0.1, -0.1), Vector2d(0.1, -0.1)});
+  ContactExtras extras;
+  extras.variables = {{"cop_x", Vector3d::Zero(), true, 0}, {"cop_y", Vector3d::Zero(), true, 0}, {"n", Vector3d::UnitZ(), false, 0}};
+  extras.cop = ContactExtras::CopVariables{3, 4, 5};
+  EXPECT_NO_THROW(ContactModel("custom", common, {Vector3d::Zero()}, square, extras));
+  EXPECT_THROW(ContactModel("custom", common, {Vector3d::Zero()}, std::nullopt, extras), std::invalid_argument);
+  ContactExtras on_a_force = extras;
+  on_a_force.cop = ContactExtras::CopVariables{2, 4, 5};  // fz is not an extra
+  EXPECT_THROW(ContactModel("custom", common, {Vector3d::Zero()}, square, on_a_force), std::invalid_argument);
+  ContactExtras beyond = extras;
+  beyond.cop = ContactExtras::CopVariables{3, 4, 6};
+  EXPECT_THROW(ContactModel("custom", common, {Vector3d::Zero()}, square, beyond), std::invalid_argument);
+}

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <random>
 
-#include "forcedist/kkt.hpp"
+#include "forcedist/certificates.hpp"
 #include "test_support.hpp"
 #include "allocation_counter.hpp"  // after Eigen: it replaces malloc
 

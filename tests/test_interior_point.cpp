@@ -16,7 +16,7 @@
 #include "test_support.hpp"
 
 #include "allocation_counter.hpp"
-#include "forcedist/kkt.hpp"
+#include "forcedist/certificates.hpp"
 
 using namespace forcedist;
 

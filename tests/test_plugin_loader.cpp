@@ -51,6 +51,36 @@ objectives:
     }
 }
 
+// On a surface contact the term sees the force and, after it, the CoP
+// variables: it penalises the shear alone (value and derivatives by hand).
+TEST(PluginLoader, ThePluginTermReadsASurfaceContactsForceNotItsCop) {
+  Registries registries = test::builtinRegistries();
+  const std::string yaml = "plugins: [" + library("forcedist_shear_penalty") + R"(]
+contacts:
+  - {name: sole, type: surface, position: [0, 0, 0], rectangle: [0.2, 0.1], friction: 0.7}
+  - {name: hand, type: point, position: [0.3, 0, 1], friction: 0.5}
+objectives:
+  - {type: shear_penalty}
+solver: {type: ipopt}
+)";
+  Stack stack = test::stackFromYaml(yaml, registries);
+  const Program& program = *stack.program;
+  ASSERT_EQ(program.terms().size(), 1u);
+  const ObjectiveTerm& term = *program.terms()[0].term;
+  ASSERT_EQ(term.localSize(), 6 + 3);  // [f | cop_x cop_y n_z] and the hand's force
+  VectorXd x(9);
+  x << 3, -4, 100, 0.05, -0.02, 0.7, 1, 2, 30;
+  double value = 0;
+  VectorXd gradient(9);
+  MatrixXd hessian(9, 9);
+  ASSERT_TRUE(term.eval(x, value, &gradient, &hessian));
+  EXPECT_DOUBLE_EQ(value, 3 * 3 + 4 * 4 + 1 * 1 + 2 * 2);
+  VectorXd expected_gradient(9);
+  expected_gradient << 6, -8, 0, 0, 0, 0, 2, 4, 0;
+  EXPECT_TRUE(gradient.isApprox(expected_gradient)) << gradient.transpose();
+  EXPECT_EQ(hessian.diagonal().transpose(), (VectorXd(9) << 2, 2, 0, 0, 0, 0, 2, 2, 0).finished().transpose());
+}
+
 TEST(PluginLoader, MissingLibrary) {
   EXPECT_NE(loadError("no_such_plugin").find("cannot load plugin library"), std::string::npos);
 }

@@ -2,7 +2,7 @@
 // get global indices, and the solver honours them.
 #include <gtest/gtest.h>
 
-#include "forcedist/kkt.hpp"
+#include "forcedist/certificates.hpp"
 #include "test_support.hpp"
 
 using namespace forcedist;

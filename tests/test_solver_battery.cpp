@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <random>
 
-#include "forcedist/kkt.hpp"
+#include "forcedist/certificates.hpp"
 #include "test_support.hpp"
 // (after the Eigen headers: it defines posix_memalign, which mm_malloc.h declares)
 #include "allocation_counter.hpp"
@@ -161,7 +161,7 @@ solver: {type: )" + solver + "}\n", registries);
 class SolverBattery : public ::testing::TestWithParam<std::string> {};
 
 // What each solver is held to: every `optimal` answer within the solver's
-// certify_tolerance (interior_point 1e-7, ipopt 1e-6) on the kkt.hpp measures,
+// certify_tolerance (interior_point 1e-7, ipopt 1e-6) on the certificates.hpp measures,
 // and (interior_point) every one within 1e-8, which takes the active-set
 // polish that ends an endgame stall (1990 of 2000 without it, 1998 with one
 // set of guesses and the chord alone). The Ipopt reference honestly reports

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "forcedist/derivative_check.hpp"
-#include "forcedist/kkt.hpp"
+#include "forcedist/certificates.hpp"
 #include "forcedist/wrench_series.hpp"
 #include "test_support.hpp"
 

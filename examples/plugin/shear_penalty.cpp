@@ -23,9 +23,9 @@ class ShearPenalty final : public forcedist::ObjectiveTerm {
       const auto& contact = binder.contacts()[i];
       if (!names_.empty() && std::find(names_.begin(), names_.end(), contact.name()) == names_.end())
         continue;
-      binder.useContactForces(static_cast<int>(i));
+      slices_.push_back(binder.bindContact(static_cast<int>(i)));
     }
-    if (binder.localSize() == 0) throw forcedist::ParamError("contacts", "no contact matches");
+    if (slices_.empty()) throw forcedist::ParamError("contacts", "no contact matches");
   }
 
   bool doEval(const Eigen::VectorXd& x, double& value, Eigen::VectorXd* gradient,
@@ -33,16 +33,20 @@ class ShearPenalty final : public forcedist::ObjectiveTerm {
     value = 0;
     if (gradient) gradient->setZero();
     if (hessian) hessian->setZero();
-    for (Eigen::Index k = 0; k < x.size(); k += 3) {  // each force is (fx, fy, fz)
-      value += x[k] * x[k] + x[k + 1] * x[k + 1];
-      if (gradient) (*gradient)[k] = 2 * x[k], (*gradient)[k + 1] = 2 * x[k + 1];
-      if (hessian) (*hessian)(k, k) = 2, (*hessian)(k + 1, k + 1) = 2;
-    }
+    // Forces only: a contact's extras (a surface contact's CoP) follow its forces.
+    for (const forcedist::ContactSlice& slice : slices_)
+      for (int j = 0; j < slice.num_forces; ++j) {
+        const int k = slice.force(j);  // fx, then fy
+        value += x[k] * x[k] + x[k + 1] * x[k + 1];
+        if (gradient) (*gradient)[k] = 2 * x[k], (*gradient)[k + 1] = 2 * x[k + 1];
+        if (hessian) (*hessian)(k, k) = 2, (*hessian)(k + 1, k + 1) = 2;
+      }
     return true;
   }
 
  private:
   std::vector<std::string> names_;
+  std::vector<forcedist::ContactSlice> slices_;
 };
 
 }  // namespace

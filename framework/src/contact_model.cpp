@@ -27,6 +27,13 @@ ContactModel::ContactModel(std::string type, ContactCommon common,
     for (int i : row.indices)
       if (!local(i)) throw std::invalid_argument("contact row '" + row.what + "' uses an undeclared variable");
   }
+  // A variable CoP belongs to one force and lives among the extras.
+  if (const ContactExtras::CopVariables* cop = copVariables()) {
+    const int first_extra = 3 * numForces();
+    for (int i : {cop->x, cop->y, cop->normal_moment})
+      if (!local(i) || i < first_extra) throw std::invalid_argument("a variable CoP must be among the contact's extras");
+    if (numForces() != 1 || !polygon_) throw std::invalid_argument("a variable CoP needs one force and a polygon");
+  }
 }
 
 ContactModel ContactModel::withNormalForceBounds(double min_normal_force, double max_normal_force) const {

@@ -20,6 +20,16 @@ int TermBinder::useContactForces(int contact_index) {
   return offset;
 }
 
+ContactSlice TermBinder::bindContact(int contact_index) {
+  ContactSlice slice;
+  slice.offset = useContactForces(contact_index);
+  const ContactModel& contact = contacts()[contact_index];
+  slice.contact = contact_index;
+  slice.num_forces = contact.numForces();
+  slice.num_extras = contact.numVariables() - 3 * contact.numForces();
+  return slice;
+}
+
 int TermBinder::addAuxiliary(const std::string& name) {
   const int offset = local_size_++;
   onAuxiliary(name, offset);

@@ -1,6 +1,6 @@
 #include "forcedist/solver.hpp"
 
-#include "forcedist/kkt.hpp"
+#include "forcedist/certificates.hpp"
 #include "forcedist/robot_binding.hpp"
 
 #include <chrono>

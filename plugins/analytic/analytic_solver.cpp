@@ -35,18 +35,18 @@ class AnalyticSolver final : public Solver {
     const auto& contacts = program.contacts();
     if (contacts.size() != 2) return "analytic takes exactly two contacts (double support)";
     for (const ContactModel& c : contacts)
-      if (c.type() != "surface" || !c.effortPoint())
+      if (!c.copVariables() || !c.effortPoint())
         return "analytic takes two surface contacts with an effort_point (contact '" + c.name() + "' is not)";
-    if (program.terms().size() != 1 || program.terms()[0].type != "ankle_effort" ||
+    if (program.terms().size() != 1 || !program.terms()[0].term->effortForm() ||
         static_cast<int>(program.termIndices(0).size()) != program.numForceVariables())
-      return "analytic minimises ankle effort over both contacts and nothing else";
+      return "analytic minimises ankle effort (equal axis weights) over both contacts and nothing else";
     return {};
   }
 
   void setup(const Program& program) override {
     applicable_ = whyNotApplicable(program).empty();
     if (!applicable_) return;  // solve() answers not_applicable
-    weight_ = program.terms()[0].weight;
+    weight_ = program.terms()[0].weight * program.terms()[0].term->effortForm()->scale;
     for (int c = 0; c < 2; ++c) {
       offset_[c] = program.contactOffset(c);
       effort_[c] = *program.contacts()[c].effortPoint();

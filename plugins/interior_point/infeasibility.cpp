@@ -3,7 +3,7 @@
 // positive margin (certificates.hpp's infeasibilityMargin) proves that no
 // admissible forces produce the wrench. Any attempt's y is tried as well: a
 // breakdown on an infeasible problem leaves y large along the certificate.
-#include "forcedist/kkt.hpp"
+#include "forcedist/certificates.hpp"
 #include "interior_point.hpp"
 
 namespace forcedist::plugins::interior_point {

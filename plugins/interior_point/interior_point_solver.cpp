@@ -164,7 +164,7 @@ SolverPlugin interiorPointSolverPlugin() {
       "(no allocation, bounded iterations)";
   const interior_point::Settings defaults;
   plugin.params = {
-      positiveNumber("tolerance", defaults.tolerance, "relative KKT residuals (as in kkt.hpp) at which iterations stop"),
+      positiveNumber("tolerance", defaults.tolerance, "relative KKT residuals (as in certificates.hpp) at which iterations stop"),
       positiveNumber("certify_tolerance", defaults.certify_tolerance,
                      "largest relative KKT residual reported optimal when rounding stops progress earlier"),
       [&] {

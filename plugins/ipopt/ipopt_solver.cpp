@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "forcedist/kkt.hpp"
+#include "forcedist/certificates.hpp"
 #include "forcedist/polish.hpp"
 #include "ipopt_program.hpp"
 

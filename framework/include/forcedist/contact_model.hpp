@@ -53,9 +53,16 @@ struct ContactExtras {
     double rhs = 0;
     std::string what;  ///< for messages: "<contact>.<what>"
   };
+  /// Where a contact whose CoP is a variable keeps it (the Foot CoPs form:
+  /// one force at the CoP, then cop_x, cop_y and the normal moment there):
+  /// local indices, as in ContactModel::localWrench's v.
+  struct CopVariables {
+    int x = 0, y = 0, normal_moment = 0;
+  };
   std::vector<Variable> variables;
   std::vector<Bilinear> bilinear;
   std::vector<Row> rows;
+  std::optional<CopVariables> cop;  ///< set by contacts whose CoP is a variable
 };
 
 /// Immutable description of one contact: a set of force points in the local
@@ -84,6 +91,18 @@ class ContactModel {
   /// The support polygon, or nullptr for a point-like contact.
   const ConvexPolygon* polygon() const { return polygon_ ? &*polygon_ : nullptr; }
   const ContactExtras& extras() const { return extras_; }
+
+  // What the contact is, for terms and solvers that take only some contacts
+  // (they ask these, never the type's name).
+  /// Its forces sit at fixed points of its polygon and it has no other
+  /// variables (a polygon contact's vertex forces).
+  bool hasVertexForces() const { return polygon_.has_value() && extras_.variables.empty(); }
+  /// Its moment is linear in its variables (no bilinear part): the wrench
+  /// rows stay linear, as convex solvers need.
+  bool momentIsLinear() const { return extras_.bilinear.empty(); }
+  /// Where its CoP is among its variables, or nullptr when the CoP follows
+  /// from fixed force points (ContactExtras::cop).
+  const ContactExtras::CopVariables* copVariables() const { return extras_.cop ? &*extras_.cop : nullptr; }
   /// Local variables: 3 per force point, then the extras.
   int numVariables() const { return 3 * numForces() + static_cast<int>(extras_.variables.size()); }
   /// Net force and moment about the origin of local variables v (local frame).

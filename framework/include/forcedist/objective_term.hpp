@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,19 @@ namespace forcedist {
 class Program;
 
 enum class ConstraintSense { equal, less_equal };
+
+/// Where one contact's variables sit in a term's local vector (TermBinder::bindContact).
+struct ContactSlice {
+  int contact = -1;    ///< index into the program's contacts
+  int offset = 0;      ///< its first local index
+  int num_forces = 0;  ///< forces first: 3 entries each (fx, fy, fz, contact frame, N)
+  int num_extras = 0;  ///< then its extras (ContactModel::extras(), e.g. a variable CoP)
+  /// Local index of force j's fx (fy, fz follow).
+  int force(int j) const { return offset + 3 * j; }
+  /// Local index of extra variable k (ContactModel::copVariables() indices count from offset).
+  int extra(int k) const { return offset + 3 * num_forces + k; }
+  int size() const { return 3 * num_forces + num_extras; }
+};
 
 /// A term's view of the program while it is being assembled. The term asks for
 /// the variable blocks it uses; each call returns the block's offset in the
@@ -30,6 +44,10 @@ class TermBinder {
   /// Adds contact `index`'s variables to x_local: its forces (3 per force point,
   /// local frame, N), then its extras (ContactModel::numVariables()).
   int useContactForces(int contact_index);
+  /// The same, with the slice's layout: terms read forces as slice.force(j)
+  /// and never assume that every 3 local entries are a force (a surface
+  /// contact's CoP variables follow its force).
+  ContactSlice bindContact(int contact_index);
   /// Adds one auxiliary variable of this term (e.g. a minimum vertex force).
   int addAuxiliary(const std::string& name);
   /// Adds six auxiliaries s that enter the wrench rows, A x + s = w: the part
@@ -81,6 +99,15 @@ class ObjectiveTerm {
   /// a solver can start where the term is well behaved. Default: leaves them.
   /// Real-time path: no allocation, no throw.
   virtual void startAuxiliaries(VectorXd& /*x_local*/) const {}
+
+  /// What a closed-form solver needs of a term it replaces (analytic, paper
+  /// §3.5): the term is `scale` × Σ over its contacts of ||τ||², τ the moment
+  /// of a contact's wrench about its effort point.
+  struct EffortForm {
+    double scale = 1;
+  };
+  /// Set by a term that is that sum (isotropic ankle effort); empty otherwise.
+  virtual std::optional<EffortForm> effortForm() const { return std::nullopt; }
 
   /// True for terms that read the robot's state (bind() fails without one).
   virtual bool needsRobot() const { return false; }

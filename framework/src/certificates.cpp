@@ -1,4 +1,4 @@
-#include "forcedist/kkt.hpp"
+#include "forcedist/certificates.hpp"
 
 #include <algorithm>
 #include <cmath>
