@@ -173,16 +173,26 @@ struct Limits {
   double min_optimal_fraction = 1.0;
   int infeasible_problems = 500;
 };
-Limits limitsFor(const std::string& solver) {
-  if (solver == "ipopt") return {1e-6, 0.0, 0.97, 60};
+// What a solver promises follows from its capabilities: a real-time solver
+// certifies its answers tightly; a reference NLP solver, less so and slowly.
+Limits limitsFor(const SolverCapabilities& c) {
+  if (!c.real_time) return {1e-6, 0.0, 0.97, 60};
   return {};
+}
+
+/// The independent solver the batteries compare against (itself excepted).
+constexpr const char* kReference = "ipopt";
+
+SolverCapabilities capabilitiesOf(const Registries& registries, const std::string& name) {
+  const auto& plugin = registries.solvers.get(name);
+  return plugin.build(test::defaultParams(plugin.params))->capabilities();
 }
 
 // A solve with its heap allocations counted (allocation_counter.hpp) for the
 // real-time solvers: the batteries reach paths the reaching motion does not
 // (phase 1 and the restart after it, the polish's second guesses).
-Status solveCounted(const Program& program, Solver& solver, Solution& s, const std::string& name) {
-  counting = name != "ipopt";
+Status solveCounted(const Program& program, Solver& solver, Solution& s) {
+  counting = solver.capabilities().real_time;
   const Status status = solveInstance(program, solver, s);
   counting = false;
   return status;
@@ -214,9 +224,9 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
   Registries registries = test::builtinRegistries();
   std::mt19937 rng(1949);
   const std::string solver = GetParam();
-  const Limits limits = limitsFor(solver);
+  const Limits limits = limitsFor(capabilitiesOf(registries, solver));
   allocations = 0;
-  const int trials = solver == "ipopt" ? 60 : 660;
+  const int trials = capabilitiesOf(registries, solver).real_time ? 660 : 60;
   int optimal = 0, compared = 0, with_margin = 0;
   for (int trial = 0; trial < trials; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
@@ -224,7 +234,7 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
     if (p.program->terms().size() < 3) continue;  // no polygon drawn
     ++with_margin;
     Solution s = makeSolution(*p.program);
-    const Status status = solveCounted(*p.program, *p.solver, s, solver);
+    const Status status = solveCounted(*p.program, *p.solver, s);
     if (status != Status::optimal) {
       // Never a wrong answer: a stall is reported as such (Ipopt's, here).
       EXPECT_NE(status, Status::infeasible);
@@ -266,9 +276,9 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
     EXPECT_LE(s.objective - exact_objective, 10 * limits.kkt * std::max(1.0, std::abs(s.objective)));
     EXPECT_LE(s.wrench_residual, 1e-9);
     expectInequalitiesHold(*p.program, s.x, load);
-    if (solver != "ipopt") {
+    if (solver != kReference) {
       // (Ipopt crawls on some of these exponentials: capped, and skipped when uncertified.)
-      auto reference = buildSolver(registries, "ipopt", *p.program, 1e-8, 300);
+      auto reference = buildSolver(registries, kReference, *p.program, 1e-8, 300);
       Solution r = makeSolution(*p.program);
       if (solveInstance(*p.program, *reference, r) == Status::optimal) {
         // (1e-6: a non-quadratic stack stops at 5 × tolerance, and Ipopt is
@@ -282,8 +292,8 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
   // (interior_point: all 571; 566 when a restart after phase 1 began from the
   // cold start again, where three crawled out of iterations, and two cold
   // stalls were not retried from phase 1's forces.)
-  EXPECT_GE(optimal, (solver == "ipopt" ? 0.9 : 1.0) * with_margin);
-  if (solver != "ipopt") {
+  EXPECT_GE(optimal, (capabilitiesOf(registries, solver).real_time ? 1.0 : 0.9) * with_margin);
+  if (solver != kReference) {
     EXPECT_GE(compared, 500);
   }
   RecordProperty("margin_problems", with_margin);
@@ -296,7 +306,7 @@ TEST_P(SolverBattery, RandomFeasibleProblemsAreOptimalAndAgreeWithIpopt) {
   Registries registries = test::builtinRegistries();
   std::mt19937 rng(2024);
   const std::string solver = GetParam();
-  const Limits limits = limitsFor(solver);
+  const Limits limits = limitsFor(capabilitiesOf(registries, solver));
   allocations = 0;
   int optimal = 0, compared = 0, tight = 0;
   const int trials = 2000;
@@ -304,7 +314,7 @@ TEST_P(SolverBattery, RandomFeasibleProblemsAreOptimalAndAgreeWithIpopt) {
     SCOPED_TRACE("trial " + std::to_string(trial));
     Problem p = randomProblem(rng, registries, solver);
     Solution s = makeSolution(*p.program);
-    const Status status = solveCounted(*p.program, *p.solver, s, solver);
+    const Status status = solveCounted(*p.program, *p.solver, s);
     if (status != Status::optimal) {
       // Never a wrong answer: a failure is reported as such.
       EXPECT_NE(status, Status::infeasible);
@@ -327,8 +337,8 @@ TEST_P(SolverBattery, RandomFeasibleProblemsAreOptimalAndAgreeWithIpopt) {
     }
     expectInequalitiesHold(*p.program, s.x, load);
     // An independent solver's optimum (the reference Ipopt plugin).
-    if (solver != "ipopt") {
-      auto reference = buildSolver(registries, "ipopt", *p.program, 1e-8);
+    if (solver != kReference) {
+      auto reference = buildSolver(registries, kReference, *p.program, 1e-8);
       Solution r = makeSolution(*p.program);
       if (solveInstance(*p.program, *reference, r) == Status::optimal) {
         // What the default tolerances promise: the objective within 1e-7 of
@@ -354,7 +364,7 @@ TEST_P(SolverBattery, RandomFeasibleProblemsAreOptimalAndAgreeWithIpopt) {
   RecordProperty("kkt_within_1e-8", tight);
   EXPECT_EQ(allocations.load(), 0) << "heap allocations inside " << solver << "'s solves";
   // Ipopt certified at 1e-8 on nearly every problem, so the comparison is real.
-  if (solver != "ipopt") {
+  if (solver != kReference) {
     EXPECT_GE(compared, trials * 95 / 100);
   }
 }
@@ -363,7 +373,7 @@ TEST_P(SolverBattery, RandomInfeasibleProblemsComeWithAVerifiedCertificate) {
   Registries registries = test::builtinRegistries();
   std::mt19937 rng(99);
   const std::string solver = GetParam();
-  const Limits limits = limitsFor(solver);
+  const Limits limits = limitsFor(capabilitiesOf(registries, solver));
   allocations = 0;
   int certified = 0, made = 0;
   for (int trial = 0; made < limits.infeasible_problems; ++trial) {
@@ -372,7 +382,7 @@ TEST_P(SolverBattery, RandomInfeasibleProblemsComeWithAVerifiedCertificate) {
     if (!makeInfeasible(rng, p)) continue;
     ++made;
     Solution s = makeSolution(*p.program);
-    const Status status = solveCounted(*p.program, *p.solver, s, solver);
+    const Status status = solveCounted(*p.program, *p.solver, s);
     if (status != Status::infeasible || !s.has_certificate) {
       EXPECT_FALSE(isFeasible(status)) << "an infeasible problem reported solved";
       if (limits.min_optimal_fraction == 1.0) ADD_FAILURE() << toString(status) << ": " << s.reason;
@@ -432,7 +442,7 @@ solver: {type: )" + GetParam() + "}\n", registries);
   // The feasible set is one point on the boundary (no interior): Ipopt, an
   // interior method on a relaxed form, may honestly fail here; it must not
   // claim a wrong answer.
-  if (limitsFor(GetParam()).min_optimal_fraction < 1.0 && !isFeasible(status)) {
+  if (limitsFor(stack.solver->capabilities()).min_optimal_fraction < 1.0 && !isFeasible(status)) {
     EXPECT_NE(status, Status::infeasible);
     return;
   }

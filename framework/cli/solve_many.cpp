@@ -42,7 +42,7 @@ int runSolveMany(const SolveManyOptions& opt) {
   if (ec) throw ConfigError(opt.out_dir + ": cannot create the output directory: " + ec.message());
 
   int threads = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (!probe.solver->runsConcurrently()) {
+  if (!probe.solver->capabilities().concurrent) {
     if (opt.jobs > 1)
       std::cerr << "note: solver " << probe.solver_type << " does not run concurrently: one series at a time\n";
     threads = 1;

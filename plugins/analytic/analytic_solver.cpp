@@ -31,6 +31,13 @@ class AnalyticSolver final : public Solver {
  public:
   explicit AnalyticSolver(AnalyticOptions options) : o_(options) {}
 
+  SolverCapabilities capabilities() const override {
+    SolverCapabilities c;
+    c.non_convex = true;  // the Foot CoPs form, in closed form
+    c.real_time = true;
+    return c;
+  }
+
   std::string whyNotApplicable(const Program& program) const override {
     const auto& contacts = program.contacts();
     if (contacts.size() != 2) return "analytic takes exactly two contacts (double support)";

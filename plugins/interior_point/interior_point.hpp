@@ -74,6 +74,14 @@ class InteriorPointSolver final : public Solver {
  public:
   explicit InteriorPointSolver(Settings settings) : settings_(settings) {}
 
+  SolverCapabilities capabilities() const override {
+    SolverCapabilities c;
+    c.certifies_infeasibility = true;
+    c.warm_starts = settings_.warm_start;
+    c.real_time = true;
+    return c;
+  }
+
   std::string whyNotApplicable(const Program& program) const override {
     return program.isConvex() && !program.hasContactExtras() ? std::string() : kNotConvex;
   }

@@ -24,9 +24,17 @@ class IpoptSolver final : public Solver {
  public:
   explicit IpoptSolver(IpoptOptions options) : options_(options) {}
 
-  // Debian's Ipopt factors with MUMPS, which is not thread-safe (Ipopt 3.14
-  // guards its calls, yet parallel instances have been seen to crash in it).
-  bool runsConcurrently() const override { return false; }
+  SolverCapabilities capabilities() const override {
+    SolverCapabilities c;
+    c.non_convex = true;
+    c.certifies_infeasibility = true;  // `infeasible` only with a verified least-violation certificate
+    c.warm_starts = options_.warm_start;
+    c.real_time = false;  // Ipopt allocates, and its restarts are unbounded in time
+    // Debian's Ipopt factors with MUMPS, which is not thread-safe (Ipopt 3.14
+    // guards its calls, yet parallel instances have been seen to crash in it).
+    c.concurrent = false;
+    return c;
+  }
 
   void setup(const Program& program) override {
     convex_ = program.isConvex();

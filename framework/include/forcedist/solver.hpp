@@ -6,11 +6,27 @@
 
 namespace forcedist {
 
+/// What a solver can do: asked once, when a stack is loaded or a batch
+/// planned, and by the conformance tests for what to expect of it.
+struct SolverCapabilities {
+  bool non_convex = false;               ///< takes non-convex programs (answers are local optima)
+  bool certifies_infeasibility = false;  ///< an `infeasible` answer carries a certificate that verifies
+  bool warm_starts = false;              ///< starts from the previous instance's answer (resetWarmStart)
+  /// solve() allocates nothing and its work is bounded (iterations, time
+  /// budget): fit for a control loop.
+  bool real_time = false;
+  /// Two instances may solve at the same time in one process (false for a
+  /// library with global state underneath: runBatch's callers then run one
+  /// series at a time).
+  bool concurrent = true;
+};
+
 /// A solver plugin. setup() may allocate and throw; solve() is the real-time
 /// path: no throw, bounded work, a status always.
 class Solver {
  public:
   virtual ~Solver() = default;
+  virtual SolverCapabilities capabilities() const = 0;
   /// Empty when this solver can take `program`; otherwise why not.
   virtual std::string whyNotApplicable(const Program& program) const {
     (void)program;
@@ -21,10 +37,6 @@ class Solver {
   virtual void solve(const Program& program, Solution& solution) noexcept = 0;
   /// Forget the previous instance (the next solve starts cold).
   virtual void resetWarmStart() {}
-  /// False when two instances of this solver may not solve at the same time
-  /// in one process (a library with global state underneath): runBatch's
-  /// callers then run one series at a time.
-  virtual bool runsConcurrently() const { return true; }
 };
 
 /// The one entry point for an instance: checks the input, times the solver,
