@@ -1,5 +1,5 @@
-#include "contact_selection.hpp"
-#include "squared_maps.hpp"
+#include "forcedist/contact_selection.hpp"
+#include "forcedist/squared_maps.hpp"
 #include "forcedist/objectives/builtins.hpp"
 
 namespace forcedist::objectives {

@@ -30,7 +30,7 @@
 #include <cmath>
 #include <limits>
 
-#include "contact_selection.hpp"
+#include "forcedist/contact_selection.hpp"
 #include "forcedist/objectives/builtins.hpp"
 
 namespace forcedist::objectives {

@@ -7,8 +7,8 @@
 // Units N²m². c defaults to the centroid of each contact's polygon.
 #include <optional>
 
-#include "contact_selection.hpp"
-#include "squared_maps.hpp"
+#include "forcedist/contact_selection.hpp"
+#include "forcedist/squared_maps.hpp"
 #include "forcedist/objectives/builtins.hpp"
 
 namespace forcedist::objectives {

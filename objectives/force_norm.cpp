@@ -1,4 +1,4 @@
-#include "contact_selection.hpp"
+#include "forcedist/contact_selection.hpp"
 #include "forcedist/objectives/builtins.hpp"
 
 namespace forcedist::objectives {

@@ -3,7 +3,7 @@
 // `forcedist solve`, the DDS node and Python set it after every feasible
 // instance), so that answers move smoothly from tick to tick. Before the
 // first answer f_prev is zero and the term acts as force_norm.
-#include "contact_selection.hpp"
+#include "forcedist/contact_selection.hpp"
 #include "forcedist/objectives/builtins.hpp"
 
 namespace forcedist::objectives {

@@ -3,7 +3,7 @@
 // the forces through the current state's Jacobians.
 #include <cmath>
 
-#include "contact_selection.hpp"
+#include "forcedist/contact_selection.hpp"
 #include "forcedist/objectives/builtins.hpp"
 #include "forcedist/program.hpp"
 

@@ -81,6 +81,26 @@ solver: {type: ipopt}
   EXPECT_EQ(hessian.diagonal().transpose(), (VectorXd(9) << 2, 2, 0, 0, 0, 0, 2, 2, 0).finished().transpose());
 }
 
+// The plugin picks contacts with the public helper the built-in terms use:
+// an unknown name is refused with the field and the contacts there are.
+TEST(PluginLoader, ThePluginTermRefusesAnUnknownContactByName) {
+  Registries registries = test::builtinRegistries();
+  const std::string yaml = "plugins: [" + library("forcedist_shear_penalty") + R"(]
+contacts:
+  - {name: left, type: polygon, position: [0, 0.1, 0], rectangle: [0.2, 0.1], friction: 0.7}
+objectives:
+  - {type: shear_penalty, contacts: [lft]}
+)";
+  try {
+    test::stackFromYaml(yaml, registries);
+    ADD_FAILURE() << "unknown contact accepted";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("contacts"), std::string::npos) << what;
+    EXPECT_NE(what.find("unknown contact 'lft'; contacts are: left"), std::string::npos) << what;
+  }
+}
+
 TEST(PluginLoader, MissingLibrary) {
   EXPECT_NE(loadError("no_such_plugin").find("cannot load plugin library"), std::string::npos);
 }

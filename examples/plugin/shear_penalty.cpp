@@ -5,10 +5,9 @@
 //   cmake --build build-plugin
 //   # then in a stack:  plugins: [path/to/libforcedist_shear_penalty.so]
 //   #                   objectives: [{type: shear_penalty, weight: 1e-3}]
+#include <forcedist/contact_selection.hpp>
 #include <forcedist/error.hpp>
 #include <forcedist/plugin_api.hpp>
-
-#include <algorithm>
 
 namespace {
 
@@ -19,12 +18,10 @@ class ShearPenalty final : public forcedist::ObjectiveTerm {
 
  protected:
   void doBind(forcedist::TermBinder& binder) override {
-    for (size_t i = 0; i < binder.contacts().size(); ++i) {
-      const auto& contact = binder.contacts()[i];
-      if (!names_.empty() && std::find(names_.begin(), names_.end(), contact.name()) == names_.end())
-        continue;
-      slices_.push_back(binder.bindContact(static_cast<int>(i)));
-    }
+    // The named contacts (an unknown or repeated name is a ParamError naming
+    // the field), or every contact when none is named.
+    for (int index : forcedist::selectContacts(binder, names_, [](const forcedist::ContactModel&) { return true; }))
+      slices_.push_back(binder.bindContact(index));
     if (slices_.empty()) throw forcedist::ParamError("contacts", "no contact matches");
   }
 
@@ -55,10 +52,7 @@ FORCEDIST_PLUGIN(registries) {
   forcedist::TermPlugin plugin;
   plugin.name = "shear_penalty";
   plugin.doc = "Σ (fx² + fy²) over the chosen contacts' forces, N² (example plugin)";
-  forcedist::ParamSpec contacts =
-      forcedist::optionalParam("contacts", forcedist::ParamType::string_list, "contacts (default: all)");
-  contacts.default_value = std::vector<std::string>{};
-  plugin.params = {contacts};
+  plugin.params = {forcedist::contactsParam("all")};
   plugin.build = [](const forcedist::Params& params) {
     return std::make_shared<ShearPenalty>(params.stringList("contacts"));
   };

@@ -1,5 +1,6 @@
 #pragma once
-// How a term picks its contacts: an explicit `contacts:` list, or a default rule.
+// How a term picks its contacts: an explicit `contacts:` list, or a default
+// rule. The built-in terms use it; a term plugin may too.
 #include <functional>
 #include <string>
 #include <vector>
@@ -8,7 +9,7 @@
 #include "forcedist/objective_term.hpp"
 #include "forcedist/params.hpp"
 
-namespace forcedist::objectives {
+namespace forcedist {
 
 /// Indices of the named contacts (ParamError on an unknown or repeated name;
 /// a contact switched off in this program is left out), or of every contact
@@ -44,4 +45,4 @@ inline ParamSpec contactsParam(const std::string& default_rule) {
   return spec;
 }
 
-}  // namespace forcedist::objectives
+}  // namespace forcedist

@@ -2,12 +2,13 @@
 // Σ_i ‖G_i v_i‖² over blocks v_i of a term's local variables, with G_i at
 // most 3 rows: the linear-quadratic part the built-in terms share (the
 // moment about an effort point of vertex forces, a load-weighted CoP
-// offset). Its Hessian, 2 Σ G_iᵀG_i, is constant and kept from setup.
+// offset). Its Hessian, 2 Σ G_iᵀG_i, is constant and kept from setup. A term
+// plugin may use it as the built-in terms do.
 #include <vector>
 
 #include "forcedist/types.hpp"
 
-namespace forcedist::objectives {
+namespace forcedist {
 
 class SquaredMaps {
  public:
@@ -42,4 +43,4 @@ class SquaredMaps {
   std::vector<Block> blocks_;
 };
 
-}  // namespace forcedist::objectives
+}  // namespace forcedist
