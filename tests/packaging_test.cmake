@@ -21,4 +21,9 @@ run(${prefix}/bin/forcedist plugins --load ${plugin_build}/libforcedist_shear_pe
 if(NOT last_output MATCHES "shear_penalty")
   message(FATAL_ERROR "the installed forcedist did not list the out-of-tree plugin:\n${last_output}")
 endif()
-message(STATUS "out-of-tree plugin built and loaded")
+# The installed conformance kit passes the out-of-tree plugin.
+run(${prefix}/bin/forcedist conformance --load ${plugin_build}/libforcedist_shear_penalty.so --only shear_penalty)
+if(NOT last_output MATCHES "PASS term shear_penalty")
+  message(FATAL_ERROR "the out-of-tree plugin did not pass the conformance kit:\n${last_output}")
+endif()
+message(STATUS "out-of-tree plugin built, loaded and conformant")

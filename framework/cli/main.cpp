@@ -9,6 +9,7 @@
 
 #include "builtins.hpp"
 #include "compare.hpp"
+#include "conformance.hpp"
 #include "cop_plot.hpp"
 #include "export.hpp"
 #include "progress_bar.hpp"
@@ -315,6 +316,14 @@ int main(int argc, char** argv) {
   auto* plugins_cmd = app.add_subcommand("plugins", "list registered plugins and their parameters");
   plugins_cmd->add_option("--load", libraries, "also load these plugin libraries")->check(CLI::ExistingFile);
 
+  ConformanceCliOptions conformance;
+  auto* conformance_cmd = app.add_subcommand(
+      "conformance", "check every registered plugin (and those loaded) against the conformance kit: derivatives, "
+                     "declared convexity, wrench rows, solver answers and certificates (docs/plugins.md)");
+  conformance_cmd->add_option("--load", conformance.libraries, "also load these plugin libraries")
+      ->check(CLI::ExistingFile);
+  conformance_cmd->add_option("--only", conformance.only, "check only the plugins of these names");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -343,6 +352,7 @@ int main(int argc, char** argv) {
     if (*simulate_cmd) return runSimulate(simulate);
     if (*serve_cmd) return runServe(serve_config, serve_dds);
     if (*plugins_cmd) return runPlugins(libraries);
+    if (*conformance_cmd) return runConformance(conformance);
   } catch (const forcedist::ConfigError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return kExitBadInput;

@@ -7,6 +7,10 @@
 namespace forcedist {
 
 DerivativeReport checkDerivatives(const ObjectiveTerm& term, const VectorXd& x, double step) {
+  return checkDerivatives(term, x, VectorXd::Constant(x.size(), step * std::max(1.0, x.cwiseAbs().maxCoeff())));
+}
+
+DerivativeReport checkDerivatives(const ObjectiveTerm& term, const VectorXd& x, const VectorXd& steps) {
   DerivativeReport report;
   const Eigen::Index n = x.size();
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -17,10 +21,10 @@ DerivativeReport checkDerivatives(const ObjectiveTerm& term, const VectorXd& x, 
   report.outputs_written = std::isfinite(value) && g.allFinite() && H.allFinite();
   if (!report.outputs_written) return report;
 
-  const double h = step * std::max(1.0, x.cwiseAbs().maxCoeff());
   VectorXd g_fd(n), gp(n), gm(n);
   MatrixXd H_fd(n, n), scratch(n, n);
   for (Eigen::Index i = 0; i < n; ++i) {
+    const double h = steps[i];
     VectorXd xp = x, xm = x;
     xp[i] += h;
     xm[i] -= h;

@@ -17,5 +17,8 @@ struct DerivativeReport {
 /// `step` is relative to max(1, |x|∞).
 DerivativeReport checkDerivatives(const ObjectiveTerm& term, const VectorXd& x,
                                   double step = 1e-5);
+/// With a step per coordinate (absolute): for variables of different units,
+/// where one step cannot suit all (a CoP in metres beside forces in newtons).
+DerivativeReport checkDerivatives(const ObjectiveTerm& term, const VectorXd& x, const VectorXd& steps);
 
 }  // namespace forcedist

@@ -1,0 +1,110 @@
+// Terms: derivatives against finite differences and the attributes a term
+// declares (convex, quadratic), on every fixture contact kind it binds to.
+#include <random>
+#include <sstream>
+
+#include "fixtures.hpp"
+#include "forcedist/derivative_check.hpp"
+#include "forcedist/error.hpp"
+#include "forcedist/testing/conformance.hpp"
+
+namespace forcedist::conformance {
+namespace {
+
+constexpr double kDerivativeTolerance = 1e-7;  ///< relative, as derivative_check.hpp measures
+constexpr double kAsymmetry = 1e-14;
+constexpr double kNegativeCurvature = 1e-12;   ///< relative min eigenvalue a convex term may show
+constexpr double kConstantHessian = 1e-12;     ///< relative change of a quadratic term's Hessian
+/// Finite-difference steps: relative to a force's size (N), absolute for a length (m).
+constexpr double kRelativeStep = 1e-5, kLengthStep = 1e-7;
+
+void checkOn(const Program& program, const std::string& fixture, const ConformanceOptions& options,
+             PluginReport& report) {
+  const ObjectiveTerm& term = *program.terms()[0].term;
+  std::mt19937 rng(options.seed);
+  auto fail = [&](const std::string& what, int point, double seen) {
+    std::ostringstream out;
+    out << fixture << ", point " << point << ": " << what << " (" << seen << ")";
+    report.failures.push_back(out.str());
+  };
+  const std::vector<int>& indices = program.termIndices(0);
+  MatrixXd first_hessian;
+  for (int point = 0; point < options.points_per_fixture; ++point) {
+    const VectorXd global = evaluationPoint(program, rng);
+    VectorXd x(term.localSize());
+    VectorXd steps(term.localSize());
+    for (int i = 0; i < x.size(); ++i) {
+      x[i] = global[indices[i]];
+      steps[i] = program.isLengthVariable(indices[i]) ? kLengthStep : kRelativeStep * std::max(1.0, std::abs(x[i]));
+    }
+    const DerivativeReport r = checkDerivatives(term, x, steps);
+    report.checks += 5;
+    if (!r.evaluated) {
+      fail("eval failed at an admissible point", point, 0);
+      continue;
+    }
+    if (!r.outputs_written) fail("left part of the gradient or Hessian unwritten", point, 0);
+    if (!(r.gradient_error < kDerivativeTolerance)) fail("gradient differs from finite differences", point, r.gradient_error);
+    if (!(r.hessian_error < kDerivativeTolerance)) fail("Hessian differs from finite differences", point, r.hessian_error);
+    if (!(r.asymmetry < kAsymmetry)) fail("Hessian not symmetric", point, r.asymmetry);
+    if (term.isConvex() && !(r.min_eigenvalue > -kNegativeCurvature))
+      fail("says it is convex, but its Hessian has a negative eigenvalue", point, r.min_eigenvalue);
+    if (term.isQuadratic()) {
+      double value = 0;
+      VectorXd gradient(x.size());
+      MatrixXd hessian(x.size(), x.size());
+      term.eval(x, value, &gradient, &hessian);
+      if (point == 0) first_hessian = hessian;
+      const double change = (hessian - first_hessian).cwiseAbs().maxCoeff() /
+                            std::max(1.0, first_hessian.cwiseAbs().maxCoeff());
+      ++report.checks;
+      if (!(change <= kConstantHessian)) fail("says it is quadratic, but its Hessian changes", point, change);
+    }
+  }
+  double value = 0;
+  ++report.checks;
+  if (term.eval(VectorXd::Zero(term.localSize() + 1), value, nullptr, nullptr))
+    fail("accepted a vector of the wrong size", 0, term.localSize() + 1);
+}
+
+}  // namespace
+
+PluginReport checkTermPlugin(const Registries& registries, const std::string& name,
+                             const ConformanceOptions& options) {
+  PluginReport report{"term", name, 0, {}, {}};
+  const TermPlugin& plugin = registries.objectives.get(name);
+  Params params;
+  for (const ParamSpec& spec : plugin.params) params.set(spec.name, spec.default_value);
+  for (const std::string& contact_plugin : registries.contacts.names()) {
+    const std::string fixture = "two " + contact_plugin + " contacts";
+    std::string why_not;
+    const auto pair = contactPair(registries.contacts.get(contact_plugin), why_not);
+    if (!pair) continue;  // (the contact plugin's own report says why)
+    std::shared_ptr<ObjectiveTerm> term;
+    try {
+      term = plugin.build(params);
+    } catch (const std::exception& e) {
+      report.failures.push_back(std::string("cannot be built from its defaults: ") + e.what());
+      return report;
+    }
+    if (term->needsRobot()) {
+      report.skipped.push_back("needs a robot (the kit has none)");
+      return report;
+    }
+    std::unique_ptr<Program> program;
+    try {
+      program = std::make_unique<Program>(*pair, std::vector<TermItem>{{name, name, 1.0, term}});
+    } catch (const TermBindError& e) {
+      // A term that does not take these contacts says so with the field to fix.
+      if (e.field().empty())
+        report.failures.push_back(fixture + ": binding threw something other than a ParamError: " + e.what());
+      else
+        report.skipped.push_back(fixture + ": " + e.field() + ": " + e.what());
+      continue;
+    }
+    checkOn(*program, fixture, options, report);
+  }
+  return report;
+}
+
+}  // namespace forcedist::conformance

@@ -1,0 +1,94 @@
+#include "fixtures.hpp"
+
+#include <cmath>
+
+#include "forcedist/error.hpp"
+
+namespace forcedist::conformance {
+
+std::optional<std::vector<ContactModel>> contactPair(const ContactPlugin& plugin, std::string& why_not) {
+  Params params;
+  for (const ParamSpec& spec : plugin.params) params.set(spec.name, spec.default_value);
+  std::vector<ContactModel> pair;
+  for (int i = 0; i < 2; ++i) {
+    ContactCommon common;
+    common.name = plugin.name + (i == 0 ? "_left" : "_right");
+    common.pose = i == 0 ? Pose::fromRpy(Vector3d(0.02, 0.11, 0.0), Vector3d(0.0, 0.0, 0.1))
+                         : Pose::fromRpy(Vector3d(-0.05, -0.1, 0.03), Vector3d(0.05, -0.12, -0.2));
+    common.friction = 0.7;
+    common.effort_point = Vector3d(0.01, -0.005, 0.08);
+    try {
+      try {
+        pair.push_back(plugin.build(common, params));
+      } catch (const ParamError&) {
+        bool has_rectangle = false;
+        for (const ParamSpec& spec : plugin.params) has_rectangle |= spec.name == "rectangle";
+        if (!has_rectangle) throw;
+        Params with = params;
+        with.set("rectangle", Vector2d(0.22, 0.12));
+        pair.push_back(plugin.build(common, with));
+      }
+    } catch (const std::exception& e) {
+      why_not = std::string("cannot be built from its defaults: ") + e.what();
+      return std::nullopt;
+    }
+  }
+  return pair;
+}
+
+namespace {
+
+class ForceNorm final : public ObjectiveTerm {
+ public:
+  bool isQuadratic() const override { return true; }
+
+ protected:
+  void doBind(TermBinder& binder) override {
+    for (size_t c = 0; c < binder.contacts().size(); ++c) slices_.push_back(binder.bindContact(static_cast<int>(c)));
+  }
+  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian) const override {
+    value = 0;
+    if (gradient) gradient->setZero();
+    if (hessian) hessian->setZero();
+    for (const ContactSlice& s : slices_)
+      for (int j = 0; j < s.num_forces; ++j)
+        for (int a = 0; a < 3; ++a) {
+          const int k = s.force(j) + a;
+          value += x[k] * x[k];
+          if (gradient) (*gradient)[k] = 2 * x[k];
+          if (hessian) (*hessian)(k, k) = 2;
+        }
+    return true;
+  }
+
+ private:
+  std::vector<ContactSlice> slices_;
+};
+
+}  // namespace
+
+TermItem forceNormItem() { return TermItem{"kit_force_norm", "kit_force_norm", 1.0, std::make_shared<ForceNorm>()}; }
+
+VectorXd admissiblePoint(const Program& program, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  VectorXd x(program.numVariables());
+  for (int i = 0; i < x.size(); ++i) x[i] = program.startValue(i);
+  for (const ForceBlock& f : program.forces()) {
+    const double fz = 10 + 290 * unit(rng);
+    const double shear = 0.8 * f.friction * fz * unit(rng), angle = 2 * M_PI * unit(rng);
+    x.segment<3>(f.offset) = Vector3d(shear * std::cos(angle), shear * std::sin(angle), fz);
+  }
+  return x;
+}
+
+VectorXd evaluationPoint(const Program& program, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-50.0, 200.0), near(-0.05, 0.05);
+  std::vector<bool> is_normal(program.numVariables(), false);
+  for (const ForceBlock& f : program.forces()) is_normal[f.offset + 2] = true;
+  VectorXd x(program.numVariables());
+  for (int i = 0; i < x.size(); ++i)
+    x[i] = program.isLengthVariable(i) ? program.startValue(i) + near(rng) : is_normal[i] ? std::abs(u(rng)) : u(rng);
+  return x;
+}
+
+}  // namespace forcedist::conformance

@@ -1,0 +1,31 @@
+#pragma once
+// The kit's fixtures: contacts built from each contact plugin at poses of
+// its own, a quadratic objective over forces only, random admissible points.
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "forcedist/program.hpp"
+#include "forcedist/registry.hpp"
+
+namespace forcedist::conformance {
+
+/// Two contacts of one plugin's kind (feet-like: apart, tilted, with effort
+/// points), or nullopt with why_not when the plugin cannot be built from its
+/// defaults (a `rectangle` parameter is given a foot's size).
+std::optional<std::vector<ContactModel>> contactPair(const ContactPlugin& plugin, std::string& why_not);
+
+/// Σ ||f||² over every force of every contact (extras untouched): the kit's
+/// objective for solvers, independent of the term plugins.
+TermItem forceNormItem();
+
+/// A random point of `program` that its contacts admit: forces inside their
+/// cones (shear ≤ 0.8 μ fz, fz in [10, 300] N), extras at their start values.
+VectorXd admissiblePoint(const Program& program, std::mt19937& rng);
+
+/// A random point to evaluate a term at: normal forces positive, lengths
+/// (a CoP) near their start values, the rest anywhere.
+VectorXd evaluationPoint(const Program& program, std::mt19937& rng);
+
+}  // namespace forcedist::conformance
