@@ -6,7 +6,8 @@
 //   f_j = 0 for forces at the cone apex, μ fz − ||(fx, fy)|| = 0 on the cone surface.
 // The guessed set is corrected a few rounds (primal-dual active-set steps).
 // On success, x and every dual in `solution` are replaced by the
-// least-violating polished point, and the caller still checks kktResiduals():
+// least-violating polished point (the objective is left for the caller to
+// evaluate at the new x), and the caller still checks kktResiduals():
 // a wrong active set shows as a dual of the wrong sign. Setup-time code: allocates.
 #include "forcedist/program.hpp"
 #include "forcedist/solution.hpp"
