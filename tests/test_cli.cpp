@@ -406,14 +406,17 @@ TEST(Cli, ABadPluginOnTheCommandLineAndADeviceAsSeriesAreInputErrors) {
   EXPECT_NE(r.err.find("/dev/zero: not a file"), std::string::npos) << r.err;
 }
 
-// The JSONL's certificates re-verify from the printed digits: read back, each
-// still proves its row infeasible (every bit is printed).
+// The JSONL's certificates re-verify from the printed digits against the
+// wrench as written, about its own reference point: read back, each still
+// proves its row infeasible (every bit is printed).
 TEST(Cli, PrintedCertificatesReverify) {
   const std::string csv = scratch("infeasible.csv",
-                                  "t,fx,fy,fz,nx,ny,nz\n"
-                                  "0,0,0,-50,0,0,0\n"           // pulls
-                                  "0.01,450,0,588.6,0,0,0\n"    // shear beyond μ = 0.7
-                                  "0.02,0,0,588.6,0,150,0\n");  // ZMP 0.25 m behind the heels
+                                  "t,fx,fy,fz,nx,ny,nz,px,py,pz\n"
+                                  "0,0,0,-50,0,0,0,0,0,0\n"           // pulls
+                                  "0.01,450,0,588.6,0,0,0,0,0,0\n"    // shear beyond μ = 0.7
+                                  "0.02,0,0,588.6,0,150,0,0,0,0\n"    // ZMP 0.25 m behind the heels
+                                  // the same ZMP, the moment given about a point 3 m away
+                                  "0.03,0,0,588.6,1177.2,1915.8,0,3,-2,1\n");
   const CliRun r = run("solve " + kStack + " --wrenches " + csv + " --quiet");
   ASSERT_EQ(r.code, 2) << r.err;
   forcedist::Registries registries = forcedist::test::builtinRegistries();
@@ -434,7 +437,7 @@ TEST(Cli, PrintedCertificatesReverify) {
       p = end + 1;  // past the comma
     }
     stack.program->setWrench(rows[k].wrench);
-    EXPECT_GT(forcedist::infeasibilityMargin(*stack.program, y), 0) << line;
+    EXPECT_GT(forcedist::infeasibilityMarginAbout(*stack.program, y, rows[k].wrench.reference_point), 0) << line;
     ++k;
   }
   EXPECT_EQ(k, rows.size());

@@ -122,3 +122,55 @@ solver: {type: )") + solver + "}\n", registries);
     }
   }
 }
+
+// A certificate moved to another moment point pairs with the wrench written
+// about that point as the original pairs with the program's own: for every
+// x, y'ᵀ(W_p(x) − w_p) = yᵀ(W(x) − w) / ||·||, so it proves the same thing.
+TEST(Certificates, MovedToTheWrenchsReferencePointTheyPairWithTheWrenchAsWritten) {
+  Registries registries = test::builtinRegistries();
+  Stack stack = test::stackFromYaml(
+      "contacts:\n"
+      "  - {name: a, type: polygon, position: [0.1, 0.2, 0], rectangle: [0.2, 0.1], friction: 0.7}\n"
+      "  - {name: b, type: point, position: [0.4, -0.3, 0.9], rpy: [0.3, 0, 0.2], friction: 0.5}\n"
+      "objectives: [{type: force_norm}]\n",
+      registries);
+  Program& program = *stack.program;
+  std::mt19937 rng(4);
+  std::normal_distribution<double> g;
+  int finite = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    Wrench w;
+    w.force = Vector3d(g(rng), g(rng), g(rng)) * 100;
+    w.moment = Vector3d(g(rng), g(rng), g(rng)) * 30;
+    w.reference_point = Vector3d(g(rng), g(rng), g(rng)) * 3;
+    program.setWrench(w);
+    // Half the directions near 'push up' (finite margins), half anywhere (mostly −inf).
+    Vector6d y;
+    for (int i = 0; i < 6; ++i) y[i] = (trial % 2 ? 1.0 : 0.05) * g(rng);
+    if (trial % 2 == 0) y[2] += 1;
+    const Vector6d moved = certificateAbout(program, y, w.reference_point);
+    EXPECT_NEAR(moved.norm(), 1.0, 1e-15);
+    const double scale = moved.tail<3>().norm() / y.tail<3>().norm();  // y' = scale · (moved y)
+    VectorXd x(program.numVariables());
+    for (int i = 0; i < x.size(); ++i) x[i] = 50 * g(rng);
+    const Vector6d about_moment_point = program.wrenchOf(x);
+    Vector6d about_reference = about_moment_point;  // the contacts' wrench about the user's point
+    about_reference.tail<3>() +=
+        (program.momentPoint() - w.reference_point).cross(Vector3d(about_moment_point.head<3>()));
+    Vector6d written;
+    written << w.force, w.moment;
+    const double original = y.dot(about_moment_point - program.wrenchTarget());
+    const double at_reference = moved.dot(about_reference - written);
+    EXPECT_NEAR(at_reference, scale * original, 1e-9 * std::max(1.0, std::abs(scale * original)));
+    // The margin's sign is the certificate's, whichever point it is given about.
+    const double margin = infeasibilityMargin(program, y);
+    const double margin_about = infeasibilityMarginAbout(program, moved, w.reference_point);
+    if (std::isinf(margin)) {
+      EXPECT_EQ(margin_about, margin);
+    } else {
+      EXPECT_NEAR(margin_about, scale * margin, 1e-9 * std::max(1.0, std::abs(scale * margin)));
+      ++finite;
+    }
+  }
+  EXPECT_GE(finite, 20);
+}

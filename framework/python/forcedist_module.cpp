@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "builtins.hpp"
+#include "forcedist/certificates.hpp"
 #include "forcedist/error.hpp"
 #include "forcedist/stack.hpp"
 
@@ -172,7 +173,10 @@ class PyStack {
     out["solve_us"] = s.solve_us;
     out["wrench_residual"] = s.wrench_residual;
     out["x"] = s.x;
-    out["certificate"] = s.has_certificate ? py::cast(Vector6d(s.certificate)) : py::none();
+    // About the wrench's reference point (certificates.hpp).
+    out["certificate"] = s.has_certificate ? py::cast(certificateAbout(program(), s.certificate,
+                                                                       program().wrench().reference_point))
+                                           : py::none();
     out["unmet_wrench"] = Vector6d(s.unmet_wrench);
     out["contacts"] = contactsDict(s.contacts);
     if (program().robot()) out["joint_torques"] = s.joint_torques;

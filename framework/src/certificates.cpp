@@ -284,4 +284,17 @@ void recoverMultipliers(const Program& program, Solution& s, double force_scale,
   }
 }
 
+Vector6d certificateAbout(const Program& program, const Vector6d& y, const Vector3d& point) {
+  Vector6d moved = y;
+  moved.head<3>() += Vector3d(y.tail<3>()).cross(point - program.momentPoint());
+  const double norm = moved.norm();
+  return norm > 0 ? Vector6d(moved / norm) : moved;
+}
+
+double infeasibilityMarginAbout(const Program& program, const Vector6d& y_about_point, const Vector3d& point) {
+  Vector6d y = y_about_point;
+  y.head<3>() += Vector3d(y_about_point.tail<3>()).cross(program.momentPoint() - point);
+  return infeasibilityMargin(program, y);
+}
+
 }  // namespace forcedist

@@ -1,5 +1,7 @@
 #include "forcedist/solution_writer.hpp"
 
+#include "forcedist/certificates.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -68,8 +70,10 @@ class JsonlWriter final : public SolutionWriter {
          ",\"solve_us\":" + num(s.solve_us) + ",\"wrench_residual\":" + num(s.wrench_residual);
     if (program_.hasWrenchSlack()) o += ",\"unmet_wrench\":" + jsonVector(s.unmet_wrench);
     if (s.has_certificate) {
+      // About the row's reference point: it checks against the wrench as the user wrote it.
+      const Vector6d y = certificateAbout(program_, s.certificate, program_.wrench().reference_point);
       o += ",\"certificate\":[";
-      for (int k = 0; k < 6; ++k) o += (k ? "," : "") + exactNumber(s.certificate[k]);
+      for (int k = 0; k < 6; ++k) o += (k ? "," : "") + exactNumber(y[k]);
       o += "]";
     }
     o += contactsAndTorques(s.contacts, s.joint_torques);

@@ -1,5 +1,7 @@
 #include "message_conversion.hpp"
 
+#include "forcedist/certificates.hpp"
+
 #include <cmath>
 
 namespace forcedist::transports {
@@ -67,12 +69,15 @@ void toMessage(const Program& program, const Solution& s, forcedist::msg::Soluti
   m.iterations(s.iterations);
   m.solve_us(s.solve_us);
   m.wrench_residual(s.wrench_residual);
-  (void)program;
   contactsToMessage(s.contacts, m.contacts());
   for (Eigen::Index j = 0; j < s.joint_torques.size(); ++j) m.joint_torques()[static_cast<size_t>(j)] = s.joint_torques[j];
   m.has_certificate(s.has_certificate);
+  // About the request's reference point (certificates.hpp).
+  const Vector6d certificate = s.has_certificate
+                                   ? certificateAbout(program, s.certificate, program.wrench().reference_point)
+                                   : Vector6d::Zero();
   for (size_t k = 0; k < 6; ++k) {
-    m.certificate()[k] = s.certificate[static_cast<Eigen::Index>(k)];
+    m.certificate()[k] = certificate[static_cast<Eigen::Index>(k)];
     m.unmet_wrench()[k] = s.unmet_wrench[static_cast<Eigen::Index>(k)];
     m.fallback_unmet_wrench()[k] = s.fallback.unmet_wrench[static_cast<Eigen::Index>(k)];
   }

@@ -41,6 +41,17 @@ void recoverMultipliers(const Program& program, Solution& solution, double force
 /// Allocates nothing.
 double infeasibilityMargin(const Program& program, const Vector6d& y);
 
+/// A certificate y (force rows, then moment rows about Program::momentPoint(),
+/// as solvers give it and infeasibilityMargin takes it) re-expressed for
+/// moments about `point`, unit length: y' = (y_f + y_m × (point − momentPoint), y_m)
+/// normalised, so that y'ᵀ(A' f − w') = yᵀ(A f − w) / ||·|| for every f, with
+/// A', w' the wrench map and the wrench about `point`. What users are given:
+/// about the wrench's own reference point, it checks against the wrench as they wrote it.
+Vector6d certificateAbout(const Program& program, const Vector6d& y, const Vector3d& point);
+/// infeasibilityMargin for a certificate given about `point` (as forcedist's
+/// outputs give it, about the wrench's reference point); the sign is what proves.
+double infeasibilityMarginAbout(const Program& program, const Vector6d& y_about_point, const Vector3d& point);
+
 /// The cause of an infeasibility in words, for a program whose certificate is
 /// y: pulling (the mean contact normal is a certificate), shear beyond
 /// friction (y without its moment part still is one), the normal-force
