@@ -17,6 +17,13 @@ class AnkleEffort final : public ObjectiveTerm {
   AnkleEffort(std::vector<std::string> names, const Vector3d& axis_weights)
       : names_(std::move(names)), weights_(axis_weights) {}
   bool isQuadratic() const override { return surfaces_.empty(); }
+  bool hessianPattern(HessianPattern& entries) const override {
+    blocks_.addPattern(entries);
+    for (const SurfaceBlock& b : surfaces_)  // [f | cop_x cop_y n_z], all coupled
+      for (int r = 0; r < 6; ++r)
+        for (int c = 0; c <= r; ++c) entries.emplace_back(b.offset + r, b.offset + c);
+    return true;
+  }
   bool isConvex() const override { return surfaces_.empty(); }
   std::optional<EffortForm> effortForm() const override {
     if (weights_.x() != weights_.y() || weights_.y() != weights_.z()) return std::nullopt;  // anisotropic

@@ -128,6 +128,25 @@ class CopMargin final : public ObjectiveTerm {
 
   bool isConvex() const override { return surfaces_.empty(); }
 
+  // Per polygon: f_min alone; F_max with every vertex's fz, and the fz's with
+  // each other (the perspective's rank-one block). Per surface: its fz and CoP.
+  bool hessianPattern(HessianPattern& entries) const override {
+    for (const Block& b : blocks_) {
+      entries.emplace_back(b.f_min, b.f_min);
+      entries.emplace_back(b.F_max, b.F_max);
+      for (int j = 0; j < b.vertices; ++j) {
+        entries.emplace_back(b.F_max, b.forces + 3 * j + 2);
+        for (int k = 0; k < b.vertices; ++k) entries.emplace_back(b.forces + 3 * j + 2, b.forces + 3 * k + 2);
+      }
+    }
+    for (const Surface& b : surfaces_) {
+      const int v[3] = {b.fz, b.cop_x, b.cop_y};
+      for (int r : v)
+        for (int c : v) entries.emplace_back(r, c);
+    }
+    return true;
+  }
+
   void bindSurface(TermBinder& binder, int index) {
     const ContactModel& contact = binder.contacts()[index];
     const int first = binder.useContactForces(index);

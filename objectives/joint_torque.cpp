@@ -14,6 +14,13 @@ class JointTorque final : public ObjectiveTerm {
  public:
   explicit JointTorque(bool normalize) : normalize_(normalize) {}
   bool needsRobot() const override { return true; }
+  // τ depends on every contact's wrench: all pairs (its Hessian changes with
+  // the robot's state, so it is not quadratic in the solvers' sense).
+  bool hessianPattern(HessianPattern& entries) const override {
+    for (int r = 0; r < localSize(); ++r)
+      for (int c = 0; c <= r; ++c) entries.emplace_back(r, c);
+    return true;
+  }
 
  protected:
   void doBind(TermBinder& binder) override {

@@ -38,13 +38,18 @@ bool anyFailureMentions(const conformance::PluginReport& report, const std::stri
 }
 
 /// Σ fx² over every contact's forces, with one defect switched on.
-enum class Defect { none, wrong_gradient, false_convexity, false_quadratic, ignores_size };
+enum class Defect { none, wrong_gradient, false_convexity, false_quadratic, short_pattern };
 
 class BrokenTerm final : public ObjectiveTerm {
  public:
   explicit BrokenTerm(Defect defect) : defect_(defect) {}
   bool isQuadratic() const override { return defect_ != Defect::false_convexity; }
   bool isConvex() const override { return true; }
+  bool hessianPattern(HessianPattern& entries) const override {
+    if (defect_ != Defect::short_pattern) return false;
+    for (const ContactSlice& s : slices_) entries.emplace_back(s.force(0), s.force(0));  // misses the other forces
+    return true;
+  }
 
  protected:
   void doBind(TermBinder& binder) override {
@@ -139,6 +144,7 @@ TEST(Conformance, ATermWithAWrongGradientOrAFalseClaimFails) {
       {Defect::wrong_gradient, "gradient differs from finite differences"},
       {Defect::false_convexity, "says it is convex, but its Hessian has a negative eigenvalue"},
       {Defect::false_quadratic, "says it is quadratic, but its Hessian changes"},
+      {Defect::short_pattern, "has a Hessian entry outside its declared pattern"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.caught_by);

@@ -29,6 +29,17 @@ void checkOn(const Program& program, const std::string& fixture, const Conforman
   };
   const std::vector<int>& indices = program.termIndices(0);
   MatrixXd first_hessian;
+  // A declared Hessian pattern must hold every entry seen non-zero.
+  ObjectiveTerm::HessianPattern declared;
+  const bool has_pattern = term.hessianPattern(declared);
+  std::vector<bool> allowed(static_cast<size_t>(term.localSize()) * static_cast<size_t>(term.localSize()), false);
+  for (const auto& [a, b] : declared)
+    if (a >= 0 && b >= 0 && a < term.localSize() && b < term.localSize()) {
+      allowed[static_cast<size_t>(a) * static_cast<size_t>(term.localSize()) + static_cast<size_t>(b)] = true;
+      allowed[static_cast<size_t>(b) * static_cast<size_t>(term.localSize()) + static_cast<size_t>(a)] = true;
+    } else {
+      fail("declares a Hessian entry outside its variables", 0, std::max(a, b));
+    }
   for (int point = 0; point < options.points_per_fixture; ++point) {
     const VectorXd global = evaluationPoint(program, rng);
     VectorXd x(term.localSize());
@@ -49,6 +60,19 @@ void checkOn(const Program& program, const std::string& fixture, const Conforman
     if (!(r.asymmetry < kAsymmetry)) fail("Hessian not symmetric", point, r.asymmetry);
     if (term.isConvex() && !(r.min_eigenvalue > -kNegativeCurvature))
       fail("says it is convex, but its Hessian has a negative eigenvalue", point, r.min_eigenvalue);
+    if (has_pattern) {
+      double value = 0;
+      VectorXd gradient(x.size());
+      MatrixXd hessian(x.size(), x.size());
+      term.eval(x, value, &gradient, &hessian);
+      ++report.checks;
+      for (int a = 0; a < x.size(); ++a)
+        for (int b = 0; b < x.size(); ++b)
+          if (hessian(a, b) != 0.0 && !allowed[static_cast<size_t>(a) * static_cast<size_t>(x.size()) + static_cast<size_t>(b)]) {
+            fail("has a Hessian entry outside its declared pattern", point, static_cast<double>(a * x.size() + b));
+            a = b = static_cast<int>(x.size());  // one report per point
+          }
+    }
     if (term.isQuadratic()) {
       double value = 0;
       VectorXd gradient(x.size());

@@ -38,9 +38,8 @@ void InteriorPointSolver::setup(const Program& program) {
 }
 
 // Blocks: each contact's forces, whatever an inequality row ties, and every
-// pair a term's Hessian couples (found at two random points: a structural
-// zero is zero at both, an entry that merely vanishes at one is not); then
-// where each term's Hessian entries land in the blocks.
+// pair a term's Hessian couples (termPattern); then where each term's Hessian
+// entries land in the blocks.
 void InteriorPointSolver::buildBlocks(const Program& program) {
   VariablePartition partition(n_);
   for (size_t c = 0; c < program.contacts().size(); ++c) {
@@ -51,27 +50,15 @@ void InteriorPointSolver::buildBlocks(const Program& program) {
   for (const LinearRow& row : program.inequalities())
     for (size_t k = 1; k < row.indices.size(); ++k) partition.join(row.indices[0], row.indices[k]);
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(0.5, 1.5);
   const auto& terms = program.terms();
-  std::vector<std::vector<bool>> pattern(terms.size());  // per term, L × L column-major: an entry seen non-zero
+  std::vector<std::vector<bool>> pattern(terms.size());  // per term, L × L column-major
   for (size_t k = 0; k < terms.size(); ++k) {
+    termPattern(program, static_cast<int>(k), rng, pattern[k]);
     const std::vector<int>& indices = program.termIndices(static_cast<int>(k));
     const int L = static_cast<int>(indices.size());
-    pattern[k].assign(static_cast<size_t>(L) * L, false);
-    for (int trial = 0; trial < 2; ++trial) {
-      VectorXd& xl = workspace_.local_x[k];
-      for (int a = 0; a < L; ++a) xl[a] = u(rng);
-      double value = 0;
-      if (!terms[k].term->eval(xl, value, &workspace_.local_gradient[k], &workspace_.local_hessian[k]))
-        throw std::runtime_error("objective term '" + terms[k].name + "' failed at a test point");
-      const MatrixXd& H = workspace_.local_hessian[k];
+    for (int b = 0; b < L; ++b)
       for (int a = 0; a < L; ++a)
-        for (int b = 0; b < L; ++b)
-          if (H(a, b) != 0.0 || H(b, a) != 0.0) {
-            pattern[k][static_cast<size_t>(b) * L + a] = true;
-            if (a != b) partition.join(indices[a], indices[b]);
-          }
-    }
+        if (a != b && pattern[k][static_cast<size_t>(b) * L + a]) partition.join(indices[a], indices[b]);
   }
   kkt_.setup(partition.groups(), n_, m_);
 
@@ -84,6 +71,43 @@ void InteriorPointSolver::buildBlocks(const Program& program) {
         if (pattern[k][static_cast<size_t>(b) * L + a] && kkt_.blockOf(indices[a]) == kkt_.blockOf(indices[b]))
           term_hessian_[k].push_back({kkt_.blockOf(indices[a]), kkt_.positionOf(indices[a]),
                                       kkt_.positionOf(indices[b]), b * L + a});
+  }
+}
+
+// Term k's Hessian structure, L × L column-major and symmetric: as the term
+// declares it; else, for a quadratic term, its constant Hessian's non-zeros;
+// else the entries seen non-zero at two random points (a structural zero is
+// zero at both, an entry that merely vanishes at one is not).
+void InteriorPointSolver::termPattern(const Program& program, int k, std::mt19937& rng, std::vector<bool>& pattern) {
+  const TermItem& term = program.terms()[static_cast<size_t>(k)];
+  const int L = static_cast<int>(program.termIndices(k).size());
+  pattern.assign(static_cast<size_t>(L) * L, false);
+  auto mark = [&](int a, int b) {
+    pattern[static_cast<size_t>(b) * L + a] = true;
+    pattern[static_cast<size_t>(a) * L + b] = true;
+  };
+  ObjectiveTerm::HessianPattern declared;
+  if (term.term->hessianPattern(declared)) {
+    for (const auto& [a, b] : declared) {
+      if (a < 0 || b < 0 || a >= L || b >= L)
+        throw std::runtime_error("objective term '" + term.name + "' declares a Hessian entry outside its variables");
+      mark(a, b);
+    }
+    return;
+  }
+  std::uniform_real_distribution<double> u(0.5, 1.5);
+  const int trials = term.term->isQuadratic() ? 1 : 2;
+  for (int trial = 0; trial < trials; ++trial) {
+    VectorXd& xl = workspace_.local_x[static_cast<size_t>(k)];
+    for (int a = 0; a < L; ++a) xl[a] = u(rng);
+    double value = 0;
+    if (!term.term->eval(xl, value, &workspace_.local_gradient[static_cast<size_t>(k)],
+                         &workspace_.local_hessian[static_cast<size_t>(k)]))
+      throw std::runtime_error("objective term '" + term.name + "' failed at a test point");
+    const MatrixXd& H = workspace_.local_hessian[static_cast<size_t>(k)];
+    for (int a = 0; a < L; ++a)
+      for (int b = 0; b < L; ++b)
+        if (H(a, b) != 0.0) mark(a, b);
   }
 }
 

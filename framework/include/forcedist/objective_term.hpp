@@ -1,6 +1,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "forcedist/contact_model.hpp"
@@ -91,6 +92,14 @@ class ObjectiveTerm {
 
   /// True when the Hessian does not depend on x (lets solvers cache it).
   virtual bool isQuadratic() const { return false; }
+  /// The Hessian's structural non-zeros, as (row, column) pairs of local
+  /// indices (either triangle, or both), once the term is bound: solvers build
+  /// their block structure from it. False when not declared: a quadratic
+  /// term's is then read from its constant Hessian, and any other term's is
+  /// found by evaluating it at random points (an entry that vanishes there is
+  /// missed: declare it).
+  using HessianPattern = std::vector<std::pair<int, int>>;
+  virtual bool hessianPattern(HessianPattern& /*entries*/) const { return false; }
   /// False when the term's Hessian can be indefinite (only NLP solvers take it).
   virtual bool isConvex() const { return true; }
 

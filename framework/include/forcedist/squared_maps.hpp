@@ -4,6 +4,7 @@
 // moment about an effort point of vertex forces, a load-weighted CoP
 // offset). Its Hessian, 2 Σ G_iᵀG_i, is constant and kept from setup. A term
 // plugin may use it as the built-in terms do.
+#include <utility>
 #include <vector>
 
 #include "forcedist/types.hpp"
@@ -21,6 +22,13 @@ class SquaredMaps {
     blocks_.push_back(std::move(b));
   }
   bool empty() const { return blocks_.empty(); }
+  /// Each block's variables, all pairs: where its Hessian 2 GᵀG may be non-zero.
+  void addPattern(std::vector<std::pair<int, int>>& entries) const {
+    for (const Block& b : blocks_)
+      for (Eigen::Index r = 0; r < b.G.cols(); ++r)
+        for (Eigen::Index c = 0; c <= r; ++c)
+          entries.emplace_back(b.offset + static_cast<int>(r), b.offset + static_cast<int>(c));
+  }
 
   /// Adds the blocks' value; writes their parts of the gradient and Hessian
   /// (zeroed by the caller). Real-time path: no allocation.

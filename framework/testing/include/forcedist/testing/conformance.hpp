@@ -8,7 +8,8 @@
 //   terms     value, gradient and Hessian against finite differences, every
 //             output written, the Hessian symmetric, positive semidefinite
 //             where the term says it is convex and constant where it says it
-//             is quadratic, wrong sizes refused; on every fixture contact
+//             is quadratic, within its declared Hessian pattern, wrong sizes
+//             refused; on every fixture contact
 //             kind the term binds to (vertex forces, points, a variable CoP);
 //             terms that need a robot are skipped (tests/test_objectives.cpp
 //             checks the built-in one on the bundled humanoid)
