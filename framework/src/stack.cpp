@@ -228,6 +228,23 @@ class Loader {
   Stack load(const YAML::Node& root);
 
  private:
+  /// What the stages of load() hand on to the program and each other.
+  struct Staged {
+    std::ostringstream description;
+    std::vector<ContactModel> models;
+    std::vector<ContactAttachment> attachments;
+    std::set<std::string> contact_names, term_names;
+    std::vector<TermItem> items;
+    std::vector<std::function<std::shared_ptr<ObjectiveTerm>()>> term_factories;  ///< fresh terms for switching's programs
+  };
+  void loadPlugins(const YAML::Node& plugins, std::ostream& description);
+  void loadStackKeys(const YAML::Node& root, Stack& stack, std::ostream& description);
+  void loadContact(const YAML::Node& node, size_t i, Stack& stack, Staged& staged);
+  ContactCommon contactCommon(const YAML::Node& node, const std::string& path, const std::string& type, Params& params,
+                              Stack& stack, Staged& staged);
+  void loadTerm(const YAML::Node& node, size_t i, Staged& staged);
+  void loadSolver(const YAML::Node& solver_node, const YAML::Node& contacts, Stack& stack, Staged& staged);
+  void describeProgram(const Stack& stack, std::ostream& description) const;
   void loadDds(const YAML::Node& node, Stack& stack, std::ostream& description);
   void loadPolicy(const YAML::Node& root, Stack& stack, std::ostream& description);
   void loadRobot(const YAML::Node& node, Stack& stack, std::ostream& description);
@@ -579,29 +596,65 @@ Vector3d Loader::jointEffortPoint(const YAML::Node& node, const std::string& pat
   return contact.rotation.transpose() * (frame.position - contact.position);
 }
 
+// A stack is read in stages, each adding to `stack` and `description` (what
+// `forcedist check` prints): plugins and the stack-wide keys, the contacts,
+// the objective terms, the program they make, the solver, then what the
+// program is.
 Stack Loader::load(const YAML::Node& root) {
   requireMap(root, "");
   checkKeys(root, {"reference_point", "contacts", "objectives", "solver", "plugins", "wrenches", "robot", "motion", "dds",
                    "infeasibility"}, "");
   Stack stack;
   stack.source = source_;
-  std::ostringstream description;
+  Staged staged;
+  loadPlugins(root["plugins"], staged.description);
+  loadStackKeys(root, stack, staged.description);
 
-  if (const YAML::Node plugins = root["plugins"]; plugins && !plugins.IsNull()) {
-    if (!plugins.IsSequence()) fail(plugins, "plugins", "expected a list of shared-library paths");
-    for (size_t i = 0; i < plugins.size(); ++i) {
-      const std::string path = "plugins[" + std::to_string(i) + "]";
-      if (!plugins[i].IsScalar()) fail(plugins[i], path, "expected a library path");
-      const std::string library = resolve(plugins[i].Scalar());
-      try {
-        loadPlugin(library, registries_);
-      } catch (const std::exception& e) {
-        fail(plugins[i], path, e.what());
-      }
-      description << "plugin " << library << '\n';
-    }
+  const YAML::Node contacts = root["contacts"];
+  if (!contacts || !contacts.IsSequence() || contacts.size() == 0)
+    fail(contacts ? contacts : root, "contacts", "expected a non-empty list of contacts");
+  for (size_t i = 0; i < contacts.size(); ++i) loadContact(contacts[i], i, stack, staged);
+
+  const YAML::Node objectives = root["objectives"];
+  if (!objectives || !objectives.IsSequence() || objectives.size() == 0)
+    fail(objectives ? objectives : root, "objectives", "expected a non-empty list of objective terms");
+  for (size_t i = 0; i < objectives.size(); ++i) loadTerm(objectives[i], i, staged);
+
+  try {
+    stack.program = std::make_unique<Program>(std::move(staged.models), std::move(staged.items), stack.robot);
+  } catch (const TermBindError& e) {
+    const YAML::Node node = objectives[e.term()];
+    const std::string path = "objectives[" + std::to_string(e.term()) + "]";
+    const YAML::Node field = e.field().empty() ? YAML::Node() : node[e.field()];
+    fail(field ? field : node, e.field().empty() ? path : childPath(path, e.field()), e.what());
   }
+  if (stack.robot) stack.binding = std::make_unique<RobotBinding>(stack.robot, std::move(staged.attachments));
 
+  loadSolver(root["solver"], contacts, stack, staged);
+  loadPolicy(root, stack, staged.description);
+  describeProgram(stack, staged.description);
+  stack.description = staged.description.str();
+  return stack;
+}
+
+void Loader::loadPlugins(const YAML::Node& plugins, std::ostream& description) {
+  if (!plugins || plugins.IsNull()) return;
+  if (!plugins.IsSequence()) fail(plugins, "plugins", "expected a list of shared-library paths");
+  for (size_t i = 0; i < plugins.size(); ++i) {
+    const std::string path = "plugins[" + std::to_string(i) + "]";
+    if (!plugins[i].IsScalar()) fail(plugins[i], path, "expected a library path");
+    const std::string library = resolve(plugins[i].Scalar());
+    try {
+      loadPlugin(library, registries_);
+    } catch (const std::exception& e) {
+      fail(plugins[i], path, e.what());
+    }
+    description << "plugin " << library << '\n';
+  }
+}
+
+// reference_point, wrenches, robot, motion, dds.
+void Loader::loadStackKeys(const YAML::Node& root, Stack& stack, std::ostream& description) {
   if (const YAML::Node ref = root["reference_point"]; ref && !ref.IsNull()) {
     ParamSpec spec = requiredParam("reference_point", ParamType::vec3, "");
     stack.reference_point = std::get<Vector3d>(readValue(ref, spec, "reference_point"));
@@ -617,135 +670,120 @@ Stack Loader::load(const YAML::Node& root) {
     stack.motion_path = resolve(motion.Scalar());
   }
   loadDds(root["dds"], stack, description);
-  std::vector<ContactAttachment> attachments;
+}
 
-  // --- contacts ---
-  const YAML::Node contacts = root["contacts"];
-  if (!contacts || !contacts.IsSequence() || contacts.size() == 0)
-    fail(contacts ? contacts : root, "contacts", "expected a non-empty list of contacts");
-  std::vector<ContactModel> models;
-  std::set<std::string> names;
-  for (size_t i = 0; i < contacts.size(); ++i) {
-    const YAML::Node node = contacts[i];
-    std::string path = "contacts[" + std::to_string(i) + "]";
-    requireMap(node, path);
-    const auto& plugin = pluginFor(node, path, registries_.contacts);
-    const std::string& type = plugin.name;
-    std::vector<ParamSpec> specs = commonContactParams();
-    specs.insert(specs.end(), plugin.params.begin(), plugin.params.end());
-    if (node["name"] && node["name"].IsScalar()) path += " (" + node["name"].Scalar() + ")";
-    // `offset:` and `effort_point: {joint: …}` are maps: read here, not as parameters.
-    Params params = readParamsExcept(node, specs, path, [](const std::string& key, const YAML::Node& value) {
-      return key == "offset" || (key == "effort_point" && value.IsMap()) || (key == "friction_model" && value.IsMap());
-    });
+void Loader::loadContact(const YAML::Node& node, size_t i, Stack& stack, Staged& staged) {
+  std::string path = "contacts[" + std::to_string(i) + "]";
+  requireMap(node, path);
+  const auto& plugin = pluginFor(node, path, registries_.contacts);
+  std::vector<ParamSpec> specs = commonContactParams();
+  specs.insert(specs.end(), plugin.params.begin(), plugin.params.end());
+  if (node["name"] && node["name"].IsScalar()) path += " (" + node["name"].Scalar() + ")";
+  // `offset:` and `effort_point: {joint: …}` are maps: read here, not as parameters.
+  Params params = readParamsExcept(node, specs, path, [](const std::string& key, const YAML::Node& value) {
+    return key == "offset" || (key == "effort_point" && value.IsMap()) || (key == "friction_model" && value.IsMap());
+  });
+  const ContactCommon common = contactCommon(node, path, plugin.name, params, stack, staged);
+  staged.models.push_back(buildAt(node, path, [&] { return plugin.build(common, params); }));
 
-    ContactCommon common;
-    common.name = params.string("name");
-    if (common.name.find_first_of(",\"\n\r") != std::string::npos)
-      fail(node["name"], path + ".name", "a contact name may not hold a comma, a quote or a line break (it heads CSV columns)");
-    if (!names.insert(common.name).second)
-      fail(node["name"], path + ".name", "duplicate contact name '" + common.name + "'");
-    if (params.has("link")) {
-      if (!stack.robot) fail(node["link"], path + ".link", "a contact on a link needs `robot:` in the stack");
-      for (const char* key : {"position", "rpy"})
-        if (node[key]) fail(node[key], path + "." + key, std::string("give either `link` (with `offset: {position, rpy}`) or `") + key + "`, not both");
-      attachments.push_back(attach(node, path, params.string("link"), *stack.robot));
-      common.pose = stack.robot->linkPose(attachments.back().link) * attachments.back().offset;
-    } else {
-      if (stack.robot)
-        fail(node, path + ".link", "missing: with `robot:` every contact is fixed to a link (`link: NAME`)");
-      if (node["offset"]) fail(node["offset"], path + ".offset", "`offset` needs `link`");
-      if (!params.has("position")) fail(node, path + ".position", "missing (required: contact frame origin in world, m)");
-      common.pose = Pose::fromRpy(params.vec3("position"), params.vec3("rpy"));
-    }
-    common.friction = params.number("friction");
-    if (node["friction_model"]) {
-      common.friction_model = frictionModel(node["friction_model"], path + ".friction_model");
-      params.set("friction_model", common.friction_model.name());  // as the composed stack shows it
-    }
-    common.min_normal_force = params.number("min_normal_force");
-    if (params.has("max_normal_force")) {
-      common.max_normal_force = params.number("max_normal_force");
-      if (common.max_normal_force < common.min_normal_force)
-        fail(node["max_normal_force"], path + ".max_normal_force", "must be ≥ min_normal_force");
-    }
-    common.ramp_time = params.number("ramp_time");
-    common.switchable = params.boolean("switchable") || common.ramp_time > 0;
-    params.set("switchable", common.switchable);  // as the composed stack shows it
-    common.active = params.boolean("active");
-    if (!common.active && !common.switchable)
-      fail(node["active"], path + ".active", "a contact that starts inactive must be switchable (switchable: true)");
-    common.managed = params.boolean("managed");
-    if (common.managed && common.switchable)
-      fail(node["managed"], path + ".managed", "a managed contact is not switchable: impose a zero force to release it");
-    if (common.managed && type != "point")
-      fail(node["managed"], path + ".managed", "only a point contact can be managed (its imposed force is one 3D force), not a " + type + " contact");
-    if (params.has("effort_point")) common.effort_point = params.vec3("effort_point");
-    if (node["effort_point"] && node["effort_point"].IsMap()) {
-      if (attachments.empty() || !params.has("link"))
-        fail(node["effort_point"], path + ".effort_point", "{joint: …} needs the contact on a robot link");
-      common.effort_point = jointEffortPoint(node["effort_point"], path + ".effort_point", attachments.back(), *stack.robot);
-    }
-    models.push_back(buildAt(node, path, [&] { return plugin.build(common, params); }));
-    description << "contact " << common.name << ": " << type << ", " << models.back().numForces() << " force point(s)";
-    for (const ContactExtras::Variable& extra : models.back().extras().variables) description << " + " << extra.name;
-    description << ';';
-    if (params.has("link")) {
-      describeParams(description, specs, params, {"name", "type", "rpy", "effort_point"});
-      const Pose& offset = attachments.back().offset;
-      const Eigen::IOFormat list(Eigen::StreamPrecision, Eigen::DontAlignCols, ", ", ", ", "", "", "[", "]");
-      description << " offset.position=" << offset.position.transpose().format(list);
-      if (common.effort_point) description << " effort_point=" << common.effort_point->transpose().format(list);
-    } else {
-      describeParams(description, specs, params, {"name", "type"});
-    }
-    description << '\n';
+  std::ostream& description = staged.description;
+  description << "contact " << common.name << ": " << plugin.name << ", " << staged.models.back().numForces()
+              << " force point(s)";
+  for (const ContactExtras::Variable& extra : staged.models.back().extras().variables)
+    description << " + " << extra.name;
+  description << ';';
+  if (params.has("link")) {
+    describeParams(description, specs, params, {"name", "type", "rpy", "effort_point"});
+    const Pose& offset = staged.attachments.back().offset;
+    const Eigen::IOFormat list(Eigen::StreamPrecision, Eigen::DontAlignCols, ", ", ", ", "", "", "[", "]");
+    description << " offset.position=" << offset.position.transpose().format(list);
+    if (common.effort_point) description << " effort_point=" << common.effort_point->transpose().format(list);
+  } else {
+    describeParams(description, specs, params, {"name", "type"});
   }
+  description << '\n';
+}
 
-  // --- objective terms ---
-  const YAML::Node objectives = root["objectives"];
-  if (!objectives || !objectives.IsSequence() || objectives.size() == 0)
-    fail(objectives ? objectives : root, "objectives", "expected a non-empty list of objective terms");
-  std::vector<TermItem> items;
-  std::vector<std::function<std::shared_ptr<ObjectiveTerm>()>> term_factories;  // fresh terms for switching's programs
-  std::set<std::string> term_names;
-  for (size_t i = 0; i < objectives.size(); ++i) {
-    const YAML::Node node = objectives[i];
-    const std::string path = "objectives[" + std::to_string(i) + "]";
-    requireMap(node, path);
-    const auto& plugin = pluginFor(node, path, registries_.objectives);
-    const std::string& type = plugin.name;
-    std::vector<ParamSpec> specs = commonTermParams();
-    specs.insert(specs.end(), plugin.params.begin(), plugin.params.end());
-    const Params params = readParams(node, specs, path);
-    TermItem item;
-    item.type = type;
-    item.name = params.has("name") ? params.string("name") : type;
-    if (!term_names.insert(item.name).second)
-      fail(node, path + ".name",
-           "duplicate term name '" + item.name + "' (give the second one a `name:`)");
-    item.weight = params.number("weight");
-    item.term = buildAt(node, path, [&] { return plugin.build(params); });
-    term_factories.push_back([build = plugin.build, params] { return build(params); });
-    description << "term " << item.name << ": " << type << ";";
-    describeParams(description, specs, params, {"type", "name"});
-    description << '\n';
-    items.push_back(std::move(item));
+// The fields every contact shares, checked against each other and the robot
+// (a contact on a link gets its attachment in staged.attachments). Writes
+// back into `params` what the composed stack shows.
+ContactCommon Loader::contactCommon(const YAML::Node& node, const std::string& path, const std::string& type,
+                                    Params& params, Stack& stack, Staged& staged) {
+  ContactCommon common;
+  common.name = params.string("name");
+  if (common.name.find_first_of(",\"\n\r") != std::string::npos)
+    fail(node["name"], path + ".name", "a contact name may not hold a comma, a quote or a line break (it heads CSV columns)");
+  if (!staged.contact_names.insert(common.name).second)
+    fail(node["name"], path + ".name", "duplicate contact name '" + common.name + "'");
+  if (params.has("link")) {
+    if (!stack.robot) fail(node["link"], path + ".link", "a contact on a link needs `robot:` in the stack");
+    for (const char* key : {"position", "rpy"})
+      if (node[key]) fail(node[key], path + "." + key, std::string("give either `link` (with `offset: {position, rpy}`) or `") + key + "`, not both");
+    staged.attachments.push_back(attach(node, path, params.string("link"), *stack.robot));
+    common.pose = stack.robot->linkPose(staged.attachments.back().link) * staged.attachments.back().offset;
+  } else {
+    if (stack.robot)
+      fail(node, path + ".link", "missing: with `robot:` every contact is fixed to a link (`link: NAME`)");
+    if (node["offset"]) fail(node["offset"], path + ".offset", "`offset` needs `link`");
+    if (!params.has("position")) fail(node, path + ".position", "missing (required: contact frame origin in world, m)");
+    common.pose = Pose::fromRpy(params.vec3("position"), params.vec3("rpy"));
   }
-
-  try {
-    stack.program = std::make_unique<Program>(std::move(models), std::move(items), stack.robot);
-  } catch (const TermBindError& e) {
-    const YAML::Node node = objectives[e.term()];
-    const std::string path = "objectives[" + std::to_string(e.term()) + "]";
-    const YAML::Node field = e.field().empty() ? YAML::Node() : node[e.field()];
-    fail(field ? field : node, e.field().empty() ? path : childPath(path, e.field()), e.what());
+  common.friction = params.number("friction");
+  if (node["friction_model"]) {
+    common.friction_model = frictionModel(node["friction_model"], path + ".friction_model");
+    params.set("friction_model", common.friction_model.name());  // as the composed stack shows it
   }
+  common.min_normal_force = params.number("min_normal_force");
+  if (params.has("max_normal_force")) {
+    common.max_normal_force = params.number("max_normal_force");
+    if (common.max_normal_force < common.min_normal_force)
+      fail(node["max_normal_force"], path + ".max_normal_force", "must be ≥ min_normal_force");
+  }
+  common.ramp_time = params.number("ramp_time");
+  common.switchable = params.boolean("switchable") || common.ramp_time > 0;
+  params.set("switchable", common.switchable);  // as the composed stack shows it
+  common.active = params.boolean("active");
+  if (!common.active && !common.switchable)
+    fail(node["active"], path + ".active", "a contact that starts inactive must be switchable (switchable: true)");
+  common.managed = params.boolean("managed");
+  if (common.managed && common.switchable)
+    fail(node["managed"], path + ".managed", "a managed contact is not switchable: impose a zero force to release it");
+  if (common.managed && type != "point")
+    fail(node["managed"], path + ".managed", "only a point contact can be managed (its imposed force is one 3D force), not a " + type + " contact");
+  if (params.has("effort_point")) common.effort_point = params.vec3("effort_point");
+  if (node["effort_point"] && node["effort_point"].IsMap()) {
+    if (staged.attachments.empty() || !params.has("link"))
+      fail(node["effort_point"], path + ".effort_point", "{joint: …} needs the contact on a robot link");
+    common.effort_point = jointEffortPoint(node["effort_point"], path + ".effort_point", staged.attachments.back(), *stack.robot);
+  }
+  return common;
+}
 
-  if (stack.robot) stack.binding = std::make_unique<RobotBinding>(stack.robot, std::move(attachments));
+void Loader::loadTerm(const YAML::Node& node, size_t i, Staged& staged) {
+  const std::string path = "objectives[" + std::to_string(i) + "]";
+  requireMap(node, path);
+  const auto& plugin = pluginFor(node, path, registries_.objectives);
+  const std::string& type = plugin.name;
+  std::vector<ParamSpec> specs = commonTermParams();
+  specs.insert(specs.end(), plugin.params.begin(), plugin.params.end());
+  const Params params = readParams(node, specs, path);
+  TermItem item;
+  item.type = type;
+  item.name = params.has("name") ? params.string("name") : type;
+  if (!staged.term_names.insert(item.name).second)
+    fail(node, path + ".name", "duplicate term name '" + item.name + "' (give the second one a `name:`)");
+  item.weight = params.number("weight");
+  item.term = buildAt(node, path, [&] { return plugin.build(params); });
+  staged.term_factories.push_back([build = plugin.build, params] { return build(params); });
+  staged.description << "term " << item.name << ": " << type << ";";
+  describeParams(staged.description, specs, params, {"type", "name"});
+  staged.description << '\n';
+  staged.items.push_back(std::move(item));
+}
 
-  // --- solver ---
-  YAML::Node solver_node = root["solver"];
+// The solver, set up for the program; with switchable or managed contacts,
+// the programs and solvers of their other states.
+void Loader::loadSolver(const YAML::Node& solver_node, const YAML::Node& contacts, Stack& stack, Staged& staged) {
   if (solver_node && !solver_node.IsNull()) requireMap(solver_node, "solver");
   YAML::Node solver_map = solver_node && solver_node.IsMap() ? solver_node : YAML::Node(YAML::NodeType::Map);
   const auto& plugin = pluginFor(solver_map, "solver", registries_.solvers, "interior_point");
@@ -764,17 +802,18 @@ Stack Loader::load(const YAML::Node& root) {
                   [](const ContactModel& c) { return c.common().switchable || c.common().managed; })) {
     try {
       stack.switching = std::make_unique<ContactSwitching>(
-          *stack.program, switchingVariants(*stack.program, term_factories,
+          *stack.program, switchingVariants(*stack.program, staged.term_factories,
                                             [build = plugin.build, params] { return build(params); }, stack.robot));
     } catch (const std::exception& e) {
       fail(contacts, "contacts", std::string("contact switching: ") + e.what());
     }
   }
-  description << "solver " << type << ":";
-  describeParams(description, specs, params, {"type"});
-  description << '\n';
+  staged.description << "solver " << type << ":";
+  describeParams(staged.description, specs, params, {"type"});
+  staged.description << '\n';
+}
 
-  loadPolicy(root, stack, description);
+void Loader::describeProgram(const Stack& stack, std::ostream& description) const {
   const Program& program = *stack.program;
   if (stack.switching) {
     description << "switching:";
@@ -794,8 +833,6 @@ Stack Loader::load(const YAML::Node& root) {
               << (program.bilinearWrench().empty() ? "" : " (bilinear: non-convex)") << ", "
               << program.equalities().size() << " linear equalities, "
               << program.inequalities().size() << " linear inequalities\n";
-  stack.description = description.str();
-  return stack;
 }
 
 }  // namespace
