@@ -25,9 +25,9 @@ std::vector<fs::path> brokenFiles() {
 
 }  // namespace
 
-TEST(Config, AtLeastFifteenBrokenFilesEachFailWithTheirMessage) {
+TEST(Config, AtLeastEightyBrokenFilesEachFailWithTheirMessage) {
   const auto files = brokenFiles();
-  ASSERT_GE(files.size(), 15u);
+  ASSERT_GE(files.size(), 80u);
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.filename().string());
     std::ifstream in(file);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <filesystem>
 #include <fstream>
@@ -270,8 +271,15 @@ class Loader {
     return p.is_absolute() ? p.string() : (fs::path(base_dir_) / p).lexically_normal().string();
   }
 
+  // Also refuses what yaml-cpp reads as keys but forcedist cannot: merge
+  // keys (yaml-cpp keeps `<<` as a plain key) and lists or maps as keys.
   void requireMap(const YAML::Node& node, const std::string& path) const {
     if (!node.IsMap()) fail(node, path, "expected a map of key: value");
+    for (const auto& entry : node) {
+      if (!entry.first.IsScalar()) fail(entry.first, path, "a key must be a plain name, not a list or a map");
+      if (entry.first.Scalar() == "<<")
+        fail(entry.first, childPath(path, "<<"), "YAML merge keys are not read: write the fields out");
+    }
   }
   void checkKeys(const YAML::Node& map, const std::set<std::string>& known,
                  const std::string& path) const;
@@ -286,8 +294,10 @@ class Loader {
   Params readParamsExcept(const YAML::Node& map, const std::vector<ParamSpec>& specs, const std::string& path,
                           Skip skip) const {
     YAML::Node plain(YAML::NodeType::Map);
-    for (const auto& entry : map)
+    for (const auto& entry : map) {
+      if (!entry.first.IsScalar()) fail(entry.first, path, "a key must be a plain name, not a list or a map");
       if (!skip(entry.first.as<std::string>(), entry.second)) plain[entry.first] = entry.second;
+    }
     return readParams(plain, specs, path, &map);
   }
   static void describeParams(std::ostream& out, const std::vector<ParamSpec>& specs,
@@ -329,7 +339,9 @@ void Loader::checkKeys(const YAML::Node& map, const std::set<std::string>& known
                        const std::string& path) const {
   std::set<std::string> seen;
   for (const auto& entry : map) {
+    if (!entry.first.IsScalar()) fail(entry.first, path, "a key must be a plain name, not a list or a map");
     const std::string key = entry.first.as<std::string>();
+    if (key == "<<") fail(entry.first, childPath(path, key), "YAML merge keys are not read: write the fields out");
     if (!seen.insert(key).second) fail(entry.first, childPath(path, key), "duplicate key");
     if (!known.count(key)) {
       std::string list;
@@ -339,12 +351,23 @@ void Loader::checkKeys(const YAML::Node& map, const std::set<std::string>& known
   }
 }
 
+/// The largest magnitude a config number may have: the parameters are N, m,
+/// s and weights, which the objective squares and multiplies; beyond this a
+/// number is a unit or typing mistake, and would overflow where it is squared.
+constexpr double kLargestConfigNumber = 1e9;
+
 double Loader::readNumber(const YAML::Node& node, const std::string& path) const {
   double v = 0;
   if (!node.IsScalar() || !YAML::convert<double>::decode(node, v))
     fail(node, path, "expected a number");
   if (std::isnan(v)) fail(node, path, "NaN is not allowed");
   if (!std::isfinite(v)) fail(node, path, "must be finite");
+  if (std::abs(v) > kLargestConfigNumber) {
+    char message[160];
+    std::snprintf(message, sizeof message, "%g is beyond ±%g (N, m, s and weights; squared in the objective)", v,
+                  kLargestConfigNumber);
+    fail(node, path, message);
+  }
   return v;
 }
 
@@ -546,6 +569,7 @@ void Loader::loadRobot(const YAML::Node& node, Stack& stack, std::ostream& descr
   if (const YAML::Node packages = node["packages"]; packages && !packages.IsNull()) {
     if (!packages.IsMap()) fail(packages, "robot.packages", "expected a map of NAME: FOLDER");
     for (const auto& entry : packages) {
+      if (!entry.first.IsScalar()) fail(entry.first, "robot.packages", "a key must be a plain name, not a list or a map");
       const std::string name = entry.first.as<std::string>();
       if (!entry.second.IsScalar()) fail(entry.second, "robot.packages." + name, "expected a folder path");
       const std::string dir = fs::absolute(resolve(entry.second.Scalar())).lexically_normal().string();
@@ -795,7 +819,11 @@ void Loader::loadSolver(const YAML::Node& solver_node, const YAML::Node& contact
   stack.solver = buildAt(solver_map, "solver", [&] { return plugin.build(params); });
   if (const std::string why = stack.solver->whyNotApplicable(*stack.program); !why.empty())
     fail(solver_map, "solver.type", "solver '" + type + "' cannot take this stack: " + why);
-  stack.solver->setup(*stack.program);
+  try {
+    stack.solver->setup(*stack.program);
+  } catch (const std::exception& e) {  // (a term that cannot be evaluated at the solver's test points)
+    fail(solver_map, "solver", "solver '" + type + "' cannot be set up for this stack: " + e.what());
+  }
   stack.solver_type = type;
   const auto& all_contacts = stack.program->contacts();
   if (std::any_of(all_contacts.begin(), all_contacts.end(),

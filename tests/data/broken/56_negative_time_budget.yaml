@@ -1,0 +1,6 @@
+# expect: 6:48: solver.time_budget_us: must be ≥ 0.000000, got -5.000000
+contacts:
+  - {name: foot, type: polygon, position: [0, 0, 0], rectangle: [0.2, 0.1], friction: 0.7}
+objectives:
+  - {type: force_norm}
+solver: {type: interior_point, time_budget_us: -5}

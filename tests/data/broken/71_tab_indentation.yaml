@@ -1,0 +1,5 @@
+# expect: 3:2: YAML syntax: illegal block entry
+contacts:
+	- {name: foot, type: polygon, position: [0, 0, 0], rectangle: [0.2, 0.1], friction: 0.7}
+objectives:
+  - {type: force_norm}

@@ -1,0 +1,2 @@
+# expect: the config is empty
+
