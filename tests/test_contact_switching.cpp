@@ -294,7 +294,7 @@ TEST(ContactSwitching, AManagedContactCarriesExactlyTheImposedForceAndTheRestBal
 
   auto error = [&](const std::string& contact) { return test::stackErrorOf(feetAnd(contact), registries); };
   EXPECT_NE(error("  - {name: pad, type: polygon, position: [0.3, 0, 0.9], rectangle: [0.1, 0.1], friction: 0.5, managed: true}\n")
-                .find("contacts[2] (pad).managed: only a point contact can be managed"),
+                .find("contacts[2] (pad).managed: only a point-like contact (one force, no other variables) can be managed"),
             std::string::npos);
   EXPECT_NE(error("  - {name: hand, type: point, position: [0.3, 0, 0.9], friction: 0.5, managed: true, ramp_time: 0.1}\n")
                 .find("a managed contact is not switchable"),

@@ -241,8 +241,8 @@ class Loader {
   void loadPlugins(const YAML::Node& plugins, std::ostream& description);
   void loadStackKeys(const YAML::Node& root, Stack& stack, std::ostream& description);
   void loadContact(const YAML::Node& node, size_t i, Stack& stack, Staged& staged);
-  ContactCommon contactCommon(const YAML::Node& node, const std::string& path, const std::string& type, Params& params,
-                              Stack& stack, Staged& staged);
+  ContactCommon contactCommon(const YAML::Node& node, const std::string& path, Params& params, Stack& stack,
+                              Staged& staged);
   void loadTerm(const YAML::Node& node, size_t i, Staged& staged);
   void loadSolver(const YAML::Node& solver_node, const YAML::Node& contacts, Stack& stack, Staged& staged);
   void describeProgram(const Stack& stack, std::ostream& description) const;
@@ -707,8 +707,13 @@ void Loader::loadContact(const YAML::Node& node, size_t i, Stack& stack, Staged&
   Params params = readParamsExcept(node, specs, path, [](const std::string& key, const YAML::Node& value) {
     return key == "offset" || (key == "effort_point" && value.IsMap()) || (key == "friction_model" && value.IsMap());
   });
-  const ContactCommon common = contactCommon(node, path, plugin.name, params, stack, staged);
+  const ContactCommon common = contactCommon(node, path, params, stack, staged);
   staged.models.push_back(buildAt(node, path, [&] { return plugin.build(common, params); }));
+  const ContactModel& model = staged.models.back();
+  if (common.managed && (model.numForces() != 1 || model.numVariables() != 3))
+    fail(node["managed"], path + ".managed",
+         "only a point-like contact (one force, no other variables) can be managed (its imposed force is "
+         "one 3D force), not a " + plugin.name + " contact");
 
   std::ostream& description = staged.description;
   description << "contact " << common.name << ": " << plugin.name << ", " << staged.models.back().numForces()
@@ -731,8 +736,8 @@ void Loader::loadContact(const YAML::Node& node, size_t i, Stack& stack, Staged&
 // The fields every contact shares, checked against each other and the robot
 // (a contact on a link gets its attachment in staged.attachments). Writes
 // back into `params` what the composed stack shows.
-ContactCommon Loader::contactCommon(const YAML::Node& node, const std::string& path, const std::string& type,
-                                    Params& params, Stack& stack, Staged& staged) {
+ContactCommon Loader::contactCommon(const YAML::Node& node, const std::string& path, Params& params, Stack& stack,
+                                    Staged& staged) {
   ContactCommon common;
   common.name = params.string("name");
   if (common.name.find_first_of(",\"\n\r") != std::string::npos)
@@ -772,8 +777,6 @@ ContactCommon Loader::contactCommon(const YAML::Node& node, const std::string& p
   common.managed = params.boolean("managed");
   if (common.managed && common.switchable)
     fail(node["managed"], path + ".managed", "a managed contact is not switchable: impose a zero force to release it");
-  if (common.managed && type != "point")
-    fail(node["managed"], path + ".managed", "only a point contact can be managed (its imposed force is one 3D force), not a " + type + " contact");
   if (params.has("effort_point")) common.effort_point = params.vec3("effort_point");
   if (node["effort_point"] && node["effort_point"].IsMap()) {
     if (staged.attachments.empty() || !params.has("link"))
