@@ -20,6 +20,22 @@
 #include "interior_point.hpp"
 
 namespace forcedist::plugins::interior_point {
+namespace {
+
+/// Writes the polish's Jacobian only on the rounds that factor it (the chord
+/// reuses the last one).
+struct JacobianWriter {
+  MatrixXd& J;
+  bool factor;
+  void set(int i, int j, double v) const {
+    if (factor) J(i, j) = v;
+  }
+  void add(int i, int j, double v) const {
+    if (factor) J(i, j) += v;
+  }
+};
+
+}  // namespace
 
 // Returns whether a polished answer was kept (it is then best_ and it_).
 bool InteriorPointSolver::polishActiveSet(const Program& program, Clock::time_point start) {
@@ -163,16 +179,10 @@ int InteriorPointSolver::polishStart() {
 // Jacobian J when `factor`): stationarity ∇φ̃(x) + Aᵀy + Σ g_l z_l − Σ Dᵀ z_j,
 // A x − b, the active rows, then the cones (polishCones).
 void InteriorPointSolver::polishResidual(int N, bool factor) {
-  MatrixXd& J = polish_jacobian_;
   VectorXd& F = polish_residual_;
   const VectorXd& u = polish_unknowns_;
-  auto setJ = [&](int i, int j, double v) {
-    if (factor) J(i, j) = v;
-  };
-  auto addJ = [&](int i, int j, double v) {
-    if (factor) J(i, j) += v;
-  };
-  if (factor) J.topLeftCorner(N, N).setZero();
+  const JacobianWriter J{polish_jacobian_, factor};
+  if (factor) polish_jacobian_.topLeftCorner(N, N).setZero();
   F.head(N).setZero();
   const auto x = u.head(n_);
   const auto y = u.segment(n_, m_);
@@ -186,12 +196,12 @@ void InteriorPointSolver::polishResidual(int N, bool factor) {
       const int gr = b.vars[r];
       for (int c = 0; c < nb; ++c) {
         const double h = hessian_scale * hessian_[bi](r, c);
-        setJ(gr, b.vars[c], h);
+        J.set(gr, b.vars[c], h);
         F[gr] += h * (x[b.vars[c]] - x0[b.vars[c]]);
       }
       for (int e = 0; e < m_; ++e) {
-        setJ(gr, n_ + e, b.At(r, e));
-        setJ(n_ + e, gr, b.At(r, e));
+        J.set(gr, n_ + e, b.At(r, e));
+        J.set(n_ + e, gr, b.At(r, e));
         F[gr] += b.At(r, e) * y[e];
         F[n_ + e] += b.At(r, e) * x[gr];
       }
@@ -206,8 +216,8 @@ void InteriorPointSolver::polishResidual(int N, bool factor) {
     double gx = 0;
     for (size_t a = 0; a < row.positions.size(); ++a) {
       const int g = vars[row.positions[a]];
-      addJ(g, k, row.coefficients[a]);
-      addJ(k, g, row.coefficients[a]);
+      J.add(g, k, row.coefficients[a]);
+      J.add(k, g, row.coefficients[a]);
       F[g] += row.coefficients[a] * u[k];
       gx += row.coefficients[a] * x[g];
     }
@@ -219,15 +229,9 @@ void InteriorPointSolver::polishResidual(int N, bool factor) {
 // The cones' part of polishResidual, from unknown k on: an unloaded force's
 // −Dᵀ z and f = 0; a force on its boundary's −γ Dᵀ J D f and μ f_z − ||f_xy||.
 void InteriorPointSolver::polishCones(int k, bool factor) {
-  MatrixXd& J = polish_jacobian_;
   VectorXd& F = polish_residual_;
   const VectorXd& u = polish_unknowns_;
-  auto setJ = [&](int i, int j, double v) {
-    if (factor) J(i, j) = v;
-  };
-  auto addJ = [&](int i, int j, double v) {
-    if (factor) J(i, j) += v;
-  };
+  const JacobianWriter J{polish_jacobian_, factor};
   for (int j = 0; j < num_cones_; ++j) {
     const int o = cones_[j].offset;
     const double friction = cones_[j].friction;
@@ -236,11 +240,11 @@ void InteriorPointSolver::polishCones(int k, bool factor) {
       // Dᵀ v = (v1, v2, μ v0).
       const Vector3d z = u.segment<3>(k);
       F.segment<3>(o) -= Vector3d(z[1], z[2], friction * z[0]);
-      addJ(o, k + 1, -1.0);
-      addJ(o + 1, k + 2, -1.0);
-      addJ(o + 2, k, -friction);
+      J.add(o, k + 1, -1.0);
+      J.add(o + 1, k + 2, -1.0);
+      J.add(o + 2, k, -friction);
       for (int a = 0; a < 3; ++a) {
-        setJ(k + a, o + a, 1.0);
+        J.set(k + a, o + a, 1.0);
         F[k + a] = f[a];
       }
       k += 3;
@@ -249,15 +253,15 @@ void InteriorPointSolver::polishCones(int k, bool factor) {
       const double gamma = u[k];
       const double r = std::max(f.head<2>().norm(), 1e-300);
       F.segment<3>(o) += gamma * Vector3d(f.x(), f.y(), -friction * friction * f.z());
-      addJ(o, o, gamma);
-      addJ(o + 1, o + 1, gamma);
-      addJ(o + 2, o + 2, -gamma * friction * friction);
-      setJ(o, k, f.x());
-      setJ(o + 1, k, f.y());
-      setJ(o + 2, k, -friction * friction * f.z());
-      setJ(k, o, -f.x() / r);
-      setJ(k, o + 1, -f.y() / r);
-      setJ(k, o + 2, friction);
+      J.add(o, o, gamma);
+      J.add(o + 1, o + 1, gamma);
+      J.add(o + 2, o + 2, -gamma * friction * friction);
+      J.set(o, k, f.x());
+      J.set(o + 1, k, f.y());
+      J.set(o + 2, k, -friction * friction * f.z());
+      J.set(k, o, -f.x() / r);
+      J.set(k, o + 1, -f.y() / r);
+      J.set(k, o + 2, friction);
       F[k++] = friction * f.z() - r;
     }
   }
