@@ -30,11 +30,7 @@ inline std::string stackErrorOf(const std::string& yaml, Registries& registries)
 }
 
 /// Every parameter at its declared default (a plugin built as a config would build it).
-inline Params defaultParams(const std::vector<ParamSpec>& specs) {
-  Params params;
-  for (const ParamSpec& spec : specs) params.set(spec.name, spec.default_value);
-  return params;
-}
+inline Params defaultParams(const std::vector<ParamSpec>& specs) { return forcedist::defaultParams(specs); }
 
 /// Two 22 × 12 cm feet side by side 20 cm apart, ankles 8 cm above the soles:
 /// the `contacts:` entries of a stack's YAML (the list's key not included).

@@ -128,4 +128,10 @@ template const std::vector<Vector2d>& Params::get<std::vector<Vector2d>>(const s
 template const std::vector<std::string>& Params::get<std::vector<std::string>>(
     const std::string&) const;
 
+Params defaultParams(const std::vector<ParamSpec>& specs) {
+  Params params;
+  for (const ParamSpec& spec : specs) params.set(spec.name, spec.default_value);
+  return params;
+}
+
 }  // namespace forcedist

@@ -117,8 +117,7 @@ PluginReport checkSolverPlugin(const Registries& registries, const std::string& 
                                const ConformanceOptions& options) {
   PluginReport report{"solver", name, 0, {}, {}};
   const SolverPlugin& plugin = registries.solvers.get(name);
-  Params params;
-  for (const ParamSpec& spec : plugin.params) params.set(spec.name, spec.default_value);
+  const Params params = defaultParams(plugin.params);
   for (const std::string& contact_plugin : registries.contacts.names()) {
     std::string why_not;
     const auto pair = contactPair(registries.contacts.get(contact_plugin), why_not);

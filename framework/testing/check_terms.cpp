@@ -97,8 +97,7 @@ PluginReport checkTermPlugin(const Registries& registries, const std::string& na
                              const ConformanceOptions& options) {
   PluginReport report{"term", name, 0, {}, {}};
   const TermPlugin& plugin = registries.objectives.get(name);
-  Params params;
-  for (const ParamSpec& spec : plugin.params) params.set(spec.name, spec.default_value);
+  const Params params = defaultParams(plugin.params);
   for (const std::string& contact_plugin : registries.contacts.names()) {
     const std::string fixture = "two " + contact_plugin + " contacts";
     std::string why_not;

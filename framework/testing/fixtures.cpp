@@ -7,8 +7,7 @@
 namespace forcedist::conformance {
 
 std::optional<std::vector<ContactModel>> contactPair(const ContactPlugin& plugin, std::string& why_not) {
-  Params params;
-  for (const ParamSpec& spec : plugin.params) params.set(spec.name, spec.default_value);
+  const Params params = defaultParams(plugin.params);
   std::vector<ContactModel> pair;
   for (int i = 0; i < 2; ++i) {
     ContactCommon common;

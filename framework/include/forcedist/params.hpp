@@ -67,4 +67,8 @@ class Params {
   std::map<std::string, ParamValue> values_;
 };
 
+/// Every parameter at its default (unset where there is none): what a plugin
+/// gets when nothing is configured.
+Params defaultParams(const std::vector<ParamSpec>& specs);
+
 }  // namespace forcedist
