@@ -88,7 +88,7 @@ class BrokenTerm final : public ObjectiveTerm {
 };
 
 /// interior_point's answer, spoiled in one way.
-enum class WrongAnswer { zero_forces, calls_feasible_infeasible, calls_pulling_optimal, not_the_optimum };
+enum class WrongAnswer { zero_forces, calls_feasible_infeasible, calls_pulling_optimal, not_the_optimum, gives_up };
 
 class BrokenSolver final : public Solver {
  public:
@@ -107,6 +107,9 @@ class BrokenSolver final : public Solver {
         break;
       case WrongAnswer::calls_pulling_optimal:
         if (s.status == Status::infeasible) s.status = Status::optimal, s.has_certificate = false;
+        break;
+      case WrongAnswer::gives_up:
+        s.status = Status::numerical_error;
         break;
       case WrongAnswer::not_the_optimum:
         // Every force's shear grown by 5 %: the wrench is missed a little and the KKT conditions a lot.
@@ -179,6 +182,7 @@ TEST(Conformance, ASolverWithAWrongAnswerFails) {
       {WrongAnswer::calls_feasible_infeasible, "called infeasible"},
       {WrongAnswer::calls_pulling_optimal, "pulling wrench 0: answered optimal"},
       {WrongAnswer::not_the_optimum, "KKT residual"},
+      {WrongAnswer::gives_up, "feasible wrench 0: numerical_error"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.caught_by);

@@ -57,9 +57,9 @@ void checkFeasible(Fixture& f, const ConformanceOptions& options, PluginReport& 
     std::ostringstream where;
     where << f.name << ", feasible wrench " << trial << ": ";
     report.checks += 3;
-    if (!isFeasible(status)) {
-      if (status == Status::infeasible) report.failures.push_back(where.str() + "called infeasible (" + s.reason + ")");
-      else report.skipped.push_back(where.str() + toString(status) + " (" + s.reason + ")");
+    if (!isFeasible(status)) {  // (the wrench was made from admissible forces)
+      report.failures.push_back(where.str() + (status == Status::infeasible ? "called infeasible" : toString(status)) +
+                                " (" + s.reason + ")");
       continue;
     }
     const double load = std::max(1.0, w.force.norm());

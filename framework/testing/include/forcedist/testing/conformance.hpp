@@ -13,11 +13,11 @@
 //             kind the term binds to (vertex forces, points, a variable CoP);
 //             terms that need a robot are skipped (tests/test_objectives.cpp
 //             checks the built-in one on the bundled humanoid)
-//   solvers   random feasible wrenches: an `optimal` answer balances the
-//             wrench, keeps the cones and passes the independent KKT check
-//             (certificates.hpp), and is no worse than the point the wrench
-//             was made from; pulling wrenches are never answered feasible,
-//             and a certificate, when given, verifies
+//   solvers   random feasible wrenches: each is solved; a feasible answer
+//             balances the wrench and keeps the cones; an `optimal` one passes
+//             the independent KKT check (certificates.hpp) and is no worse
+//             than the point the wrench was made from. Pulling wrenches are
+//             never answered feasible, and a certificate, when given, verifies
 //
 // `forcedist conformance [--load LIB]` runs it from the command line.
 #include <memory>
