@@ -118,13 +118,10 @@ PluginReport checkSolverPlugin(const Registries& registries, const std::string& 
   PluginReport report{"solver", name, 0, {}, {}};
   const SolverPlugin& plugin = registries.solvers.get(name);
   const Params params = defaultParams(plugin.params);
-  for (const std::string& contact_plugin : registries.contacts.names()) {
-    std::string why_not;
-    const auto pair = contactPair(registries.contacts.get(contact_plugin), why_not);
-    if (!pair) continue;
+  for (const ContactFixture& fixture : contactFixtures(registries)) {
     Fixture f;
-    f.name = "two " + contact_plugin + " contacts";
-    f.program = std::make_unique<Program>(*pair, std::vector<TermItem>{forceNormItem()});
+    f.name = fixture.name;
+    f.program = std::make_unique<Program>(fixture.contacts, std::vector<TermItem>{forceNormItem()});
     try {
       f.solver = plugin.build(params);
     } catch (const std::exception& e) {

@@ -98,11 +98,8 @@ PluginReport checkTermPlugin(const Registries& registries, const std::string& na
   PluginReport report{"term", name, 0, {}, {}};
   const TermPlugin& plugin = registries.objectives.get(name);
   const Params params = defaultParams(plugin.params);
-  for (const std::string& contact_plugin : registries.contacts.names()) {
-    const std::string fixture = "two " + contact_plugin + " contacts";
-    std::string why_not;
-    const auto pair = contactPair(registries.contacts.get(contact_plugin), why_not);
-    if (!pair) continue;  // (the contact plugin's own report says why)
+  for (const ContactFixture& contact_fixture : contactFixtures(registries)) {
+    const std::string& fixture = contact_fixture.name;
     std::shared_ptr<ObjectiveTerm> term;
     try {
       term = plugin.build(params);
@@ -116,7 +113,7 @@ PluginReport checkTermPlugin(const Registries& registries, const std::string& na
     }
     std::unique_ptr<Program> program;
     try {
-      program = std::make_unique<Program>(*pair, std::vector<TermItem>{{name, name, 1.0, term}});
+      program = std::make_unique<Program>(contact_fixture.contacts, std::vector<TermItem>{{name, name, 1.0, term}});
     } catch (const TermBindError& e) {
       // A term that does not take these contacts says so with the field to fix.
       if (e.field().empty())

@@ -35,6 +35,16 @@ std::optional<std::vector<ContactModel>> contactPair(const ContactPlugin& plugin
   return pair;
 }
 
+std::vector<ContactFixture> contactFixtures(const Registries& registries) {
+  std::vector<ContactFixture> fixtures;
+  for (const std::string& name : registries.contacts.names()) {
+    std::string why_not;
+    if (auto pair = contactPair(registries.contacts.get(name), why_not))
+      fixtures.push_back({"two " + name + " contacts", std::move(*pair)});
+  }
+  return fixtures;
+}
+
 namespace {
 
 class ForceNorm final : public ObjectiveTerm {

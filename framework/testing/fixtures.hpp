@@ -16,6 +16,14 @@ namespace forcedist::conformance {
 /// defaults (a `rectangle` parameter is given a foot's size).
 std::optional<std::vector<ContactModel>> contactPair(const ContactPlugin& plugin, std::string& why_not);
 
+/// Every contact plugin's pair that can be built, named "two <plugin> contacts"
+/// (a plugin that cannot be built is left out: its own report says why).
+struct ContactFixture {
+  std::string name;
+  std::vector<ContactModel> contacts;
+};
+std::vector<ContactFixture> contactFixtures(const Registries& registries);
+
 /// Σ ||f||² over every force of every contact (extras untouched): the kit's
 /// objective for solvers, independent of the term plugins.
 TermItem forceNormItem();
