@@ -12,17 +12,21 @@ namespace {
 // yaw of an ankle), as controllers that penalise them unequally do.
 // Foot CoPs (surface): τ = (c − a) × f + n_z ẑ with the CoP c a variable
 // (paper eq. 11): bilinear, so τᵀWτ is not convex.
-class AnkleEffort final : public ObjectiveTerm {
+struct SurfaceBlock {
+  int offset = 0;
+  Vector3d effort_point;
+};
+
+class AnkleEffortBinding final : public TermBinding {
  public:
-  AnkleEffort(std::vector<std::string> names, const Vector3d& axis_weights)
-      : names_(std::move(names)), weights_(axis_weights) {}
+  AnkleEffortBinding(const Vector3d& weights, SquaredMaps blocks, std::vector<SurfaceBlock> surfaces)
+      : weights_(weights), blocks_(std::move(blocks)), surfaces_(std::move(surfaces)) {}
   bool isQuadratic() const override { return surfaces_.empty(); }
-  bool hessianPattern(HessianPattern& entries) const override {
+  void hessianPattern(HessianPattern& entries) const override {
     blocks_.addPattern(entries);
     for (const SurfaceBlock& b : surfaces_)  // [f | cop_x cop_y n_z], all coupled
       for (int r = 0; r < 6; ++r)
         for (int c = 0; c <= r; ++c) entries.emplace_back(b.offset + r, b.offset + c);
-    return true;
   }
   bool isConvex() const override { return surfaces_.empty(); }
   std::optional<EffortForm> effortForm() const override {
@@ -31,36 +35,7 @@ class AnkleEffort final : public ObjectiveTerm {
   }
 
  protected:
-  void doBind(TermBinder& binder) override {
-    const std::vector<int> chosen =
-        selectContacts(binder, names_, [](const ContactModel& c) { return c.effortPoint().has_value(); });
-    if (chosen.empty())
-      throw ParamError("contacts", "no contact has an effort_point, so ankle_effort has nothing to penalise");
-    for (int index : chosen) {
-      const ContactModel& contact = binder.contacts()[index];
-      if (!contact.effortPoint())
-        throw ParamError("contacts", "contact '" + contact.name() + "' has no effort_point");
-      if (const ContactExtras::CopVariables* cop = contact.copVariables()) {
-        // Read as [f | cop_x cop_y n_z] (the surface contact's layout).
-        if (cop->x != 3 || cop->y != 4 || cop->normal_moment != 5 || contact.numVariables() != 6)
-          throw ParamError("contacts", "contact '" + contact.name() + "' keeps its CoP variables in another layout "
-                                       "than [force | cop_x cop_y normal_moment]; ankle_effort reads that one");
-        surfaces_.push_back(SurfaceBlock{binder.useContactForces(index), *contact.effortPoint()});
-        continue;
-      }
-      if (!contact.extras().variables.empty())
-        throw ParamError("contacts", "contact '" + contact.name() + "' is a " + contact.type() +
-                                         " contact with extra variables; ankle_effort knows polygon, point and surface");
-      const int offset = binder.useContactForces(index);
-      SquaredMaps::Map Q(3, 3 * contact.numForces());
-      for (int j = 0; j < contact.numForces(); ++j)
-        Q.block<3, 3>(0, 3 * j) = skew(contact.forcePoints()[j] - *contact.effortPoint());
-      blocks_.add(offset, weights_.cwiseSqrt().asDiagonal() * Q);  // W^½ Q
-    }
-  }
-
-  bool doEval(const VectorXd& x, double& value, VectorXd* gradient,
-              MatrixXd* hessian) const override {
+  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian, TermWorkspace*) const override {
     value = 0;
     if (gradient) gradient->setZero();
     if (hessian) hessian->setZero();
@@ -96,14 +71,51 @@ class AnkleEffort final : public ObjectiveTerm {
   }
 
  private:
-  struct SurfaceBlock {
-    int offset = 0;
-    Vector3d effort_point;
-  };
-  std::vector<std::string> names_;
   Vector3d weights_;
   SquaredMaps blocks_;  // polygon and point contacts: ‖W^½ Q f‖²
   std::vector<SurfaceBlock> surfaces_;
+};
+
+class AnkleEffort final : public ObjectiveTerm {
+ public:
+  AnkleEffort(std::vector<std::string> names, const Vector3d& axis_weights)
+      : names_(std::move(names)), weights_(axis_weights) {}
+
+ protected:
+  std::shared_ptr<TermBinding> doBind(TermBinder& binder) const override {
+    SquaredMaps blocks;
+    std::vector<SurfaceBlock> surfaces;
+    const std::vector<int> chosen =
+        selectContacts(binder, names_, [](const ContactModel& c) { return c.effortPoint().has_value(); });
+    if (chosen.empty())
+      throw ParamError("contacts", "no contact has an effort_point, so ankle_effort has nothing to penalise");
+    for (int index : chosen) {
+      const ContactModel& contact = binder.contacts()[index];
+      if (!contact.effortPoint())
+        throw ParamError("contacts", "contact '" + contact.name() + "' has no effort_point");
+      if (const ContactExtras::CopVariables* cop = contact.copVariables()) {
+        // Read as [f | cop_x cop_y n_z] (the surface contact's layout).
+        if (cop->x != 3 || cop->y != 4 || cop->normal_moment != 5 || contact.numVariables() != 6)
+          throw ParamError("contacts", "contact '" + contact.name() + "' keeps its CoP variables in another layout "
+                                       "than [force | cop_x cop_y normal_moment]; ankle_effort reads that one");
+        surfaces.push_back(SurfaceBlock{binder.useContactForces(index), *contact.effortPoint()});
+        continue;
+      }
+      if (!contact.extras().variables.empty())
+        throw ParamError("contacts", "contact '" + contact.name() + "' is a " + contact.type() +
+                                         " contact with extra variables; ankle_effort knows polygon, point and surface");
+      const int offset = binder.useContactForces(index);
+      SquaredMaps::Map Q(3, 3 * contact.numForces());
+      for (int j = 0; j < contact.numForces(); ++j)
+        Q.block<3, 3>(0, 3 * j) = skew(contact.forcePoints()[j] - *contact.effortPoint());
+      blocks.add(offset, weights_.cwiseSqrt().asDiagonal() * Q);  // W^½ Q
+    }
+    return std::make_shared<AnkleEffortBinding>(weights_, std::move(blocks), std::move(surfaces));
+  }
+
+ private:
+  std::vector<std::string> names_;
+  Vector3d weights_;
 };
 
 }  // namespace

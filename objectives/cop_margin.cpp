@@ -68,46 +68,19 @@ struct Surface {
   std::vector<Edge> edges;
 };
 
-class CopMargin final : public ObjectiveTerm {
- public:
-  struct Rates {
-    double rho0, rho1, r0, r1, load_epsilon;
-  };
-  CopMargin(Rates rates, std::vector<std::string> names) : k_(rates), names_(std::move(names)) {}
+struct MarginRates {
+  double rho0, rho1, r0, r1, load_epsilon;
+};
 
- protected:
-  void doBind(TermBinder& binder) override {
-    const std::vector<int> chosen = selectContacts(
-        binder, names_, [](const ContactModel& c) { return c.hasVertexForces() || hasCopVariable(c); });
-    if (chosen.empty())
-      throw ParamError("contacts", "no polygon or surface contact, so cop_margin has no CoP to keep inside");
-    for (int index : chosen) {
-      const ContactModel& contact = binder.contacts()[index];
-      if (hasCopVariable(contact)) {
-        bindSurface(binder, index);
-        continue;
-      }
-      if (!contact.hasVertexForces())
-        throw ParamError("contacts", "contact '" + contact.name() + "' is a " + contact.type() +
-                                         " contact; cop_margin needs a polygon contact (forces at its vertices) "
-                                         "or a surface contact (a CoP variable)");
-      Block b;
-      b.forces = binder.useContactForces(index);
-      b.vertices = contact.numForces();
-      b.f_min = binder.addAuxiliary(contact.name() + ".f_min");
-      b.F_max = binder.addAuxiliary(contact.name() + ".F_max");
-      for (int j = 0; j < b.vertices; ++j) {
-        // f_min − fz_j ≤ 0
-        binder.addLinearConstraint({b.f_min, b.forces + 3 * j + 2}, {1.0, -1.0},
-                                   ConstraintSense::less_equal, 0.0);
-        // fz_j + fz_{j+1} − F_max ≤ 0 (the polygon's vertex order is its adjacency)
-        const int next = (j + 1) % b.vertices;
-        binder.addLinearConstraint({b.forces + 3 * j + 2, b.forces + 3 * next + 2, b.F_max},
-                                   {1.0, 1.0, -1.0}, ConstraintSense::less_equal, 0.0);
-      }
-      blocks_.push_back(b);
-    }
-  }
+/// A polygon contact's vertex forces and the term's f_min, F_max for it (local indices).
+struct Block {
+  int forces = 0, vertices = 0, f_min = 0, F_max = 0;
+};
+
+class CopMarginBinding final : public TermBinding {
+ public:
+  CopMarginBinding(MarginRates rates, std::vector<Block> blocks, std::vector<Surface> surfaces)
+      : k_(rates), blocks_(std::move(blocks)), surfaces_(std::move(surfaces)) {}
 
   // f_min just below the smallest vertex force, F_max just above the largest
   // edge force: where both penalties are moderate and their constraints slack.
@@ -130,7 +103,7 @@ class CopMargin final : public ObjectiveTerm {
 
   // Per polygon: f_min alone; F_max with every vertex's fz, and the fz's with
   // each other (the perspective's rank-one block). Per surface: its fz and CoP.
-  bool hessianPattern(HessianPattern& entries) const override {
+  void hessianPattern(HessianPattern& entries) const override {
     for (const Block& b : blocks_) {
       entries.emplace_back(b.f_min, b.f_min);
       entries.emplace_back(b.F_max, b.F_max);
@@ -144,32 +117,9 @@ class CopMargin final : public ObjectiveTerm {
       for (int r : v)
         for (int c : v) entries.emplace_back(r, c);
     }
-    return true;
   }
 
-  void bindSurface(TermBinder& binder, int index) {
-    const ContactModel& contact = binder.contacts()[index];
-    const int first = binder.useContactForces(index);
-    Surface b;
-    const ContactExtras::CopVariables& cop = *contact.copVariables();
-    b.fz = first + 2;  // the CoP's one force
-    b.cop_x = first + cop.x;
-    b.cop_y = first + cop.y;
-    const std::vector<Vector2d>& v = contact.polygon()->vertices();
-    const int m = static_cast<int>(v.size());
-    for (int k = 0; k < m; ++k) {
-      const Vector2d along = v[(k + 1) % m] - v[k];
-      Surface::Edge e;
-      e.normal = Vector2d(along.y(), -along.x()).normalized();  // outward: vertices are CCW
-      e.offset = e.normal.dot(v[k]);
-      double width = 0;
-      for (const Vector2d& p : v) width = std::max(width, e.offset - e.normal.dot(p));
-      e.rate = k_.r1 / width;
-      b.edges.push_back(e);
-    }
-    surfaces_.push_back(std::move(b));
-  }
-
+ protected:
   // ρ1 ℓ Σ_e e(t_e), t_e = (r1 / w_e)(n_e · c − n_e · v_e), ℓ = fz + ε.
   bool evalSurface(const Surface& b, const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian) const {
     const double load = x[b.fz] + k_.load_epsilon;
@@ -196,8 +146,7 @@ class CopMargin final : public ObjectiveTerm {
     return true;
   }
 
-  bool doEval(const VectorXd& x, double& value, VectorXd* gradient,
-              MatrixXd* hessian) const override {
+  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian, TermWorkspace*) const override {
     value = 0;
     if (gradient) gradient->setZero();
     if (hessian) hessian->setZero();
@@ -238,14 +187,78 @@ class CopMargin final : public ObjectiveTerm {
   }
 
  private:
-  struct Block {
-    int forces = 0, vertices = 0, f_min = 0, F_max = 0;
-  };
-
-  Rates k_;
-  std::vector<std::string> names_;
+  MarginRates k_;
   std::vector<Block> blocks_;
   std::vector<Surface> surfaces_;
+};
+
+class CopMargin final : public ObjectiveTerm {
+ public:
+  CopMargin(MarginRates rates, std::vector<std::string> names) : k_(rates), names_(std::move(names)) {}
+
+ protected:
+  std::shared_ptr<TermBinding> doBind(TermBinder& binder) const override {
+    std::vector<Block> blocks;
+    std::vector<Surface> surfaces;
+    const std::vector<int> chosen = selectContacts(
+        binder, names_, [](const ContactModel& c) { return c.hasVertexForces() || hasCopVariable(c); });
+    if (chosen.empty())
+      throw ParamError("contacts", "no polygon or surface contact, so cop_margin has no CoP to keep inside");
+    for (int index : chosen) {
+      const ContactModel& contact = binder.contacts()[index];
+      if (hasCopVariable(contact)) {
+        surfaces.push_back(bindSurface(binder, index));
+        continue;
+      }
+      if (!contact.hasVertexForces())
+        throw ParamError("contacts", "contact '" + contact.name() + "' is a " + contact.type() +
+                                         " contact; cop_margin needs a polygon contact (forces at its vertices) "
+                                         "or a surface contact (a CoP variable)");
+      Block b;
+      b.forces = binder.useContactForces(index);
+      b.vertices = contact.numForces();
+      b.f_min = binder.addAuxiliary(contact.name() + ".f_min");
+      b.F_max = binder.addAuxiliary(contact.name() + ".F_max");
+      for (int j = 0; j < b.vertices; ++j) {
+        // f_min − fz_j ≤ 0
+        binder.addLinearConstraint({b.f_min, b.forces + 3 * j + 2}, {1.0, -1.0},
+                                   ConstraintSense::less_equal, 0.0);
+        // fz_j + fz_{j+1} − F_max ≤ 0 (the polygon's vertex order is its adjacency)
+        const int next = (j + 1) % b.vertices;
+        binder.addLinearConstraint({b.forces + 3 * j + 2, b.forces + 3 * next + 2, b.F_max},
+                                   {1.0, 1.0, -1.0}, ConstraintSense::less_equal, 0.0);
+      }
+      blocks.push_back(b);
+    }
+    return std::make_shared<CopMarginBinding>(k_, std::move(blocks), std::move(surfaces));
+  }
+
+ private:
+  Surface bindSurface(TermBinder& binder, int index) const {
+    const ContactModel& contact = binder.contacts()[index];
+    const int first = binder.useContactForces(index);
+    Surface b;
+    const ContactExtras::CopVariables& cop = *contact.copVariables();
+    b.fz = first + 2;  // the CoP's one force
+    b.cop_x = first + cop.x;
+    b.cop_y = first + cop.y;
+    const std::vector<Vector2d>& v = contact.polygon()->vertices();
+    const int m = static_cast<int>(v.size());
+    for (int k = 0; k < m; ++k) {
+      const Vector2d along = v[(k + 1) % m] - v[k];
+      Surface::Edge e;
+      e.normal = Vector2d(along.y(), -along.x()).normalized();  // outward: vertices are CCW
+      e.offset = e.normal.dot(v[k]);
+      double width = 0;
+      for (const Vector2d& p : v) width = std::max(width, e.offset - e.normal.dot(p));
+      e.rate = k_.r1 / width;
+      b.edges.push_back(e);
+    }
+    return b;
+  }
+
+  MarginRates k_;
+  std::vector<std::string> names_;
 };
 
 }  // namespace
@@ -275,7 +288,7 @@ TermPlugin copMarginPlugin() {
       contactsParam("every polygon and surface contact"),
   };
   plugin.build = [](const Params& params) {
-    CopMargin::Rates k;
+    MarginRates k;
     k.rho1 = params.number("rho1");
     k.r1 = params.number("r1");
     k.rho0 = params.has("rho0") ? params.number("rho0") : k.rho1 * params.number("foot_load");

@@ -29,31 +29,14 @@ Vector2d centroidOf(const ConvexPolygon& polygon) {
   return sum / (3 * twice_area);
 }
 
-class CopTracking final : public ObjectiveTerm {
+class CopTrackingBinding final : public TermBinding {
  public:
-  CopTracking(std::vector<std::string> names, std::optional<Vector2d> point) : names_(std::move(names)), point_(point) {}
+  explicit CopTrackingBinding(SquaredMaps blocks) : blocks_(std::move(blocks)) {}
   bool isQuadratic() const override { return true; }
+  void hessianPattern(HessianPattern& entries) const override { blocks_.addPattern(entries); }
 
  protected:
-  void doBind(TermBinder& binder) override {
-    const std::vector<int> chosen = selectContacts(binder, names_, [](const ContactModel& c) { return c.hasVertexForces(); });
-    if (chosen.empty()) throw ParamError("contacts", "no polygon contact, so cop_tracking has no CoP to move");
-    for (int index : chosen) {
-      const ContactModel& contact = binder.contacts()[static_cast<size_t>(index)];
-      if (!contact.hasVertexForces())
-        throw ParamError("contacts", "contact '" + contact.name() + "' is a " + contact.type() +
-                                         " contact; cop_tracking needs a polygon contact (forces at its vertices)");
-      const Vector2d target = point_ ? *point_ : centroidOf(*contact.polygon());
-      const int offset = binder.useContactForces(index);
-      // The load-weighted offset Σ_j fz_j (p_j − c) = G v over the contact's variables v.
-      SquaredMaps::Map G = SquaredMaps::Map::Zero(2, contact.numVariables());
-      for (int j = 0; j < contact.numForces(); ++j)
-        G.col(3 * j + 2) = contact.forcePoints()[static_cast<size_t>(j)].head<2>() - target;
-      blocks_.add(offset, std::move(G));
-    }
-  }
-
-  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian) const override {
+  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian, TermWorkspace*) const override {
     value = 0;
     if (gradient) gradient->setZero();
     if (hessian) hessian->setZero();
@@ -62,9 +45,37 @@ class CopTracking final : public ObjectiveTerm {
   }
 
  private:
+  SquaredMaps blocks_;
+};
+
+class CopTracking final : public ObjectiveTerm {
+ public:
+  CopTracking(std::vector<std::string> names, std::optional<Vector2d> point) : names_(std::move(names)), point_(point) {}
+
+ protected:
+  std::shared_ptr<TermBinding> doBind(TermBinder& binder) const override {
+    const std::vector<int> chosen = selectContacts(binder, names_, [](const ContactModel& c) { return c.hasVertexForces(); });
+    if (chosen.empty()) throw ParamError("contacts", "no polygon contact, so cop_tracking has no CoP to move");
+    SquaredMaps blocks;
+    for (int index : chosen) {
+      const ContactModel& contact = binder.contacts()[static_cast<size_t>(index)];
+      if (!contact.hasVertexForces())
+        throw ParamError("contacts", "contact '" + contact.name() + "' is a " + contact.type() +
+                                         " contact; cop_tracking needs a polygon contact (forces at its vertices)");
+      const Vector2d target = point_ ? *point_ : centroidOf(*contact.polygon());
+      const ContactSlice slice = binder.bindContact(index);
+      // The load-weighted offset Σ_j fz_j (p_j − c) = G v over the contact's variables v.
+      SquaredMaps::Map G = SquaredMaps::Map::Zero(2, slice.size());
+      for (int j = 0; j < slice.num_forces; ++j)
+        G.col(slice.force(j) - slice.offset + 2) = contact.forcePoints()[static_cast<size_t>(j)].head<2>() - target;
+      blocks.add(slice.offset, std::move(G));
+    }
+    return std::make_shared<CopTrackingBinding>(std::move(blocks));
+  }
+
+ private:
   std::vector<std::string> names_;
   std::optional<Vector2d> point_;
-  SquaredMaps blocks_;
 };
 
 }  // namespace

@@ -4,24 +4,18 @@
 namespace forcedist::objectives {
 namespace {
 
-class ForceNorm final : public ObjectiveTerm {
+/// Σ w_axis f_axis² over the bound contacts' force components (local x, y, z
+/// of each force); a contact's extras (CoP, normal moment) are not forces.
+class ForceNormBinding final : public TermBinding {
  public:
-  ForceNorm(std::vector<std::string> names, const Vector3d& axis_weights) : names_(std::move(names)), weights_(axis_weights) {}
+  ForceNormBinding(std::vector<int> forces, const Vector3d& weights) : forces_(std::move(forces)), weights_(weights) {}
   bool isQuadratic() const override { return true; }
-
- protected:
-  void doBind(TermBinder& binder) override {
-    for (int index : selectContacts(binder, names_, [](const ContactModel&) { return true; })) {
-      const ContactModel& contact = binder.contacts()[index];
-      const int offset = binder.useContactForces(index);
-      for (int k = 0; k < 3 * contact.numForces(); ++k) forces_.push_back(offset + k);
-    }
+  void hessianPattern(HessianPattern& entries) const override {
+    for (int i : forces_) entries.emplace_back(i, i);
   }
 
-  bool doEval(const VectorXd& x, double& value, VectorXd* gradient,
-              MatrixXd* hessian) const override {
-    // Σ w_axis f_axis² over the force components (local x, y, z of each force);
-    // a contact's extras (CoP, normal moment) are not forces.
+ protected:
+  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian, TermWorkspace*) const override {
     value = 0;
     if (gradient) gradient->setZero();
     if (hessian) hessian->setZero();
@@ -36,9 +30,28 @@ class ForceNorm final : public ObjectiveTerm {
   }
 
  private:
+  std::vector<int> forces_;  // local indices, 3 per force (x, y, z)
+  Vector3d weights_;
+};
+
+class ForceNorm final : public ObjectiveTerm {
+ public:
+  ForceNorm(std::vector<std::string> names, const Vector3d& axis_weights) : names_(std::move(names)), weights_(axis_weights) {}
+
+ protected:
+  std::shared_ptr<TermBinding> doBind(TermBinder& binder) const override {
+    std::vector<int> forces;
+    for (int index : selectContacts(binder, names_, [](const ContactModel&) { return true; })) {
+      const ContactSlice slice = binder.bindContact(index);
+      for (int j = 0; j < slice.num_forces; ++j)
+        for (int a = 0; a < 3; ++a) forces.push_back(slice.force(j) + a);
+    }
+    return std::make_shared<ForceNormBinding>(std::move(forces), weights_);
+  }
+
+ private:
   std::vector<std::string> names_;
   Vector3d weights_;
-  std::vector<int> forces_;  // local indices, 3 per force (x, y, z)
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
 // Σ ‖f − f_prev‖² over the chosen contacts' forces (contact frames, N²):
-// the change from the previous instance's answer (Program::setPreviousAnswer;
+// the change from the previous instance's answer (Program::setPreviousAnswer,
+// read through the binding's workspace;
 // `forcedist solve`, the DDS node and Python set it after every feasible
 // instance), so that answers move smoothly from tick to tick. Before the
 // first answer f_prev is zero and the term acts as force_norm.
@@ -9,32 +10,35 @@
 namespace forcedist::objectives {
 namespace {
 
-class ForceRate final : public ObjectiveTerm {
- public:
-  explicit ForceRate(std::vector<std::string> names) : names_(std::move(names)) {}
-  bool isQuadratic() const override { return true; }
+/// The previous answer, copied in at each instance.
+struct PreviousForces final : TermWorkspace {
+  explicit PreviousForces(int n) : previous(VectorXd::Zero(n)) {}
+  VectorXd previous;
+};
 
-  void previousAnswerChanged(const VectorXd& x_local) noexcept override {
-    if (x_local.size() == previous_.size()) previous_ = x_local;
+class ForceRateBinding final : public TermBinding {
+ public:
+  ForceRateBinding(std::vector<int> forces, int local_size) : forces_(std::move(forces)), local_size_(local_size) {}
+  bool isQuadratic() const override { return true; }
+  void hessianPattern(HessianPattern& entries) const override {
+    for (int i : forces_) entries.emplace_back(i, i);
+  }
+  std::unique_ptr<TermWorkspace> makeWorkspace() const override { return std::make_unique<PreviousForces>(local_size_); }
+  void updateWorkspace(const TermInstance& instance, TermWorkspace& workspace) const noexcept override {
+    auto& previous = static_cast<PreviousForces&>(workspace).previous;
+    if (instance.previous.size() == previous.size()) previous = instance.previous;
   }
 
  protected:
-  void doBind(TermBinder& binder) override {
-    for (int index : selectContacts(binder, names_, [](const ContactModel&) { return true; })) {
-      const ContactModel& contact = binder.contacts()[static_cast<size_t>(index)];
-      const int offset = binder.useContactForces(index);
-      for (int k = 0; k < 3 * contact.numForces(); ++k) forces_.push_back(offset + k);
-    }
-    if (forces_.empty()) throw ParamError("contacts", "no contact left for force_rate");
-    previous_ = VectorXd::Zero(binder.localSize());
-  }
-
-  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian) const override {
+  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian,
+              TermWorkspace* workspace) const override {
+    if (!workspace) return false;
+    const VectorXd& previous = static_cast<const PreviousForces*>(workspace)->previous;
     value = 0;
     if (gradient) gradient->setZero();
     if (hessian) hessian->setZero();
     for (int i : forces_) {  // a contact's extras (CoP, normal moment) are not forces
-      const double change = x[i] - previous_[i];
+      const double change = x[i] - previous[i];
       value += change * change;
       if (gradient) (*gradient)[i] = 2 * change;
       if (hessian) (*hessian)(i, i) = 2;
@@ -43,9 +47,28 @@ class ForceRate final : public ObjectiveTerm {
   }
 
  private:
-  std::vector<std::string> names_;
   std::vector<int> forces_;  // local indices
-  VectorXd previous_;
+  int local_size_;
+};
+
+class ForceRate final : public ObjectiveTerm {
+ public:
+  explicit ForceRate(std::vector<std::string> names) : names_(std::move(names)) {}
+
+ protected:
+  std::shared_ptr<TermBinding> doBind(TermBinder& binder) const override {
+    std::vector<int> forces;
+    for (int index : selectContacts(binder, names_, [](const ContactModel&) { return true; })) {
+      const ContactSlice slice = binder.bindContact(index);
+      for (int j = 0; j < slice.num_forces; ++j)
+        for (int a = 0; a < 3; ++a) forces.push_back(slice.force(j) + a);
+    }
+    if (forces.empty()) throw ParamError("contacts", "no contact left for force_rate");
+    return std::make_shared<ForceRateBinding>(std::move(forces), binder.localSize());
+  }
+
+ private:
+  std::vector<std::string> names_;
 };
 
 }  // namespace

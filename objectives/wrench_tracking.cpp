@@ -13,15 +13,16 @@
 namespace forcedist::objectives {
 namespace {
 
-class WrenchTracking final : public ObjectiveTerm {
+class WrenchTrackingBinding final : public TermBinding {
  public:
-  WrenchTracking(double force_weight, double moment_weight) : weights_{force_weight, moment_weight} {}
+  WrenchTrackingBinding(const double (&weights)[2], int slack) : weights_{weights[0], weights[1]}, slack_(slack) {}
   bool isQuadratic() const override { return true; }
+  void hessianPattern(HessianPattern& entries) const override {
+    for (int k = 0; k < 6; ++k) entries.emplace_back(slack_ + k, slack_ + k);
+  }
 
  protected:
-  void doBind(TermBinder& binder) override { slack_ = binder.addWrenchSlack("unmet"); }
-
-  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian) const override {
+  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian, TermWorkspace*) const override {
     value = 0;
     if (gradient) gradient->setZero();
     if (hessian) hessian->setZero();
@@ -37,7 +38,20 @@ class WrenchTracking final : public ObjectiveTerm {
 
  private:
   double weights_[2];
-  int slack_ = 0;
+  int slack_;
+};
+
+class WrenchTracking final : public ObjectiveTerm {
+ public:
+  WrenchTracking(double force_weight, double moment_weight) : weights_{force_weight, moment_weight} {}
+
+ protected:
+  std::shared_ptr<TermBinding> doBind(TermBinder& binder) const override {
+    return std::make_shared<WrenchTrackingBinding>(weights_, binder.addWrenchSlack("unmet"));
+  }
+
+ private:
+  double weights_[2];
 };
 
 }  // namespace

@@ -40,22 +40,24 @@ bool anyFailureMentions(const conformance::PluginReport& report, const std::stri
 /// Σ fx² over every contact's forces, with one defect switched on.
 enum class Defect { none, wrong_gradient, false_convexity, false_quadratic, short_pattern };
 
-class BrokenTerm final : public ObjectiveTerm {
+class BrokenBinding final : public TermBinding {
  public:
-  explicit BrokenTerm(Defect defect) : defect_(defect) {}
+  BrokenBinding(Defect defect, std::vector<ContactSlice> slices) : defect_(defect), slices_(std::move(slices)) {}
   bool isQuadratic() const override { return defect_ != Defect::false_convexity; }
   bool isConvex() const override { return true; }
-  bool hessianPattern(HessianPattern& entries) const override {
-    if (defect_ != Defect::short_pattern) return false;
-    for (const ContactSlice& s : slices_) entries.emplace_back(s.force(0), s.force(0));  // misses the other forces
-    return true;
+  void hessianPattern(HessianPattern& entries) const override {
+    for (const ContactSlice& s : slices_)
+      for (int j = 0; j < (defect_ == Defect::short_pattern ? 1 : s.num_forces); ++j) {  // short: misses the other forces
+        const int k = s.force(j);
+        entries.emplace_back(k, k);
+        if (defect_ == Defect::short_pattern) continue;
+        entries.emplace_back(k + 1, k + 1);
+        entries.emplace_back(k, k + 1);
+      }
   }
 
  protected:
-  void doBind(TermBinder& binder) override {
-    for (size_t c = 0; c < binder.contacts().size(); ++c) slices_.push_back(binder.bindContact(static_cast<int>(c)));
-  }
-  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian) const override {
+  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian, TermWorkspace*) const override {
     value = 0;
     if (gradient) gradient->setZero();
     if (hessian) hessian->setZero();
@@ -85,6 +87,21 @@ class BrokenTerm final : public ObjectiveTerm {
  private:
   Defect defect_;
   std::vector<ContactSlice> slices_;
+};
+
+class BrokenTerm final : public ObjectiveTerm {
+ public:
+  explicit BrokenTerm(Defect defect) : defect_(defect) {}
+
+ protected:
+  std::shared_ptr<TermBinding> doBind(TermBinder& binder) const override {
+    std::vector<ContactSlice> slices;
+    for (size_t c = 0; c < binder.contacts().size(); ++c) slices.push_back(binder.bindContact(static_cast<int>(c)));
+    return std::make_shared<BrokenBinding>(defect_, std::move(slices));
+  }
+
+ private:
+  Defect defect_;
 };
 
 /// interior_point's answer, spoiled in one way.

@@ -75,8 +75,10 @@ TEST(ObjectiveConformance, EveryTermMatchesFiniteDifferences) {
     TermItem item{name, name, 1.0, plugin.build(defaults(plugin.params))};
     const std::unique_ptr<Program> owned = programOf(item, registries, rng);
     const Program& program = *owned;
-    const ObjectiveTerm& term = *program.terms()[0].term;
+    const TermBinding& term = *program.terms()[0].binding;
     ASSERT_GT(term.localSize(), 0);
+    Program::Workspace workspace = program.makeWorkspace();  // joint_torque's: the robot state above
+    program.refreshWorkspace(workspace);
     // Normal forces are drawn positive: a term may be defined only for
     // pushing contacts (cop_margin's perspective needs a positive load).
     std::vector<bool> is_normal(program.numVariables(), false);
@@ -85,7 +87,7 @@ TEST(ObjectiveConformance, EveryTermMatchesFiniteDifferences) {
     for (int trial = 0; trial < 20; ++trial) {
       VectorXd x(term.localSize());
       for (int i = 0; i < x.size(); ++i) x[i] = is_normal[indices[i]] ? std::abs(u(rng)) : u(rng);
-      const DerivativeReport r = checkDerivatives(term, x);
+      const DerivativeReport r = checkDerivatives(term, x, 1e-5, workspace.terms[0].get());
       ASSERT_TRUE(r.evaluated);
       EXPECT_TRUE(r.outputs_written);
       EXPECT_LT(r.gradient_error, 1e-7);
@@ -103,10 +105,13 @@ TEST(ObjectiveConformance, TermsRejectWrongSizes) {
     TermItem item{name, name, 1.0, plugin.build(defaults(plugin.params))};
     std::mt19937 rng(3);
     const std::unique_ptr<Program> program = programOf(item, registries, rng);
-    const ObjectiveTerm& term = *program->terms()[0].term;
+    const TermBinding& term = *program->terms()[0].binding;
+    Program::Workspace workspace = program->makeWorkspace();
+    program->refreshWorkspace(workspace);
     double value = 0;
+    EXPECT_TRUE(term.eval(VectorXd::Ones(term.localSize()), value, nullptr, nullptr, workspace.terms[0].get())) << name;
     VectorXd wrong(term.localSize() + 1);
-    EXPECT_FALSE(term.eval(wrong, value, nullptr, nullptr)) << name;
+    EXPECT_FALSE(term.eval(wrong, value, nullptr, nullptr, workspace.terms[0].get())) << name;
   }
 }
 
@@ -160,7 +165,7 @@ TEST(AnkleEffort, AxisWeightsWeighTheMomentAboutEachLocalAxis) {
   double value = 0;
   ASSERT_TRUE(program.evalObjective(x, ws, value, nullptr, nullptr));
   EXPECT_NEAR(value, expected, 1e-9 * expected);
-  const ObjectiveTerm& term = *program.terms()[0].term;
+  const TermBinding& term = *program.terms()[0].binding;
   VectorXd local(term.localSize());
   for (int i = 0; i < local.size(); ++i) local[i] = u(rng);
   const DerivativeReport r = checkDerivatives(term, local);
@@ -205,7 +210,7 @@ TEST(ForceNorm, AxisWeightsWeighEachLocalComponent) {
   double value = 0;
   ASSERT_TRUE(program.evalObjective(x, ws, value, nullptr, nullptr));
   EXPECT_DOUBLE_EQ(value, 5.0);  // the 300 N normal force costs nothing
-  const DerivativeReport r = checkDerivatives(*program.terms()[0].term, VectorXd::Constant(3, 7.0));
+  const DerivativeReport r = checkDerivatives(*program.terms()[0].binding, VectorXd::Constant(3, 7.0));
   EXPECT_LT(r.hessian_error, 1e-7);
   EXPECT_GT(r.min_eigenvalue, -1e-12);
   for (const Vector3d& bad : {Vector3d(-1, 1, 1), Vector3d(0, 0, 0)}) {
@@ -241,7 +246,7 @@ double copMarginByHand(double rho0, double rho1, double r0, double r1, double ep
 
 struct MarginFixture {
   Program program;
-  const ObjectiveTerm& term() const { return *program.terms()[0].term; }
+  const TermBinding& term() const { return *program.terms()[0].binding; }
 };
 
 MarginFixture marginProgram(const Params& params) {
@@ -415,7 +420,7 @@ solver: {type: ipopt}
 
 TEST(CopMargin, OverASurfaceContactItIsTheLoadTimesEachEdgesPenaltyOfTheCopsDistance) {
   MarginFixture f = surfaceMarginProgram(marginParams());
-  const ObjectiveTerm& term = f.term();
+  const TermBinding& term = f.term();
   EXPECT_FALSE(term.isConvex());  // ℓ times a function of the CoP: for NLP solvers, like the Foot CoPs form
   EXPECT_EQ(f.program.numVariables(), f.program.numForceVariables());  // no auxiliaries, no rows
   ASSERT_EQ(term.localSize(), 12);  // per foot [fx fy fz cop_x cop_y normal_moment]
@@ -492,7 +497,7 @@ TEST(CopTracking, IsTheLoadWeightedDistanceOfEachCopToItsPointAndPullsTheCopsThe
   params.set("point", Vector2d(0.05, 0.01));
   TermItem item{"cop_tracking", "cop_tracking", 1.0, plugin.build(params)};
   Program program(mixedContacts(), {item});
-  const ObjectiveTerm& term = *program.terms()[0].term;
+  const TermBinding& term = *program.terms()[0].binding;
   // Vertex forces of both feet, then (L ‖CoP − c‖)² by hand.
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(1.0, 100.0);

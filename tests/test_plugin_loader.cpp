@@ -66,7 +66,7 @@ solver: {type: ipopt}
   Stack stack = test::stackFromYaml(yaml, registries);
   const Program& program = *stack.program;
   ASSERT_EQ(program.terms().size(), 1u);
-  const ObjectiveTerm& term = *program.terms()[0].term;
+  const TermBinding& term = *program.terms()[0].binding;
   ASSERT_EQ(term.localSize(), 6 + 3);  // [f | cop_x cop_y n_z] and the hand's force
   VectorXd x(9);
   x << 3, -4, 100, 0.05, -0.02, 0.7, 1, 2, 30;

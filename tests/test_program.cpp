@@ -11,21 +11,16 @@ namespace {
 
 // Minimises t² + ε||f||² with fz_j ≤ t for every force of every contact: the
 // largest vertex load, through one auxiliary variable and one row per force.
-class PeakLoad final : public ObjectiveTerm {
- protected:
-  void doBind(TermBinder& binder) override {
-    std::vector<int> offsets;
-    for (size_t c = 0; c < binder.contacts().size(); ++c) {
-      offsets.push_back(binder.useContactForces(static_cast<int>(c)));
-      forces_ += binder.contacts()[c].numForces();
-    }
-    peak_ = binder.addAuxiliary("peak");
-    for (size_t c = 0; c < offsets.size(); ++c)
-      for (int j = 0; j < binder.contacts()[c].numForces(); ++j)
-        binder.addLinearConstraint({offsets[c] + 3 * j + 2, peak_}, {1.0, -1.0},
-                                   ConstraintSense::less_equal, 0.0);
+class PeakLoadBinding final : public TermBinding {
+ public:
+  PeakLoadBinding(int forces, int peak) : forces_(forces), peak_(peak) {}
+  void hessianPattern(HessianPattern& entries) const override {
+    for (int i = 0; i < 3 * forces_; ++i) entries.emplace_back(i, i);
+    entries.emplace_back(peak_, peak_);
   }
-  bool doEval(const VectorXd& x, double& value, VectorXd* g, MatrixXd* H) const override {
+
+ protected:
+  bool doEval(const VectorXd& x, double& value, VectorXd* g, MatrixXd* H, TermWorkspace*) const override {
     const double eps = 1e-6;
     value = x[peak_] * x[peak_] + eps * x.head(3 * forces_).squaredNorm();
     if (g) {
@@ -42,7 +37,24 @@ class PeakLoad final : public ObjectiveTerm {
   }
 
  private:
-  int forces_ = 0, peak_ = -1;
+  int forces_, peak_;
+};
+
+class PeakLoad final : public ObjectiveTerm {
+ protected:
+  std::shared_ptr<TermBinding> doBind(TermBinder& binder) const override {
+    std::vector<int> offsets;
+    int forces = 0;
+    for (size_t c = 0; c < binder.contacts().size(); ++c) {
+      offsets.push_back(binder.useContactForces(static_cast<int>(c)));
+      forces += binder.contacts()[c].numForces();
+    }
+    const int peak = binder.addAuxiliary("peak");
+    for (size_t c = 0; c < offsets.size(); ++c)
+      for (int j = 0; j < binder.contacts()[c].numForces(); ++j)
+        binder.addLinearConstraint({offsets[c] + 3 * j + 2, peak}, {1.0, -1.0}, ConstraintSense::less_equal, 0.0);
+    return std::make_shared<PeakLoadBinding>(forces, peak);
+  }
 };
 
 }  // namespace
@@ -173,4 +185,58 @@ TEST(Certificates, MovedToTheWrenchsReferencePointTheyPairWithTheWrenchAsWritten
     }
   }
   EXPECT_GE(finite, 20);
+}
+
+// One term, many programs: binding leaves the term as it was, so the same
+// term object binds to programs over different contacts (contact switching
+// does) and each binding keeps its own layout.
+TEST(TermBinding, OneTermBindsToProgramsOverDifferentContacts) {
+  Registries registries = test::builtinRegistries();
+  Stack stack = test::stackFromYaml("contacts:\n" + test::twoFeetContacts() + "objectives: [{type: ankle_effort}]\n",
+                                    registries);
+  const std::shared_ptr<const ObjectiveTerm> term = stack.program->terms()[0].term;
+  const std::vector<ContactModel> both = stack.program->contacts();
+  const std::vector<ContactModel> one(both.begin(), both.begin() + 1);
+  Program two_feet(both, {TermItem("effort", "ankle_effort", 1.0, term)});
+  Program one_foot(one, {TermItem("effort", "ankle_effort", 1.0, term)});
+  ASSERT_EQ(two_feet.terms()[0].binding->localSize(), 2 * one_foot.terms()[0].binding->localSize());
+  // The two-foot binding evaluates the same after the one-foot one was made:
+  // the sum of one foot's value at each foot's forces.
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(1.0, 100.0);
+  VectorXd x(two_feet.numVariables());
+  for (int i = 0; i < x.size(); ++i) x[i] = u(rng);
+  const int half = one_foot.numVariables();
+  Program::Workspace ws2 = two_feet.makeWorkspace(), ws1 = one_foot.makeWorkspace();
+  double both_value = 0, left = 0, right = 0;
+  ASSERT_TRUE(two_feet.evalObjective(x, ws2, both_value, nullptr, nullptr));
+  ASSERT_TRUE(one_foot.evalObjective(x.head(half), ws1, left, nullptr, nullptr));
+  Program right_foot(std::vector<ContactModel>(both.begin() + 1, both.end()), {TermItem("effort", "ankle_effort", 1.0, term)});
+  Program::Workspace ws3 = right_foot.makeWorkspace();
+  ASSERT_TRUE(right_foot.evalObjective(x.tail(half), ws3, right, nullptr, nullptr));
+  EXPECT_NEAR(both_value, left + right, 1e-12 * both_value);
+}
+
+// Per-instance numbers live in the evaluator's workspace and follow the
+// instance: force_rate penalises the change from the previous answer as soon
+// as it is set, in a workspace made before, and in one made after.
+TEST(TermBinding, WorkspacesFollowThePreviousAnswer) {
+  Registries registries = test::builtinRegistries();
+  Stack stack = test::stackFromYaml("contacts:\n" + test::twoFeetContacts() + "objectives: [{type: force_rate}]\n",
+                                    registries);
+  Program& program = *stack.program;
+  VectorXd x = VectorXd::LinSpaced(program.numVariables(), 1.0, 24.0), previous = 0.5 * x;
+  Program::Workspace before = program.makeWorkspace();
+  double value = 0;
+  ASSERT_TRUE(program.evalObjective(x, before, value, nullptr, nullptr));
+  EXPECT_NEAR(value, x.squaredNorm(), 1e-9);  // no previous answer yet: zero
+  program.setPreviousAnswer(previous);
+  ASSERT_TRUE(program.evalObjective(x, before, value, nullptr, nullptr));
+  EXPECT_NEAR(value, (x - previous).squaredNorm(), 1e-9);
+  Program::Workspace after = program.makeWorkspace();
+  ASSERT_TRUE(program.evalObjective(x, after, value, nullptr, nullptr));
+  EXPECT_NEAR(value, (x - previous).squaredNorm(), 1e-9);
+  // The binding needs its workspace: without one it reports a failure, not a guess.
+  const TermBinding& binding = *program.terms()[0].binding;
+  EXPECT_FALSE(binding.eval(x, value, nullptr, nullptr, nullptr));
 }

@@ -143,7 +143,7 @@ TEST(SurfaceContact, AnkleEffortDerivativesMatchFiniteDifferencesAndItIsNotConve
   std::mt19937 rng(4);
   Stack stack = test::stackFromYaml(footCopsYaml(rng, false, "{type: ipopt}"), registries);
   const Program& p = *stack.program;
-  const ObjectiveTerm& term = *p.terms()[0].term;
+  const TermBinding& term = *p.terms()[0].binding;
   EXPECT_FALSE(term.isConvex());
   EXPECT_FALSE(term.isQuadratic());
   double most_negative = 0;
@@ -166,7 +166,7 @@ TEST(SurfaceContact, AnkleEffortDerivativesMatchFiniteDifferencesAndItIsNotConve
   Stack weighted = test::stackFromYaml(yaml, registries);
   for (int trial = 0; trial < 100; ++trial) {
     const VectorXd x = randomAdmissible(rng, *weighted.program, trial < 50 ? 1.0 : 800.0);
-    const DerivativeReport r = checkDerivatives(*weighted.program->terms()[0].term, x);
+    const DerivativeReport r = checkDerivatives(*weighted.program->terms()[0].binding, x);
     ASSERT_TRUE(r.evaluated && r.outputs_written);
     EXPECT_LT(r.gradient_error, 1e-6);
     EXPECT_LT(r.hessian_error, 1e-6);

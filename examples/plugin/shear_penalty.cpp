@@ -11,22 +11,24 @@
 
 namespace {
 
-class ShearPenalty final : public forcedist::ObjectiveTerm {
+// The term bound to one program: which of its local variables are forces.
+// Immutable; it keeps nothing per instance, so it needs no workspace.
+class ShearPenaltyBinding final : public forcedist::TermBinding {
  public:
-  explicit ShearPenalty(std::vector<std::string> names) : names_(std::move(names)) {}
+  explicit ShearPenaltyBinding(std::vector<forcedist::ContactSlice> slices) : slices_(std::move(slices)) {}
   bool isQuadratic() const override { return true; }
-
- protected:
-  void doBind(forcedist::TermBinder& binder) override {
-    // The named contacts (an unknown or repeated name is a ParamError naming
-    // the field), or every contact when none is named.
-    for (int index : forcedist::selectContacts(binder, names_, [](const forcedist::ContactModel&) { return true; }))
-      slices_.push_back(binder.bindContact(index));
-    if (slices_.empty()) throw forcedist::ParamError("contacts", "no contact matches");
+  // Every entry eval() may write: the diagonal of each force's fx, fy.
+  void hessianPattern(HessianPattern& entries) const override {
+    for (const forcedist::ContactSlice& slice : slices_)
+      for (int j = 0; j < slice.num_forces; ++j) {
+        entries.emplace_back(slice.force(j), slice.force(j));
+        entries.emplace_back(slice.force(j) + 1, slice.force(j) + 1);
+      }
   }
 
-  bool doEval(const Eigen::VectorXd& x, double& value, Eigen::VectorXd* gradient,
-              Eigen::MatrixXd* hessian) const override {
+ protected:
+  bool doEval(const Eigen::VectorXd& x, double& value, Eigen::VectorXd* gradient, Eigen::MatrixXd* hessian,
+              forcedist::TermWorkspace* /*workspace*/) const override {
     value = 0;
     if (gradient) gradient->setZero();
     if (hessian) hessian->setZero();
@@ -42,8 +44,27 @@ class ShearPenalty final : public forcedist::ObjectiveTerm {
   }
 
  private:
-  std::vector<std::string> names_;
   std::vector<forcedist::ContactSlice> slices_;
+};
+
+// The term as the config built it: only its parameters.
+class ShearPenalty final : public forcedist::ObjectiveTerm {
+ public:
+  explicit ShearPenalty(std::vector<std::string> names) : names_(std::move(names)) {}
+
+ protected:
+  std::shared_ptr<forcedist::TermBinding> doBind(forcedist::TermBinder& binder) const override {
+    // The named contacts (an unknown or repeated name is a ParamError naming
+    // the field), or every contact when none is named.
+    std::vector<forcedist::ContactSlice> slices;
+    for (int index : forcedist::selectContacts(binder, names_, [](const forcedist::ContactModel&) { return true; }))
+      slices.push_back(binder.bindContact(index));
+    if (slices.empty()) throw forcedist::ParamError("contacts", "no contact matches");
+    return std::make_shared<ShearPenaltyBinding>(std::move(slices));
+  }
+
+ private:
+  std::vector<std::string> names_;
 };
 
 }  // namespace

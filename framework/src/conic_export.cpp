@@ -59,7 +59,7 @@ std::string whyNotConic(const Program& program) {
     return "its wrench rows are bilinear (surface contacts, the Foot CoPs form): not a conic program";
   if (!program.isQuadratic()) {
     for (const TermItem& item : program.terms())
-      if (!item.term->isQuadratic()) return "term '" + item.name + "' is not quadratic: not a conic quadratic program";
+      if (!item.binding->isQuadratic()) return "term '" + item.name + "' is not quadratic: not a conic quadratic program";
     return "its objective is not quadratic";
   }
   return {};

@@ -6,18 +6,25 @@
 
 namespace forcedist {
 
-DerivativeReport checkDerivatives(const ObjectiveTerm& term, const VectorXd& x, double step) {
-  return checkDerivatives(term, x, VectorXd::Constant(x.size(), step * std::max(1.0, x.cwiseAbs().maxCoeff())));
+DerivativeReport checkDerivatives(const TermBinding& term, const VectorXd& x, double step, TermWorkspace* workspace) {
+  return checkDerivatives(term, x, VectorXd::Constant(x.size(), step * std::max(1.0, x.cwiseAbs().maxCoeff())),
+                          workspace);
 }
 
-DerivativeReport checkDerivatives(const ObjectiveTerm& term, const VectorXd& x, const VectorXd& steps) {
+DerivativeReport checkDerivatives(const TermBinding& term, const VectorXd& x, const VectorXd& steps,
+                                  TermWorkspace* workspace) {
   DerivativeReport report;
+  std::unique_ptr<TermWorkspace> fresh;
+  if (!workspace) {
+    fresh = term.makeWorkspace();
+    workspace = fresh.get();
+  }
   const Eigen::Index n = x.size();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   VectorXd g = VectorXd::Constant(n, nan);
   MatrixXd H = MatrixXd::Constant(n, n, nan);
   double value = nan;
-  if (!term.eval(x, value, &g, &H)) return report;
+  if (!term.eval(x, value, &g, &H, workspace)) return report;
   report.outputs_written = std::isfinite(value) && g.allFinite() && H.allFinite();
   if (!report.outputs_written) return report;
 
@@ -29,7 +36,7 @@ DerivativeReport checkDerivatives(const ObjectiveTerm& term, const VectorXd& x, 
     xp[i] += h;
     xm[i] -= h;
     double fp = 0, fm = 0;
-    if (!term.eval(xp, fp, &gp, &scratch) || !term.eval(xm, fm, &gm, &scratch)) return report;
+    if (!term.eval(xp, fp, &gp, &scratch, workspace) || !term.eval(xm, fm, &gm, &scratch, workspace)) return report;
     g_fd[i] = (fp - fm) / (2 * h);
     H_fd.col(i) = (gp - gm) / (2 * h);
   }

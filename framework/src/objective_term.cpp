@@ -55,18 +55,20 @@ int TermBinder::addWrenchSlack(const std::string& name) {
   return first;
 }
 
-void ObjectiveTerm::bind(TermBinder& binder) {
-  doBind(binder);
-  local_size_ = binder.localSize();
-  if (local_size_ <= 0) throw std::invalid_argument("the term uses no variables");
+std::shared_ptr<const TermBinding> ObjectiveTerm::bind(TermBinder& binder) const {
+  std::shared_ptr<TermBinding> binding = doBind(binder);
+  if (!binding) throw std::invalid_argument("the term gave no binding");
+  binding->local_size_ = binder.localSize();
+  if (binding->local_size_ <= 0) throw std::invalid_argument("the term uses no variables");
+  return binding;
 }
 
-bool ObjectiveTerm::eval(const VectorXd& x_local, double& value, VectorXd* gradient,
-                         MatrixXd* hessian) const {
+bool TermBinding::eval(const VectorXd& x_local, double& value, VectorXd* gradient, MatrixXd* hessian,
+                       TermWorkspace* workspace) const {
   if (local_size_ < 0 || x_local.size() != local_size_) return false;
   if (gradient && gradient->size() != local_size_) return false;
   if (hessian && (hessian->rows() != local_size_ || hessian->cols() != local_size_)) return false;
-  return doEval(x_local, value, gradient, hessian);
+  return doEval(x_local, value, gradient, hessian, workspace);
 }
 
 }  // namespace forcedist

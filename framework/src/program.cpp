@@ -169,7 +169,7 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
                           "term '" + item.name + "' needs a robot: add `robot: {urdf: …}` to the stack");
     ProgramBinder binder(contacts_, contact_offsets_, num_variables_, item.name, robot_.get(), switched_off_);
     try {
-      item.term->bind(binder);
+      item.binding = item.term->bind(binder);
     } catch (const ParamError& e) {
       throw TermBindError(static_cast<int>(&item - terms_.data()), e.field(), e.what());
     } catch (const std::exception& e) {
@@ -200,31 +200,27 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
 void Program::setPreviousAnswer(const VectorXd& x) noexcept {
   if (x.size() != previous_x_.size()) return;
   previous_x_ = x;
-  handPreviousToTerms();
+  mapPreviousToTerms();
 }
 
 void Program::setPreviousAnswerFrom(const Program& other) noexcept {
   if (other.numForceVariables() != num_force_variables_) return;
   previous_x_.setZero();
   previous_x_.head(num_force_variables_) = other.previous_x_.head(num_force_variables_);
-  handPreviousToTerms();
+  mapPreviousToTerms();
 }
 
 void Program::clearPreviousAnswer() noexcept {
   previous_x_.setZero();
-  handPreviousToTerms();
+  mapPreviousToTerms();
 }
 
-void Program::handPreviousToTerms() noexcept {
+void Program::mapPreviousToTerms() noexcept {
   for (size_t k = 0; k < terms_.size(); ++k) {
     const std::vector<int>& idx = term_indices_[k];
     for (size_t i = 0; i < idx.size(); ++i) previous_local_[k][static_cast<Eigen::Index>(i)] = previous_x_[idx[i]];
-    terms_[k].term->previousAnswerChanged(previous_local_[k]);
   }
-}
-
-void Program::instanceChanged() noexcept {
-  for (TermItem& item : terms_) item.term->updateInstance(*this);
+  ++instance_;
 }
 
 double Program::forceScale() const {
@@ -239,7 +235,7 @@ double Program::forceScale() const {
 bool Program::isConvex() const {
   if (!bilinear_.empty()) return false;
   for (const TermItem& item : terms_)
-    if (!item.term->isConvex()) return false;
+    if (!item.binding->isConvex()) return false;
   return true;
 }
 
@@ -265,13 +261,14 @@ void Program::addWrenchJacobianTransposed(const VectorXd& x, const Vector6d& y, 
 
 bool Program::isQuadratic() const {
   for (const TermItem& item : terms_)
-    if (!item.term->isQuadratic()) return false;
+    if (!item.binding->isQuadratic()) return false;
   return true;
 }
 
 void Program::setWrench(const Wrench& wrench) {
   wrench_ = wrench;
   updateTarget();
+  ++instance_;
 }
 
 void Program::setNormalForceLimit(int contact, double newton) noexcept {
@@ -282,6 +279,7 @@ void Program::setNormalForceLimit(int contact, double newton) noexcept {
 void Program::setPose(int contact, const Pose& pose) {
   poses_.at(contact) = pose;
   updateWrenchMap(contact);
+  ++instance_;
 }
 
 bool Program::instanceIsValid() const {
@@ -326,7 +324,15 @@ Program::Workspace Program::makeWorkspace() const {
     ws.local_gradient.emplace_back(VectorXd::Zero(n));
     ws.local_hessian.emplace_back(MatrixXd::Zero(n, n));
   }
+  for (const TermItem& item : terms_) ws.terms.push_back(item.binding->makeWorkspace());
   return ws;
+}
+
+void Program::refreshWorkspace(Workspace& ws) const noexcept {
+  if (ws.instance == instance_ || ws.terms.size() != terms_.size()) return;
+  for (size_t k = 0; k < terms_.size(); ++k)
+    if (ws.terms[k]) terms_[k].binding->updateWorkspace(TermInstance{*this, previous_local_[k]}, *ws.terms[k]);
+  ws.instance = instance_;
 }
 
 bool Program::evalObjective(const VectorXd& x, Workspace& ws, double& value, VectorXd* gradient,
@@ -334,13 +340,15 @@ bool Program::evalObjective(const VectorXd& x, Workspace& ws, double& value, Vec
   value = 0;
   if (gradient) gradient->setZero();
   if (hessian) hessian->setZero();
+  refreshWorkspace(ws);
   for (size_t k = 0; k < terms_.size(); ++k) {
     const std::vector<int>& idx = term_indices_[k];
     VectorXd& xl = ws.local_x[k];
     for (size_t i = 0; i < idx.size(); ++i) xl[i] = x[idx[i]];
     double term_value = 0;
-    if (!terms_[k].term->eval(xl, term_value, gradient ? &ws.local_gradient[k] : nullptr,
-                              hessian ? &ws.local_hessian[k] : nullptr))
+    if (!terms_[k].binding->eval(xl, term_value, gradient ? &ws.local_gradient[k] : nullptr,
+                                 hessian ? &ws.local_hessian[k] : nullptr,
+                                 k < ws.terms.size() ? ws.terms[k].get() : nullptr))
       return false;
     const double w = terms_[k].weight;
     value += w * term_value;
@@ -359,7 +367,7 @@ void Program::startAuxiliaries(VectorXd& x, Workspace& ws) const {
     const std::vector<int>& idx = term_indices_[k];
     VectorXd& xl = ws.local_x[k];
     for (size_t i = 0; i < idx.size(); ++i) xl[i] = x[idx[i]];
-    terms_[k].term->startAuxiliaries(xl);
+    terms_[k].binding->startAuxiliaries(xl);
     for (size_t i = 0; i < idx.size(); ++i)
       if (idx[i] >= num_force_variables_) x[idx[i]] = xl[i];
   }

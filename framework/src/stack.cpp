@@ -171,18 +171,16 @@ const std::vector<ParamSpec>& commonRobotParams() {
 
 namespace {
 
-using TermFactory = std::function<std::shared_ptr<ObjectiveTerm>()>;
-
-/// The programs of contact switching's combinations: the stack's terms, built
-/// afresh, over the contacts that are not off. A term left with nothing to act
+/// The programs of contact switching's combinations: the stack's terms (each
+/// bound again), over the contacts that are not off. A term left with nothing to act
 /// on (its contacts all off) is left out of that combination; a combination
 /// with no term left cannot be solved and says so.
-ContactSwitching::VariantFactory switchingVariants(const Program& stack_program, std::vector<TermFactory> terms,
+ContactSwitching::VariantFactory switchingVariants(const Program& stack_program,
                                                    std::function<std::unique_ptr<Solver>()> solver_of,
                                                    std::shared_ptr<const Robot> robot) {
-  std::vector<TermItem> items;  // names, types and weights (the terms themselves are rebuilt)
-  for (const TermItem& item : stack_program.terms()) items.push_back(TermItem{item.name, item.type, item.weight, nullptr});
-  return [items, terms, solver_of, robot](std::vector<ContactModel> contacts, std::vector<std::string> off) {
+  std::vector<TermItem> items;  // the terms, without their bindings to the stack's program
+  for (const TermItem& item : stack_program.terms()) items.push_back(TermItem{item.name, item.type, item.weight, item.term});
+  return [items, solver_of, robot](std::vector<ContactModel> contacts, std::vector<std::string> off) {
     std::string off_list;
     for (const std::string& name : off) off_list += (off_list.empty() ? "" : ", ") + name;
     const std::string when = off.empty() ? std::string("while ramping") : "with " + off_list + " off";
@@ -194,7 +192,6 @@ ContactSwitching::VariantFactory switchingVariants(const Program& stack_program,
       for (size_t k = 0; k < items.size(); ++k)
         if (!dropped[k]) {
           fresh.push_back(items[k]);
-          fresh.back().term = terms[k]();
           original.push_back(k);
         }
       if (fresh.empty()) {
@@ -236,7 +233,6 @@ class Loader {
     std::vector<ContactAttachment> attachments;
     std::set<std::string> contact_names, term_names;
     std::vector<TermItem> items;
-    std::vector<std::function<std::shared_ptr<ObjectiveTerm>()>> term_factories;  ///< fresh terms for switching's programs
   };
   void loadPlugins(const YAML::Node& plugins, std::ostream& description);
   void loadStackKeys(const YAML::Node& root, Stack& stack, std::ostream& description);
@@ -801,7 +797,6 @@ void Loader::loadTerm(const YAML::Node& node, size_t i, Staged& staged) {
     fail(node, path + ".name", "duplicate term name '" + item.name + "' (give the second one a `name:`)");
   item.weight = params.number("weight");
   item.term = buildAt(node, path, [&] { return plugin.build(params); });
-  staged.term_factories.push_back([build = plugin.build, params] { return build(params); });
   staged.description << "term " << item.name << ": " << type << ";";
   describeParams(staged.description, specs, params, {"type", "name"});
   staged.description << '\n';
@@ -833,7 +828,7 @@ void Loader::loadSolver(const YAML::Node& solver_node, const YAML::Node& contact
                   [](const ContactModel& c) { return c.common().switchable || c.common().managed; })) {
     try {
       stack.switching = std::make_unique<ContactSwitching>(
-          *stack.program, switchingVariants(*stack.program, staged.term_factories,
+          *stack.program, switchingVariants(*stack.program,
                                             [build = plugin.build, params] { return build(params); }, stack.robot));
     } catch (const std::exception& e) {
       fail(contacts, "contacts", std::string("contact switching: ") + e.what());

@@ -20,7 +20,10 @@ constexpr double kRelativeStep = 1e-5, kLengthStep = 1e-7;
 
 void checkOn(const Program& program, const std::string& fixture, const ConformanceOptions& options,
              PluginReport& report) {
-  const ObjectiveTerm& term = *program.terms()[0].term;
+  const TermBinding& term = *program.terms()[0].binding;
+  Program::Workspace workspace = program.makeWorkspace();
+  program.refreshWorkspace(workspace);
+  TermWorkspace* term_workspace = workspace.terms[0].get();
   std::mt19937 rng(options.seed);
   auto fail = [&](const std::string& what, int point, double seen) {
     std::ostringstream out;
@@ -29,9 +32,9 @@ void checkOn(const Program& program, const std::string& fixture, const Conforman
   };
   const std::vector<int>& indices = program.termIndices(0);
   MatrixXd first_hessian;
-  // A declared Hessian pattern must hold every entry seen non-zero.
-  ObjectiveTerm::HessianPattern declared;
-  const bool has_pattern = term.hessianPattern(declared);
+  // The declared Hessian pattern must hold every entry seen non-zero.
+  TermBinding::HessianPattern declared;
+  term.hessianPattern(declared);
   std::vector<bool> allowed(static_cast<size_t>(term.localSize()) * static_cast<size_t>(term.localSize()), false);
   for (const auto& [a, b] : declared)
     if (a >= 0 && b >= 0 && a < term.localSize() && b < term.localSize()) {
@@ -48,7 +51,7 @@ void checkOn(const Program& program, const std::string& fixture, const Conforman
       x[i] = global[indices[i]];
       steps[i] = program.isLengthVariable(indices[i]) ? kLengthStep : kRelativeStep * std::max(1.0, std::abs(x[i]));
     }
-    const DerivativeReport r = checkDerivatives(term, x, steps);
+    const DerivativeReport r = checkDerivatives(term, x, steps, term_workspace);
     report.checks += 5;
     if (!r.evaluated) {
       fail("eval failed at an admissible point", point, 0);
@@ -60,11 +63,11 @@ void checkOn(const Program& program, const std::string& fixture, const Conforman
     if (!(r.asymmetry < kAsymmetry)) fail("Hessian not symmetric", point, r.asymmetry);
     if (term.isConvex() && !(r.min_eigenvalue > -kNegativeCurvature))
       fail("says it is convex, but its Hessian has a negative eigenvalue", point, r.min_eigenvalue);
-    if (has_pattern) {
+    {
       double value = 0;
       VectorXd gradient(x.size());
       MatrixXd hessian(x.size(), x.size());
-      term.eval(x, value, &gradient, &hessian);
+      term.eval(x, value, &gradient, &hessian, term_workspace);
       ++report.checks;
       for (int a = 0; a < x.size(); ++a)
         for (int b = 0; b < x.size(); ++b)
@@ -77,7 +80,7 @@ void checkOn(const Program& program, const std::string& fixture, const Conforman
       double value = 0;
       VectorXd gradient(x.size());
       MatrixXd hessian(x.size(), x.size());
-      term.eval(x, value, &gradient, &hessian);
+      term.eval(x, value, &gradient, &hessian, term_workspace);
       if (point == 0) first_hessian = hessian;
       const double change = (hessian - first_hessian).cwiseAbs().maxCoeff() /
                             std::max(1.0, first_hessian.cwiseAbs().maxCoeff());
@@ -87,7 +90,7 @@ void checkOn(const Program& program, const std::string& fixture, const Conforman
   }
   double value = 0;
   ++report.checks;
-  if (term.eval(VectorXd::Zero(term.localSize() + 1), value, nullptr, nullptr))
+  if (term.eval(VectorXd::Zero(term.localSize() + 1), value, nullptr, nullptr, term_workspace))
     fail("accepted a vector of the wrong size", 0, term.localSize() + 1);
 }
 

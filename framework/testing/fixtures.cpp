@@ -47,15 +47,18 @@ std::vector<ContactFixture> contactFixtures(const Registries& registries) {
 
 namespace {
 
-class ForceNorm final : public ObjectiveTerm {
+class ForceNormBinding final : public TermBinding {
  public:
+  explicit ForceNormBinding(std::vector<ContactSlice> slices) : slices_(std::move(slices)) {}
   bool isQuadratic() const override { return true; }
+  void hessianPattern(HessianPattern& entries) const override {
+    for (const ContactSlice& s : slices_)
+      for (int j = 0; j < s.num_forces; ++j)
+        for (int a = 0; a < 3; ++a) entries.emplace_back(s.force(j) + a, s.force(j) + a);
+  }
 
  protected:
-  void doBind(TermBinder& binder) override {
-    for (size_t c = 0; c < binder.contacts().size(); ++c) slices_.push_back(binder.bindContact(static_cast<int>(c)));
-  }
-  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian) const override {
+  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian, TermWorkspace*) const override {
     value = 0;
     if (gradient) gradient->setZero();
     if (hessian) hessian->setZero();
@@ -72,6 +75,15 @@ class ForceNorm final : public ObjectiveTerm {
 
  private:
   std::vector<ContactSlice> slices_;
+};
+
+class ForceNorm final : public ObjectiveTerm {
+ protected:
+  std::shared_ptr<TermBinding> doBind(TermBinder& binder) const override {
+    std::vector<ContactSlice> slices;
+    for (size_t c = 0; c < binder.contacts().size(); ++c) slices.push_back(binder.bindContact(static_cast<int>(c)));
+    return std::make_shared<ForceNormBinding>(std::move(slices));
+  }
 };
 
 }  // namespace

@@ -44,7 +44,7 @@ class AnalyticSolver final : public Solver {
     for (const ContactModel& c : contacts)
       if (!c.copVariables() || !c.effortPoint())
         return "analytic takes two surface contacts with an effort_point (contact '" + c.name() + "' is not)";
-    if (program.terms().size() != 1 || !program.terms()[0].term->effortForm() ||
+    if (program.terms().size() != 1 || !program.terms()[0].binding->effortForm() ||
         static_cast<int>(program.termIndices(0).size()) != program.numForceVariables())
       return "analytic minimises ankle effort (equal axis weights) over both contacts and nothing else";
     return {};
@@ -53,7 +53,7 @@ class AnalyticSolver final : public Solver {
   void setup(const Program& program) override {
     applicable_ = whyNotApplicable(program).empty();
     if (!applicable_) return;  // solve() answers not_applicable
-    weight_ = program.terms()[0].weight * program.terms()[0].term->effortForm()->scale;
+    weight_ = program.terms()[0].weight * program.terms()[0].binding->effortForm()->scale;
     for (int c = 0; c < 2; ++c) {
       offset_[c] = program.contactOffset(c);
       effort_[c] = *program.contacts()[c].effortPoint();

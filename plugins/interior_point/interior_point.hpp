@@ -24,7 +24,6 @@
 //   polish.cpp           the active-set polish of a stalled end game
 //   interior_point_solver.cpp  the attempt plan, the answer, the plugin
 #include <chrono>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -99,7 +98,7 @@ class InteriorPointSolver final : public Solver {
 
   // --- setup.cpp ---
   void buildBlocks(const Program& program);
-  void termPattern(const Program& program, int k, std::mt19937& rng, std::vector<bool>& pattern);
+  void termPattern(const Program& program, int k, std::vector<bool>& pattern);
   void buildConesAndRows(const Program& program);
   void sizeWorkspace();
   void setScaling(const Program& program);

@@ -14,6 +14,7 @@ bool InteriorPointSolver::evaluate(const Program& program, bool with_hessian) {
   gradient_.setZero();
   objective_ = 0;
   if (phase1_) return true;  // no objective: only the distance to the wrench
+  program.refreshWorkspace(workspace_);  // the terms' numbers of this instance, once per instance
   if (with_hessian)
     for (size_t b = 0; b < hessian_.size(); ++b) hessian_[b] = hessian_fixed_[b];
   const auto& terms = program.terms();
@@ -21,10 +22,12 @@ bool InteriorPointSolver::evaluate(const Program& program, bool with_hessian) {
     const std::vector<int>& indices = program.termIndices(static_cast<int>(k));
     VectorXd& xl = workspace_.local_x[k];
     VectorXd& gl = workspace_.local_gradient[k];
-    const bool term_hessian = with_hessian && !terms[k].term->isQuadratic();
+    const bool term_hessian = with_hessian && !terms[k].binding->isQuadratic();
     for (size_t a = 0; a < indices.size(); ++a) xl[a] = x_original_[indices[a]];
     double value = 0;
-    if (!terms[k].term->eval(xl, value, &gl, term_hessian ? &workspace_.local_hessian[k] : nullptr)) return false;
+    if (!terms[k].binding->eval(xl, value, &gl, term_hessian ? &workspace_.local_hessian[k] : nullptr,
+                                workspace_.terms[k].get()))
+      return false;
     const double w = terms[k].weight;
     objective_ += w * value;
     for (size_t a = 0; a < indices.size(); ++a) gradient_[indices[a]] += w * gl[a];

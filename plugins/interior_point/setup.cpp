@@ -1,7 +1,6 @@
 // Setup: the program's structure as the interior-point method uses it, and
 // every buffer solve() needs (it allocates nothing after this).
 #include <algorithm>
-#include <random>
 #include <stdexcept>
 
 #include "interior_point.hpp"
@@ -49,11 +48,10 @@ void InteriorPointSolver::buildBlocks(const Program& program) {
   }
   for (const LinearRow& row : program.inequalities())
     for (size_t k = 1; k < row.indices.size(); ++k) partition.join(row.indices[0], row.indices[k]);
-  std::mt19937 rng(7);
   const auto& terms = program.terms();
   std::vector<std::vector<bool>> pattern(terms.size());  // per term, L × L column-major
   for (size_t k = 0; k < terms.size(); ++k) {
-    termPattern(program, static_cast<int>(k), rng, pattern[k]);
+    termPattern(program, static_cast<int>(k), pattern[k]);
     const std::vector<int>& indices = program.termIndices(static_cast<int>(k));
     const int L = static_cast<int>(indices.size());
     for (int b = 0; b < L; ++b)
@@ -74,40 +72,19 @@ void InteriorPointSolver::buildBlocks(const Program& program) {
   }
 }
 
-// Term k's Hessian structure, L × L column-major and symmetric: as the term
-// declares it; else, for a quadratic term, its constant Hessian's non-zeros;
-// else the entries seen non-zero at two random points (a structural zero is
-// zero at both, an entry that merely vanishes at one is not).
-void InteriorPointSolver::termPattern(const Program& program, int k, std::mt19937& rng, std::vector<bool>& pattern) {
+// Term k's Hessian structure, L × L column-major and symmetric, as its
+// binding declares it.
+void InteriorPointSolver::termPattern(const Program& program, int k, std::vector<bool>& pattern) {
   const TermItem& term = program.terms()[static_cast<size_t>(k)];
   const int L = static_cast<int>(program.termIndices(k).size());
   pattern.assign(static_cast<size_t>(L) * L, false);
-  auto mark = [&](int a, int b) {
+  TermBinding::HessianPattern declared;
+  term.binding->hessianPattern(declared);
+  for (const auto& [a, b] : declared) {
+    if (a < 0 || b < 0 || a >= L || b >= L)
+      throw std::runtime_error("objective term '" + term.name + "' declares a Hessian entry outside its variables");
     pattern[static_cast<size_t>(b) * L + a] = true;
     pattern[static_cast<size_t>(a) * L + b] = true;
-  };
-  ObjectiveTerm::HessianPattern declared;
-  if (term.term->hessianPattern(declared)) {
-    for (const auto& [a, b] : declared) {
-      if (a < 0 || b < 0 || a >= L || b >= L)
-        throw std::runtime_error("objective term '" + term.name + "' declares a Hessian entry outside its variables");
-      mark(a, b);
-    }
-    return;
-  }
-  std::uniform_real_distribution<double> u(0.5, 1.5);
-  const int trials = term.term->isQuadratic() ? 1 : 2;
-  for (int trial = 0; trial < trials; ++trial) {
-    VectorXd& xl = workspace_.local_x[static_cast<size_t>(k)];
-    for (int a = 0; a < L; ++a) xl[a] = u(rng);
-    double value = 0;
-    if (!term.term->eval(xl, value, &workspace_.local_gradient[static_cast<size_t>(k)],
-                         &workspace_.local_hessian[static_cast<size_t>(k)]))
-      throw std::runtime_error("objective term '" + term.name + "' failed at a test point");
-    const MatrixXd& H = workspace_.local_hessian[static_cast<size_t>(k)];
-    for (int a = 0; a < L; ++a)
-      for (int b = 0; b < L; ++b)
-        if (H(a, b) != 0.0) mark(a, b);
   }
 }
 
@@ -141,10 +118,11 @@ void InteriorPointSolver::buildConesAndRows(const Program& program) {
   hessian_fixed_ = hessian_;
   const auto& terms = program.terms();
   for (size_t k = 0; k < terms.size(); ++k) {
-    if (!terms[k].term->isQuadratic()) continue;
+    if (!terms[k].binding->isQuadratic()) continue;
     double value = 0;
     workspace_.local_x[k].setOnes();
-    if (!terms[k].term->eval(workspace_.local_x[k], value, &workspace_.local_gradient[k], &workspace_.local_hessian[k]))
+    if (!terms[k].binding->eval(workspace_.local_x[k], value, &workspace_.local_gradient[k], &workspace_.local_hessian[k],
+                                workspace_.terms[k].get()))
       throw std::runtime_error("objective term '" + terms[k].name + "' failed at a test point");
     addTermHessian(static_cast<int>(k), terms[k].weight, hessian_fixed_);
   }

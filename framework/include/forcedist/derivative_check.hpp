@@ -14,11 +14,14 @@ struct DerivativeReport {
   double min_eigenvalue = 0;     ///< of (H + Hᵀ)/2, relative to max(1, |H|∞)
 };
 
-/// `step` is relative to max(1, |x|∞).
-DerivativeReport checkDerivatives(const ObjectiveTerm& term, const VectorXd& x,
-                                  double step = 1e-5);
+/// `step` is relative to max(1, |x|∞). `workspace`: the binding's, refreshed
+/// for the instance to check at (Program::refreshWorkspace); without one, a
+/// fresh workspace from makeWorkspace() is used.
+DerivativeReport checkDerivatives(const TermBinding& term, const VectorXd& x, double step = 1e-5,
+                                  TermWorkspace* workspace = nullptr);
 /// With a step per coordinate (absolute): for variables of different units,
 /// where one step cannot suit all (a CoP in metres beside forces in newtons).
-DerivativeReport checkDerivatives(const ObjectiveTerm& term, const VectorXd& x, const VectorXd& steps);
+DerivativeReport checkDerivatives(const TermBinding& term, const VectorXd& x, const VectorXd& steps,
+                                  TermWorkspace* workspace = nullptr);
 
 }  // namespace forcedist

@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -73,41 +74,52 @@ class TermBinder {
   int local_size_ = 0;
 };
 
-/// One term of the objective: smooth, and convex in its local variables unless
-/// it says otherwise (isConvex(); e.g. ankle effort over a surface contact's CoP).
-/// The framework multiplies it by the stack's weight; the term never sees the weight.
-class ObjectiveTerm {
+/// Per-instance numbers and scratch of one bound term (TermBinding::makeWorkspace),
+/// kept in the Program::Workspace of whoever evaluates it (each solver has its
+/// own), so that a binding stays immutable and one program can be evaluated by
+/// several solvers or threads at once.
+class TermWorkspace {
  public:
-  virtual ~ObjectiveTerm() = default;
+  virtual ~TermWorkspace() = default;
+};
 
-  /// Declares blocks, auxiliaries and constraints through a fresh binder; may
-  /// throw ParamError (setup only).
-  void bind(TermBinder& binder);
+/// What a binding reads of the current instance when its workspace is
+/// refreshed (TermBinding::updateWorkspace).
+struct TermInstance {
+  const Program& program;   ///< wrench, poses, robotInstance() of this instance
+  const VectorXd& previous;  ///< the previous instance's answer in the term's local layout (zero before the first)
+};
+
+/// A term bound to one program (ObjectiveTerm::bind): which of the program's
+/// variables it reads (its local vector, in the order it asked for them),
+/// where its Hessian may be non-zero, and how to evaluate it. Immutable: every
+/// number that changes from instance to instance lives in its workspace.
+/// The framework multiplies it by the stack's weight; the term never sees the weight.
+class TermBinding {
+ public:
+  using HessianPattern = std::vector<std::pair<int, int>>;
+  virtual ~TermBinding() = default;
+
   int localSize() const { return local_size_; }
 
-  /// Value, gradient and Hessian (dense, localSize()²) at x_local. Sizes are
-  /// checked here once so terms stay short. Real-time path: no allocation, no
-  /// throw; returns false on a numerical failure (NaN, domain error).
-  bool eval(const VectorXd& x_local, double& value, VectorXd* gradient, MatrixXd* hessian) const;
+  /// Value, gradient and Hessian (dense, localSize()²) at x_local, with the
+  /// workspace from makeWorkspace() (nullptr for a binding that has none).
+  /// Sizes are checked here once so terms stay short. Real-time path: no
+  /// allocation, no throw; returns false on a numerical failure (NaN, domain
+  /// error) or a missing workspace.
+  bool eval(const VectorXd& x_local, double& value, VectorXd* gradient, MatrixXd* hessian,
+            TermWorkspace* workspace = nullptr) const;
 
-  /// True when the Hessian does not depend on x (lets solvers cache it).
-  virtual bool isQuadratic() const { return false; }
   /// The Hessian's structural non-zeros, as (row, column) pairs of local
-  /// indices (either triangle, or both), once the term is bound: solvers build
-  /// their block structure from it. False when not declared: a quadratic
-  /// term's is then read from its constant Hessian, and any other term's is
-  /// found by evaluating it at random points (an entry that vanishes there is
-  /// missed: declare it).
-  using HessianPattern = std::vector<std::pair<int, int>>;
-  virtual bool hessianPattern(HessianPattern& /*entries*/) const { return false; }
-  /// False when the term's Hessian can be indefinite (only NLP solvers take it).
+  /// indices (either triangle, or both): every entry eval() may ever write
+  /// non-zero. Solvers build their block structure from it; the conformance
+  /// kit checks it against the Hessians it sees.
+  virtual void hessianPattern(HessianPattern& entries) const = 0;
+  /// True when the Hessian does not depend on x or the instance (lets solvers cache it).
+  virtual bool isQuadratic() const { return false; }
+  /// False when the Hessian can be indefinite (only NLP solvers take it),
+  /// e.g. ankle effort over a surface contact's CoP.
   virtual bool isConvex() const { return true; }
-
-  /// Overwrites the term's auxiliary variables in x_local with values that
-  /// suit the forces in it (e.g. f_min = the smallest vertex force), so that
-  /// a solver can start where the term is well behaved. Default: leaves them.
-  /// Real-time path: no allocation, no throw.
-  virtual void startAuxiliaries(VectorXd& /*x_local*/) const {}
 
   /// What a closed-form solver needs of a term it replaces (analytic, paper
   /// §3.5): the term is `scale` × Σ over its contacts of ||τ||², τ the moment
@@ -115,27 +127,52 @@ class ObjectiveTerm {
   struct EffortForm {
     double scale = 1;
   };
-  /// Set by a term that is that sum (isotropic ankle effort); empty otherwise.
+  /// Set by a binding that is that sum (isotropic ankle effort); empty otherwise.
   virtual std::optional<EffortForm> effortForm() const { return std::nullopt; }
+
+  /// Overwrites the term's auxiliary variables in x_local with values that
+  /// suit the forces in it (e.g. f_min = the smallest vertex force), so that
+  /// a solver can start where the term is well behaved. Default: leaves them.
+  /// Real-time path: no allocation, no throw.
+  virtual void startAuxiliaries(VectorXd& /*x_local*/) const {}
+
+  /// A fresh workspace for this binding (setup only), or nullptr when it
+  /// keeps nothing per instance.
+  virtual std::unique_ptr<TermWorkspace> makeWorkspace() const { return nullptr; }
+  /// Refreshes the workspace for a new instance (Program::evalObjective calls
+  /// it once per instance, before the first eval): what the term derives from
+  /// the robot's state or the previous answer. Real-time path: no allocation,
+  /// no throw.
+  virtual void updateWorkspace(const TermInstance& /*instance*/, TermWorkspace& /*workspace*/) const noexcept {}
+
+ protected:
+  virtual bool doEval(const VectorXd& x_local, double& value, VectorXd* gradient, MatrixXd* hessian,
+                      TermWorkspace* workspace) const = 0;
+
+ private:
+  friend class ObjectiveTerm;
+  int local_size_ = -1;
+};
+
+/// One term of the objective as the config built it: its parameters, and
+/// nothing of any program. Immutable; bind() gives its binding to a program
+/// (one term binds to every program of a stack: contact switching's too).
+/// Smooth, and convex in its local variables unless the binding says otherwise.
+class ObjectiveTerm {
+ public:
+  using HessianPattern = TermBinding::HessianPattern;
+  using EffortForm = TermBinding::EffortForm;
+  virtual ~ObjectiveTerm() = default;
+
+  /// Declares blocks, auxiliaries and constraints through a fresh binder and
+  /// returns the binding; may throw ParamError (setup only).
+  std::shared_ptr<const TermBinding> bind(TermBinder& binder) const;
 
   /// True for terms that read the robot's state (bind() fails without one).
   virtual bool needsRobot() const { return false; }
-  /// Called by Program::instanceChanged() after the robot's numbers of a new
-  /// instance are in (Program::robotInstance()): a term caches what it derives
-  /// from them. Real-time path: no allocation, no throw.
-  virtual void updateInstance(const Program& /*program*/) noexcept {}
-  /// Called by Program::setPreviousAnswer with the previous instance's answer
-  /// in this term's local layout (all zero before the first): terms that
-  /// penalise change (force_rate) keep it. Real-time path: no allocation.
-  virtual void previousAnswerChanged(const VectorXd& /*x_local*/) noexcept {}
 
  protected:
-  virtual void doBind(TermBinder& binder) = 0;
-  virtual bool doEval(const VectorXd& x_local, double& value, VectorXd* gradient,
-                      MatrixXd* hessian) const = 0;
-
- private:
-  int local_size_ = -1;
+  virtual std::shared_ptr<TermBinding> doBind(TermBinder& binder) const = 0;
 };
 
 }  // namespace forcedist

@@ -13,6 +13,7 @@
 // bilinear moments (ContactExtras) make the wrench rows w(x) = A x + B(x)
 // quadratic; then the program is not convex. Per instance only numbers change
 // (wrench, poses); sizes and sparsity never do.
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -24,12 +25,17 @@
 
 namespace forcedist {
 
-/// A term of the stack: {name, term, weight}, with where its local variables live.
+/// A term of the stack: {name, type, weight, term}; the program binds the
+/// term at assembly (`binding`, what solvers evaluate).
 struct TermItem {
+  TermItem() = default;
+  TermItem(std::string name_, std::string type_, double weight_, std::shared_ptr<const ObjectiveTerm> term_)
+      : name(std::move(name_)), type(std::move(type_)), weight(weight_), term(std::move(term_)) {}
   std::string name;
   std::string type;
   double weight = 1.0;
-  std::shared_ptr<ObjectiveTerm> term;  ///< bound to this program at assembly
+  std::shared_ptr<const ObjectiveTerm> term;
+  std::shared_ptr<const TermBinding> binding;  ///< set by the Program
 };
 
 /// One force variable: 3 consecutive entries of x and its cone ||(fx, fy)|| ≤ μ fz.
@@ -135,12 +141,16 @@ class Program {
   RobotInstance& robotInstance() { return robot_instance_; }
   const RobotInstance& robotInstance() const { return robot_instance_; }
   const Robot* robot() const { return robot_.get(); }
-  /// Lets every term refresh what it derives from the instance (after
-  /// robotInstance() and the poses are written). Real-time path.
-  void instanceChanged() noexcept;
-  /// The previous instance's answer (x in this layout; zero until set), handed
-  /// to every term (ObjectiveTerm::previousAnswerChanged). solveStackInstance
-  /// sets it after each feasible solve. Real-time path.
+  /// Says that robotInstance() was written: the terms' workspaces are
+  /// refreshed before their next evaluation (every other setter here says so
+  /// itself). Real-time path.
+  void instanceChanged() noexcept { ++instance_; }
+  /// Counts the changes of the instance's numbers: a workspace refreshed at
+  /// another count is refreshed again (evalObjective).
+  std::uint64_t instanceCount() const { return instance_; }
+  /// The previous instance's answer (x in this layout; zero until set), which
+  /// terms read through their workspace (TermInstance::previous).
+  /// solveStackInstance sets it after each feasible solve. Real-time path.
   void setPreviousAnswer(const VectorXd& x) noexcept;
   /// The same from `other`'s previous answer, for a program over the same
   /// contacts in the same order (its contact variables; auxiliaries zero).
@@ -172,23 +182,30 @@ class Program {
   const Vector3d& momentPoint() const { return moment_point_; }
 
   // --- objective, real-time path (no allocation with the given workspace) ---
+  /// What evaluating the objective needs besides the program: per term its
+  /// local vectors and its binding's workspace. Each solver keeps its own.
   struct Workspace {
     std::vector<VectorXd> local_x, local_gradient;
     std::vector<MatrixXd> local_hessian;
+    std::vector<std::unique_ptr<TermWorkspace>> terms;  ///< TermBinding::makeWorkspace, per term (may be null)
+    std::uint64_t instance = ~std::uint64_t{0};           ///< instanceCount() the term workspaces were refreshed at
   };
   Workspace makeWorkspace() const;
+  /// Refreshes the terms' workspaces for the current instance when it changed
+  /// since (TermBinding::updateWorkspace); evalObjective does it itself.
+  void refreshWorkspace(Workspace& workspace) const noexcept;
   /// Weighted objective; gradient (n) and Hessian (n × n, full symmetric) when
   /// non-null. Returns false when a term reports a numerical failure.
   bool evalObjective(const VectorXd& x, Workspace& workspace, double& value, VectorXd* gradient,
                      MatrixXd* hessian) const;
   /// Lets every term set its auxiliary variables in x for the forces in x
-  /// (ObjectiveTerm::startAuxiliaries); forces are left as they are.
+  /// (TermBinding::startAuxiliaries); forces are left as they are.
   void startAuxiliaries(VectorXd& x, Workspace& workspace) const;
 
  private:
   void updateWrenchMap(int contact);
   void updateTarget();
-  void handPreviousToTerms() noexcept;
+  void mapPreviousToTerms() noexcept;
 
   std::vector<ContactModel> contacts_;
   std::vector<TermItem> terms_;
@@ -205,6 +222,7 @@ class Program {
   std::vector<int> wrench_slack_;     ///< global indices of wrench slacks, six at a time
   std::vector<int> max_normal_row_;  ///< per contact, its max_normal_force row in inequalities_ or -1
   std::vector<std::string> switched_off_;
+  std::uint64_t instance_ = 0;
   int num_variables_ = 0;
   int num_force_variables_ = 0;
 
