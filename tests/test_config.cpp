@@ -86,3 +86,72 @@ objectives: [{type: force_norm}]
   EXPECT_EQ(s.program->contacts()[0].minNormalForce(), 0.0);
   EXPECT_TRUE(std::isinf(s.program->contacts()[0].maxNormalForce()));
 }
+
+namespace {
+
+/// interior_point, counting how often it is set up.
+class CountingSolver final : public Solver {
+ public:
+  CountingSolver(std::unique_ptr<Solver> inner, int& setups) : inner_(std::move(inner)), setups_(setups) {}
+  SolverCapabilities capabilities() const override { return inner_->capabilities(); }
+  std::string whyNotApplicable(const Program& program) const override { return inner_->whyNotApplicable(program); }
+  void setup(const Program& program) override {
+    ++setups_;
+    inner_->setup(program);
+  }
+  void solve(const Program& program, Solution& solution) noexcept override { inner_->solve(program, solution); }
+
+ private:
+  std::unique_ptr<Solver> inner_;
+  int& setups_;
+};
+
+}  // namespace
+
+// `forcedist check` loads to the checked stage: the same validation and the
+// same description as a stack ready to solve, and no solver set up (contact
+// switching's programs included); such a stack refuses to solve.
+TEST(Config, TheCheckedStageValidatesEverythingAndSetsUpNoSolver) {
+  Registries registries = test::builtinRegistries();
+  int setups = 0;
+  SolverPlugin counting = registries.solvers.get("interior_point");
+  counting.name = "counting";
+  counting.build = [&setups, inner = counting.build](const Params& params) {
+    return std::make_unique<CountingSolver>(inner(params), setups);
+  };
+  registries.solvers.add(counting);
+  const std::string yaml = "contacts:\n" + test::twoFeetContacts() +
+                           "  - {name: hand, type: point, position: [0.35, -0.25, 0.9], friction: 0.5, switchable: true}\n"
+                           "objectives: [{type: ankle_effort}, {type: force_norm, weight: 1.0e-3}]\n"
+                           "solver: {type: counting}\n"
+                           "infeasibility: {policy: least_violation}\n";
+  Stack checked = loadStackFromString(yaml, "test.yaml", FORCEDIST_SOURCE_DIR, registries, LoadStage::checked);
+  EXPECT_EQ(setups, 0);
+  ASSERT_TRUE(checked.switching);
+  Solution solution = makeSolution(*checked.program);
+  EXPECT_EQ(solveStackInstance(checked, 0.0, solution), Status::invalid_input);
+  EXPECT_NE(std::string(solution.reason).find("checked"), std::string::npos);
+
+  Stack ready = loadStackFromString(yaml, "test.yaml", FORCEDIST_SOURCE_DIR, registries);
+  EXPECT_GE(setups, 2 + ready.switching->numVariants());  // the stack's, each combination's, the policy's
+  EXPECT_EQ(checked.description, ready.description);
+  Wrench w;
+  w.force = Vector3d(0, 0, 600);
+  ready.program->setWrench(w);
+  EXPECT_EQ(solveStackInstance(ready, 0.0, solution), Status::optimal);
+
+  // What setting up would refuse, checking refuses too, at the same place.
+  const std::string refused = "contacts:\n"
+                              "  - {name: foot, type: surface, position: [0, 0, 0], rectangle: [0.2, 0.1], friction: 0.7,\n"
+                              "     effort_point: [0, 0, 0.08]}\n"
+                              "objectives: [{type: ankle_effort}]\n"
+                              "solver: {type: counting}\n";
+  std::string message;
+  try {
+    loadStackFromString(refused, "test.yaml", FORCEDIST_SOURCE_DIR, registries, LoadStage::checked);
+  } catch (const ConfigError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("test.yaml:5:"), std::string::npos) << message;
+  EXPECT_NE(message.find("solver.type"), std::string::npos) << message;
+}

@@ -147,7 +147,7 @@ int runSolve(const SolveOptions& opt) {
 int runCheck(const std::string& config) {
   Registries registries;
   registerAllBuiltins(registries);
-  const Stack stack = loadStack(config, registries);
+  const Stack stack = loadStack(config, registries, LoadStage::checked);
   std::cout << config << ": ok\n" << stack.description;
   std::cout << "reference_point: [" << stack.reference_point.transpose() << "]\n";
   if (!stack.wrenches_path.empty()) {

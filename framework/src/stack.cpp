@@ -177,10 +177,10 @@ namespace {
 /// with no term left cannot be solved and says so.
 ContactSwitching::VariantFactory switchingVariants(const Program& stack_program,
                                                    std::function<std::unique_ptr<Solver>()> solver_of,
-                                                   std::shared_ptr<const Robot> robot) {
+                                                   std::shared_ptr<const Robot> robot, LoadStage stage) {
   std::vector<TermItem> items;  // the terms, without their bindings to the stack's program
   for (const TermItem& item : stack_program.terms()) items.push_back(TermItem{item.name, item.type, item.weight, item.term});
-  return [items, solver_of, robot](std::vector<ContactModel> contacts, std::vector<std::string> off) {
+  return [items, solver_of, robot, stage](std::vector<ContactModel> contacts, std::vector<std::string> off) {
     std::string off_list;
     for (const std::string& name : off) off_list += (off_list.empty() ? "" : ", ") + name;
     const std::string when = off.empty() ? std::string("while ramping") : "with " + off_list + " off";
@@ -208,7 +208,7 @@ ContactSwitching::VariantFactory switchingVariants(const Program& stack_program,
     variant.solver = solver_of();
     if (std::string why = variant.solver->whyNotApplicable(*variant.program); !why.empty())
       variant.why_not = when + ", the solver cannot take the program: " + why;
-    else
+    else if (stage == LoadStage::ready)
       variant.solver->setup(*variant.program);
     return variant;
   };
@@ -220,8 +220,8 @@ std::string childPath(const std::string& parent, const std::string& key) {
 
 class Loader {
  public:
-  Loader(std::string source, std::string base_dir, Registries& registries)
-      : source_(std::move(source)), base_dir_(std::move(base_dir)), registries_(registries) {}
+  Loader(std::string source, std::string base_dir, Registries& registries, LoadStage stage)
+      : source_(std::move(source)), base_dir_(std::move(base_dir)), registries_(registries), stage_(stage) {}
 
   Stack load(const YAML::Node& root);
 
@@ -329,6 +329,7 @@ class Loader {
 
   std::string source_, base_dir_;
   Registries& registries_;
+  LoadStage stage_;
 };
 
 void Loader::checkKeys(const YAML::Node& map, const std::set<std::string>& known,
@@ -535,7 +536,7 @@ void Loader::loadPolicy(const YAML::Node& root, Stack& stack, std::ostream& desc
     unmet["moment_weight"] = params.number("moment_weight");
     terms.push_back(unmet);
     try {
-      state->nearest = Loader(source_, base_dir_, registries_).load(soft);
+      state->nearest = Loader(source_, base_dir_, registries_, stage_).load(soft);
     } catch (const ConfigError& e) {
       fail(node["policy"], "infeasibility.policy", std::string("least_violation needs the stack with its wrench soft: ") + e.what());
     }
@@ -626,6 +627,7 @@ Stack Loader::load(const YAML::Node& root) {
                    "infeasibility"}, "");
   Stack stack;
   stack.source = source_;
+  stack.stage = stage_;
   Staged staged;
   loadPlugins(root["plugins"], staged.description);
   loadStackKeys(root, stack, staged.description);
@@ -818,8 +820,8 @@ void Loader::loadSolver(const YAML::Node& solver_node, const YAML::Node& contact
   if (const std::string why = stack.solver->whyNotApplicable(*stack.program); !why.empty())
     fail(solver_map, "solver.type", "solver '" + type + "' cannot take this stack: " + why);
   try {
-    stack.solver->setup(*stack.program);
-  } catch (const std::exception& e) {  // (a term that cannot be evaluated at the solver's test points)
+    if (stage_ == LoadStage::ready) stack.solver->setup(*stack.program);
+  } catch (const std::exception& e) {  // (e.g. a term whose Hessian pattern is out of its variables)
     fail(solver_map, "solver", "solver '" + type + "' cannot be set up for this stack: " + e.what());
   }
   stack.solver_type = type;
@@ -829,7 +831,7 @@ void Loader::loadSolver(const YAML::Node& solver_node, const YAML::Node& contact
     try {
       stack.switching = std::make_unique<ContactSwitching>(
           *stack.program, switchingVariants(*stack.program,
-                                            [build = plugin.build, params] { return build(params); }, stack.robot));
+                                            [build = plugin.build, params] { return build(params); }, stack.robot, stage_));
     } catch (const std::exception& e) {
       fail(contacts, "contacts", std::string("contact switching: ") + e.what());
     }
@@ -888,6 +890,11 @@ void setFallback(Solution& out, const char* policy, const Solution& from) noexce
 }  // namespace
 
 Status solveStackInstance(Stack& stack, double t, Solution& solution) noexcept {
+  if (stack.stage != LoadStage::ready) {
+    solution.status = Status::invalid_input;
+    solution.reason = "the stack was loaded to be checked, not solved (its solver is not set up)";
+    return solution.status;
+  }
   const Status status = stack.switching ? stack.switching->solve(*stack.program, t, solution)
                                         : solveInstance(*stack.program, *stack.solver, solution);
   if (isFeasible(status)) stack.program->setPreviousAnswer(solution.x);  // for terms such as force_rate
@@ -978,7 +985,7 @@ void requireOneDocument(const std::string& text, const std::string& source) {
 }  // namespace
 
 Stack loadStackFromString(const std::string& text, const std::string& source_name,
-                          const std::string& base_dir, Registries& registries) {
+                          const std::string& base_dir, Registries& registries, LoadStage stage) {
   YAML::Node root;
   try {
     requireOneDocument(text, source_name);
@@ -989,20 +996,20 @@ Stack loadStackFromString(const std::string& text, const std::string& source_nam
   }
   if (!root || root.IsNull()) throw ConfigError(source_name + ": the config is empty");
   try {
-    return Loader(source_name, base_dir, registries).load(root);
+    return Loader(source_name, base_dir, registries, stage).load(root);
   } catch (const YAML::Exception& e) {  // a value of the wrong YAML kind slipped past a check
     throw ConfigError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
                       std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
 }
 
-Stack loadStack(const std::string& path, Registries& registries) {
+Stack loadStack(const std::string& path, Registries& registries, LoadStage stage) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open the config file");
   std::stringstream text;
   text << in.rdbuf();
   const fs::path parent = fs::path(path).parent_path();
-  return loadStackFromString(text.str(), path, parent.empty() ? "." : parent.string(), registries);
+  return loadStackFromString(text.str(), path, parent.empty() ? "." : parent.string(), registries, stage);
 }
 
 }  // namespace forcedist

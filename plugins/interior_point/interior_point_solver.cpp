@@ -129,7 +129,6 @@ void InteriorPointSolver::writeSolution(Solution& solution, Outcome outcome, int
       break;
     case Outcome::infeasible:
       solution.status = Status::infeasible;
-      solution.reason = "no admissible contact forces produce this wrench";
       solution.certificate = certificate_;
       solution.has_certificate = true;
       break;

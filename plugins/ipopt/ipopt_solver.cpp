@@ -315,7 +315,6 @@ class IpoptSolver final : public Solver {
       if (infeasibilityMargin(program, y) <= 1e-9 * std::max(1.0, program.wrenchTarget().norm()))
         continue;
       solution.status = Status::infeasible;
-      solution.reason = "no admissible contact forces produce this wrench";
       solution.certificate = y;
       solution.has_certificate = true;
       solution.x.head(nf) = scale * feasibility_->x;  // the closest achievable wrench

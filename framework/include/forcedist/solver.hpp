@@ -33,14 +33,18 @@ class Solver {
     return {};
   }
   virtual void setup(const Program& program) = 0;
-  /// Writes x, duals, status, objective and iterations into `solution`.
+  /// Writes x, duals, status, objective and iterations into `solution`, and
+  /// `reason` (a static string) when the status is not optimal — except for
+  /// an `infeasible` answer with a certificate: solveInstance words that
+  /// reason from the certificate, so the solver leaves it.
   virtual void solve(const Program& program, Solution& solution) noexcept = 0;
   /// Forget the previous instance (the next solve starts cold).
   virtual void resetWarmStart() {}
 };
 
 /// The one entry point for an instance: checks the input, times the solver,
-/// post-processes the contacts. `solver.setup(program)` must have been called.
+/// post-processes the contacts, and words a certified infeasibility's reason
+/// (infeasibilityCause). `solver.setup(program)` must have been called.
 Status solveInstance(const Program& program, Solver& solver, Solution& solution) noexcept;
 
 }  // namespace forcedist

@@ -12,6 +12,13 @@
 
 namespace forcedist {
 
+/// How far loading a stack goes. `ready`: every program's solver is set up
+/// (what solving needs). `checked`: everything is validated that setting up
+/// would meet — parameters, contacts, the terms' bindings, the solver's
+/// applicability to every program (contact switching's too) — and no solver
+/// is set up: the stack describes itself (`forcedist check`), it does not solve.
+enum class LoadStage { checked, ready };
+
 struct Stack {
   std::string source;                       ///< config file (or a name for in-memory text)
   Vector3d reference_point = Vector3d::Zero();  ///< world, m: default moment point of wrenches
@@ -19,7 +26,8 @@ struct Stack {
   std::string motion_path;                  ///< robot stacks: default motion series (resolved); may be empty
   std::string solver_type;
   std::unique_ptr<Program> program;
-  std::unique_ptr<Solver> solver;           ///< already set up for `program`
+  std::unique_ptr<Solver> solver;           ///< set up for `program` when stage is ready
+  LoadStage stage = LoadStage::ready;
   /// With switchable contacts: the programs of every combination of their
   /// phases (solveStackInstance goes through it); null without.
   std::unique_ptr<ContactSwitching> switching;
@@ -42,16 +50,17 @@ struct Stack {
 
 /// Solves the stack's current instance (the numbers in `program`) at time `t`
 /// (s), through its contact switching when it has one, and applies its
-/// infeasibility policy. Real-time path.
+/// infeasibility policy. Real-time path. A stack loaded only to be checked
+/// answers invalid_input.
 Status solveStackInstance(Stack& stack, double t, Solution& solution) noexcept;
 
 /// Loads, validates and assembles a stack. Plugins listed under `plugins:` are
 /// loaded into `registries` first. Every error is a ConfigError starting with
 /// "file:line:column: field.path:".
-Stack loadStack(const std::string& path, Registries& registries);
+Stack loadStack(const std::string& path, Registries& registries, LoadStage stage = LoadStage::ready);
 /// The same from YAML text; relative paths resolve against `base_dir`.
 Stack loadStackFromString(const std::string& yaml_text, const std::string& source_name,
-                          const std::string& base_dir, Registries& registries);
+                          const std::string& base_dir, Registries& registries, LoadStage stage = LoadStage::ready);
 
 /// Parameters shared by every contact, handled by the framework.
 const std::vector<ParamSpec>& commonContactParams();
