@@ -21,6 +21,7 @@ forcedist_layer_library(forcedist_framework framework
     src/robot_binding.cpp
     src/robot_series.cpp
     src/series_reader.cpp
+    src/series_run.cpp
     src/series_summary.cpp
     src/solution.cpp
     src/solution_writer.cpp

@@ -4,6 +4,7 @@
 
 #include "forcedist/error.hpp"
 #include "forcedist/series_reader.hpp"
+#include "forcedist/series_run.hpp"
 #include "forcedist/wrench_series.hpp"
 #include "test_support.hpp"
 
@@ -162,4 +163,44 @@ TEST(SeriesReader, FileLevelProblemsAreConfigErrors) {
                ConfigError);
   SeriesReader empty(scratchFile("empty.csv", "t,fx,fy,fz,nx,ny,nz\n# nothing\n"), program, nullptr, Vector3d::Zero());
   EXPECT_THROW(empty.next(), ConfigError);  // a header alone is not "all solved"
+}
+
+// The loop every command runs: an unreadable row is handed on with its error
+// and the rows after it are still solved; before_solve sees each readable
+// row's instance already set.
+TEST(SeriesRun, EveryRowIsHandedOnAndAnUnreadableOneIsNotTheEnd) {
+  Registries registries = test::builtinRegistries();
+  Stack stack = test::stackFromYaml("contacts:\n" + test::twoFeetContacts() + "objectives: [{type: ankle_effort}]\n",
+                                    registries);
+  std::vector<WrenchRow> rows(4);
+  for (int k = 0; k < 4; ++k) {
+    rows[k].line = k + 2;
+    rows[k].t = 0.1 * k;
+    rows[k].wrench.force = Vector3d(0, 0, 500 + 10 * k);
+  }
+  rows[1].error = "line 3: column fz: not a number";
+  rows[2].wrench.force = Vector3d(0, 0, -100);  // pulls: infeasible, not the end either
+  WrenchRows source(rows);
+  Solution solution = makeSolution(*stack.program);
+  std::vector<Status> statuses;
+  std::vector<std::string> errors;
+  std::vector<double> normal_forces, set_before;
+  solveSeries(
+      stack, source, solution,
+      [&](const SeriesRow& row) {
+        EXPECT_EQ(row.index, statuses.size() + 1);
+        EXPECT_EQ(row.line, rows[row.index - 1].line);
+        statuses.push_back(row.status);
+        errors.push_back(row.error);
+        normal_forces.push_back(row.error.empty() && isFeasible(row.status)
+                                    ? solution.contacts[0].normal_force + solution.contacts[1].normal_force
+                                    : std::nan(""));
+      },
+      [&] { set_before.push_back(stack.program->wrench().force.z()); });
+  EXPECT_EQ(statuses, (std::vector<Status>{Status::optimal, Status::invalid_input, Status::infeasible, Status::optimal}));
+  EXPECT_EQ(errors[1], rows[1].error);
+  EXPECT_TRUE(errors[0].empty() && errors[2].empty() && errors[3].empty());
+  EXPECT_EQ(set_before, (std::vector<double>{500, -100, 530}));
+  EXPECT_NEAR(normal_forces[0], 500, 1e-6);
+  EXPECT_NEAR(normal_forces[3], 530, 1e-6);
 }

@@ -10,6 +10,7 @@
 
 #include "builtins.hpp"
 #include "output_file.hpp"
+#include "series_input.hpp"
 #include "cop_plot.hpp"
 #include "forcedist/error.hpp"
 #include "forcedist/series_summary.hpp"
@@ -139,7 +140,7 @@ int runCompare(const CompareOptions& opt) {
     if (series_path.empty()) series_path = run.stack.wrenches_path;
     if (series_path.empty())
       throw ConfigError(opt.configs[k] + ": no wrench series: give --wrenches CSV or `wrenches:` in the config");
-    const std::vector<WrenchRow> rows = readWrenchSeries(series_path, run.stack.reference_point);
+    SeriesInput rows(run.stack, opt.configs[k], series_path, "");
 
     Program& program = *run.stack.program;
     Solution solution = makeSolution(program);
@@ -147,18 +148,13 @@ int runCompare(const CompareOptions& opt) {
     run.panel.title = run.label;
     run.panel.program = &program;
     run.panel.cop_world.resize(program.contacts().size());
-    for (const WrenchRow& row : rows) {
+    solveSeries(run.stack, rows, solution, [&](const SeriesRow& row) {
       run.cop_rows.emplace_back(program.contacts().size(), nanPoint());
       run.effort_rows.push_back(std::numeric_limits<double>::quiet_NaN());
-      if (!row.error.empty()) {
-        ++run.counts[Status::invalid_input];
-        continue;
-      }
-      program.setWrench(row.wrench);
-      const Status status = solveStackInstance(run.stack, row.t, solution);
-      ++run.counts[status];
+      ++run.counts[row.status];
+      if (!row.error.empty()) return;
       summary.add(solution);
-      if (!isFeasible(status)) continue;
+      if (!isFeasible(row.status)) return;
       run.times.push_back(solution.solve_us);
       run.iterations.push_back(solution.iterations);
       double effort = 0;
@@ -172,7 +168,7 @@ int runCompare(const CompareOptions& opt) {
         run.panel.cop_world[c].push_back(world);
         run.cop_rows.back()[c] = world;
       }
-    }
+    });
     run.contacts = summary.contacts();
     run.total_effort = summary.meanTotalEffort();
     runs.push_back(std::move(run));

@@ -28,26 +28,25 @@ int runExport(const ExportOptions& opt) {
   Program::Workspace workspace = program.makeWorkspace();
   Solution solution = makeSolution(program);
   int bad_rows = 0, written = 0;
-  while (input.next()) {
-    const double t = input.t();
-    const int line = input.line();
-    if (!input.error().empty()) {
-      std::cerr << input.path() << ':' << input.error() << '\n';
-      ++bad_rows;
-      continue;
-    }
-    input.apply();
-    // Solved as `solve` does, so that a term that reads the previous answer
-    // (force_rate) sees the same one; the answer goes beside the instance.
-    const std::string instance = conicInstanceMembers(program, workspace);
-    const Status status = solveStackInstance(stack, t, solution);
-    out << "{\"t\":" << exactNumber(t) << ",\"line\":" << line << ',' << instance
-        << ",\"forcedist\":{\"status\":\"" << toString(status) << "\",\"objective\":"
-        << (isFeasible(status) ? exactNumber(solution.objective) : std::string("null")) << ",\"x\":[";
-    for (int k = 0; k < program.numVariables(); ++k) out << (k ? "," : "") << exactNumber(solution.x[k]);
-    out << "]}}\n";
-    ++written;
-  }
+  // Solved as `solve` does, so that a term that reads the previous answer
+  // (force_rate) sees the same one; the answer goes beside the instance.
+  std::string instance;
+  solveSeries(
+      stack, input, solution,
+      [&](const SeriesRow& row) {
+        if (!row.error.empty()) {
+          std::cerr << input.path() << ':' << row.error << '\n';
+          ++bad_rows;
+          return;
+        }
+        out << "{\"t\":" << exactNumber(row.t) << ",\"line\":" << row.line << ',' << instance
+            << ",\"forcedist\":{\"status\":\"" << toString(row.status) << "\",\"objective\":"
+            << (isFeasible(row.status) ? exactNumber(solution.objective) : std::string("null")) << ",\"x\":[";
+        for (int k = 0; k < program.numVariables(); ++k) out << (k ? "," : "") << exactNumber(solution.x[k]);
+        out << "]}}\n";
+        ++written;
+      },
+      [&] { instance = conicInstanceMembers(program, workspace); });
   file.finish();
   std::cerr << written << " instances exported";
   if (bad_rows) std::cerr << ", " << bad_rows << " bad rows skipped";

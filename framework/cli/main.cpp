@@ -89,34 +89,27 @@ int runSolve(const SolveOptions& opt) {
   std::map<std::string, int> messages;  // status and reason → rows
   constexpr int kMessagesPerReason = 3;
 
-  for (std::uint64_t index = 1; input.next(); ++index) {
-    const double t = input.t();
-    const int line = input.line();
-    const std::string& error = input.error();
-    if (!error.empty()) {
-      std::cerr << series_path << ':' << error << '\n';
-      writer->writeBadRow(t, line, error);
+  solveSeries(stack, input, solution, [&](const SeriesRow& row) {
+    if (!row.error.empty()) {
+      std::cerr << series_path << ':' << row.error << '\n';
+      writer->writeBadRow(row.t, row.line, row.error);
       tally.addBadRow();
-      traceRow(t, false);
-      if (progress.enabled()) progress.update(static_cast<size_t>(input.progress() * (kProgressSteps - 1)));
-      continue;
+    } else {
+      tally.add(row.status, solution);
+      writer->write(row.t, row.line, solution);
+      if (publisher) publisher->publish(solution, row.index, static_cast<std::int64_t>(std::llround(row.t * 1e9)));
+      if (row.status != Status::optimal && !opt.quiet) {
+        // The first few rows of each status and reason in full; the rest counted at the end.
+        const std::string what = std::string(toString(row.status)) +
+                                 (solution.reason && *solution.reason ? std::string(": ") + solution.reason : "");
+        if (++messages[what] <= kMessagesPerReason)
+          std::cerr << series_path << ":line " << row.line << ": t=" << row.t << ": " << what << '\n';
+      }
+      summary.add(solution);
     }
-    input.apply();
-    const Status status = solveStackInstance(stack, t, solution);
-    tally.add(status, solution);
-    writer->write(t, line, solution);
-    if (publisher) publisher->publish(solution, index, static_cast<std::int64_t>(std::llround(t * 1e9)));
-    if (status != Status::optimal && !opt.quiet) {
-      // The first few rows of each status and reason in full; the rest counted at the end.
-      const std::string what =
-          std::string(toString(status)) + (solution.reason && *solution.reason ? std::string(": ") + solution.reason : "");
-      if (++messages[what] <= kMessagesPerReason)
-        std::cerr << series_path << ":line " << line << ": t=" << t << ": " << what << '\n';
-    }
-    summary.add(solution);
-    traceRow(t, isFeasible(status));
+    traceRow(row.t, row.error.empty() && isFeasible(row.status));
     if (progress.enabled()) progress.update(static_cast<size_t>(input.progress() * (kProgressSteps - 1)));
-  }
+  });
   progress.update(kProgressSteps);
 
   writer.reset();  // a format's closing text, if any, goes out before the check

@@ -5,8 +5,7 @@
 namespace forcedist::cli {
 
 SeriesInput::SeriesInput(Stack& stack, const std::string& config, const std::string& wrenches,
-                         const std::string& motion)
-    : stack_(stack) {
+                         const std::string& motion) {
   if (stack.binding) {
     if (!wrenches.empty())
       throw ConfigError(config + ": a stack with `robot:` takes a motion series (--motion CSV), not wrenches");
@@ -22,17 +21,17 @@ SeriesInput::SeriesInput(Stack& stack, const std::string& config, const std::str
                                            stack.reference_point);
 }
 
-void SeriesInput::apply() {
+void SeriesInput::apply(Stack& stack) {
   if (const ActivityRow* switched = reader_->activity())
     for (size_t c = 0; c < switched->active.size(); ++c) {
-      if (switched->active[c] >= 0) stack_.switching->setActive(static_cast<int>(c), switched->active[c] == 1);
-      if (switched->imposed[c].allFinite()) stack_.switching->setImposedForce(static_cast<int>(c), switched->imposed[c]);
+      if (switched->active[c] >= 0) stack.switching->setActive(static_cast<int>(c), switched->active[c] == 1);
+      if (switched->imposed[c].allFinite()) stack.switching->setImposedForce(static_cast<int>(c), switched->imposed[c]);
     }
-  if (stack_.binding) {
+  if (stack.binding) {
     const RobotRow& row = reader_->robotRow();
-    stack_.binding->apply(row.state, row.acceleration, stack_.reference_point, *stack_.program);
+    stack.binding->apply(row.state, row.acceleration, stack.reference_point, *stack.program);
   } else {
-    stack_.program->setWrench(reader_->wrenchRow().wrench);
+    stack.program->setWrench(reader_->wrenchRow().wrench);
   }
 }
 

@@ -7,11 +7,12 @@
 #include <string>
 
 #include "forcedist/series_reader.hpp"
+#include "forcedist/series_run.hpp"
 #include "forcedist/stack.hpp"
 
 namespace forcedist::cli {
 
-class SeriesInput {
+class SeriesInput final : public RowSource {
  public:
   /// `wrenches` / `motion`: the command line's (empty: the config's). Throws
   /// ConfigError for the wrong kind for the stack or a missing series.
@@ -19,18 +20,17 @@ class SeriesInput {
 
   const std::string& path() const { return path_; }
   /// Reads the next row; false at the end of the series.
-  bool next() { return reader_->next(); }
-  int line() const { return reader_->line(); }
-  double t() const { return reader_->t(); }
+  bool next() override { return reader_->next(); }
+  int line() const override { return reader_->line(); }
+  double t() const override { return reader_->t(); }
   /// Why the row (or its switching columns) could not be read; empty when it could.
-  const std::string& error() const { return reader_->error(); }
-  double progress() const { return reader_->progress(); }
-  /// Sets the current row's instance on the stack (switching columns, then
-  /// the wrench or the robot's state); the row must have no error.
-  void apply();
+  const std::string& error() const override { return reader_->error(); }
+  double progress() const override { return reader_->progress(); }
+  /// Sets the current row's instance on the stack it was made for (switching
+  /// columns, then the wrench or the robot's state); the row must have no error.
+  void apply(Stack& stack) override;
 
  private:
-  Stack& stack_;
   std::string path_;
   std::unique_ptr<SeriesReader> reader_;
 };

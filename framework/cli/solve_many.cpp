@@ -56,16 +56,15 @@ int runSolveMany(const SolveManyOptions& opt) {
     auto writer = makeSolutionWriter(format, file.stream(), *stack.program, stack.policy != Stack::Policy::fail);
     Solution solution = makeSolution(*stack.program);
     SeriesTally tally;
-    while (input.next()) {
-      if (!input.error().empty()) {
-        writer->writeBadRow(input.t(), input.line(), input.error());
+    solveSeries(stack, input, solution, [&](const SeriesRow& row) {
+      if (!row.error.empty()) {
+        writer->writeBadRow(row.t, row.line, row.error);
         tally.addBadRow();
-        continue;
+        return;
       }
-      input.apply();
-      tally.add(solveStackInstance(stack, input.t(), solution), solution);
-      writer->write(input.t(), input.line(), solution);
-    }
+      tally.add(row.status, solution);
+      writer->write(row.t, row.line, solution);
+    });
     writer.reset();
     file.finish();
     codes[k] = tally.exitCode();

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "builtins.hpp"
+#include "forcedist/series_run.hpp"
 #include "forcedist/stack.hpp"
 #include "forcedist/wrench_series.hpp"
 
@@ -139,19 +140,19 @@ void runCase(const std::string& name, const std::function<Stack()>& make_fast, S
     Stack fast = make_fast();
     solver_type = fast.solver_type;
     Solution s = makeSolution(*fast.program);
-    for (size_t k = 0; k < wrenches.size(); ++k) {
-      fast.program->setWrench(wrenches[k]);
-      const Status status = solveInstance(*fast.program, *fast.solver, s);
+    WrenchRows rows(wrenches);
+    solveSeries(fast, rows, s, [&](const SeriesRow& row) {
+      const size_t k = row.index - 1;
       if (pass == 0) {
         ip.us.push_back(s.solve_us);
         ip.iterations.push_back(s.iterations);
-        ++ip.statuses[toString(status)];
+        ++ip.statuses[toString(row.status)];
         if (stride > 0 && k % stride == 0) ip_on_ref_rows.us.push_back(s.solve_us);
       } else {
         fastest.us[k] = std::min(fastest.us[k], s.solve_us);
         same_iterations = same_iterations && s.iterations == ip.iterations[k];
       }
-    }
+    });
     if (pass == 0) fastest = ip;
   }
   Solution r = makeSolution(*reference.program);
@@ -210,18 +211,17 @@ void runFrictionModels(const std::string& root, const std::vector<Wrench>& wrenc
       Figures f;
       std::vector<double> objective;
       std::vector<std::vector<Vector2d>> cops;
-      for (const Wrench& w : wrenches) {
-        stack.program->setWrench(w);
-        const Status status = solveStackInstance(stack, 0, s);
-        ++f.statuses[toString(status)];
+      WrenchRows rows(wrenches);
+      solveSeries(stack, rows, s, [&](const SeriesRow& series_row) {
+        ++f.statuses[toString(series_row.status)];
         f.us.push_back(s.solve_us);
         f.iterations.push_back(s.iterations);
-        objective.push_back(status == Status::optimal ? s.objective : std::nan(""));
+        objective.push_back(series_row.status == Status::optimal ? s.objective : std::nan(""));
         std::vector<Vector2d> row;
         for (size_t c = 0; c < program.contacts().size(); ++c)
           if (program.contacts()[c].polygon()) row.push_back(s.contacts[c].cop);
         cops.push_back(row);
-      }
+      });
       if (cone_us.empty()) cone_us = f.us, cone_objective = objective, cone_cops = cops;
       double relative = 0, distance = 0, farthest = 0;
       int compared = 0, cop_count = 0;
