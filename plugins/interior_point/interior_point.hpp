@@ -13,6 +13,9 @@
 //
 // One class owns the workspace (sized at setup; solve() allocates nothing);
 // its parts are in the files named below:
+//   settings.hpp         the plugin's parameters and every tuned constant
+//   problem_data.hpp, variables.hpp  the program's blocks and rows; the iterate
+//   problem_model.hpp    what an attempt solves (the stack's φ, or phase 1) and its rules
 //   setup.cpp            the program's structure: blocks, cones, rows, Hessian pattern
 //   objective_model.cpp  φ̃, ∇φ̃ and the Hessian blocks at the iterate
 //   residuals.cpp        the KKT residuals and the measures termination uses
@@ -31,6 +34,7 @@
 #include "forcedist/program.hpp"
 #include "forcedist/solver.hpp"
 #include "problem_data.hpp"
+#include "problem_model.hpp"
 #include "second_order_cone.hpp"
 #include "settings.hpp"
 #include "variables.hpp"
@@ -183,7 +187,7 @@ class InteriorPointSolver final : public Solver {
 
   // The program's structure (setup).
   int n_ = 0, m_ = 0, num_cones_ = 0, num_lin_ = 0, num_eq_ = 0;
-  bool quadratic_ = true;
+  const ProblemModel* objective_model_ = &kQuadraticObjective;  ///< the stack's: quadratic or non-linear φ
   BlockKkt kkt_;
   std::vector<ConeSlot> cones_;
   std::vector<InequalityRow> lin_;
@@ -199,7 +203,7 @@ class InteriorPointSolver final : public Solver {
   double b_norm_ = 1;  ///< Solution::wrench_residual's normalisation, max(1, ||w||∞), scaled units
 
   // The objective at the iterate.
-  bool phase1_ = false;  ///< solving the least-violation problem (certificate search)
+  const ProblemModel* model_ = &kQuadraticObjective;  ///< the attempt's: the stack's, or phase 1's
   std::vector<MatrixXd> hessian_;  ///< per block, original units, weighted
   VectorXd gradient_, x_original_;
   double objective_ = 0;

@@ -61,7 +61,7 @@ Attempt InteriorPointSolver::nextAttempt(Attempt finished, Outcome outcome) cons
                  ? Attempt::none
                  : Attempt::cold;
     case Attempt::cold:
-      return outcome == Outcome::looks_infeasible || (!quadratic_ && outcome == Outcome::stalled) ? Attempt::phase1
+      return outcome == Outcome::looks_infeasible || (objective_model_->stallGoesToPhaseOne() && outcome == Outcome::stalled) ? Attempt::phase1
                                                                                                   : Attempt::none;
     case Attempt::phase1:
       return outcome == Outcome::infeasible ? Attempt::none : Attempt::restart;
@@ -81,10 +81,10 @@ Outcome InteriorPointSolver::runAttempt(Attempt attempt, const Program& program,
       rules.polish_stalls = false;
       return iterate(program, iterations, start, rules);
     case Attempt::phase1: {
-      phase1_ = true;
+      model_ = objective_model_ == &kQuadraticObjective ? &kPhaseOneOfQuadratic : &kPhaseOneOfNonlinear;
       coldStart(program);
       const Outcome outcome = iterate(program, iterations, start, rules);
-      phase1_ = false;
+      model_ = objective_model_;
       return outcome;
     }
     case Attempt::restart:

@@ -20,7 +20,7 @@ Outcome InteriorPointSolver::iterate(const Program& program, int& iterations, Cl
   bool evaluated = false;  // the step has left the iterate evaluated (line search, quadratic model)
   for (int k = 0;; ++k) {
     if (!evaluated) {
-      if (!evaluate(program, !quadratic_)) return finishAttempt(program, Outcome::numerical_error, start, rules);
+      if (!evaluate(program, model_->evaluatesHessian())) return finishAttempt(program, Outcome::numerical_error, start, rules);
       computeResiduals();
     }
     const Measures measures = measure();
@@ -33,16 +33,17 @@ Outcome InteriorPointSolver::iterate(const Program& program, int& iterations, Cl
     const double alpha = chooseStep(measures, k, final_step);
     if (!final_step && !(alpha > 0)) return finishAttempt(program, Outcome::numerical_error, start, rules);
     evaluated = true;
-    if (phase1_) {
-      takeStep(it_, alpha);
-      evaluated = false;
-    } else if (quadratic_) {
+    if (model_->followsQuadraticModel()) {
       advanceQuadraticModel(alpha);
       takeStep(it_, alpha);
       computeResiduals();
-    } else if (!(lineSearch(program, alpha, measures.descent) > 0)) {
+    } else if (model_->searchesLine()) {
       // φ is not its quadratic model: the line search backtracks until the KKT residual drops.
-      return finishAttempt(program, Outcome::numerical_error, start, rules);
+      if (!(lineSearch(program, alpha, measures.descent) > 0))
+        return finishAttempt(program, Outcome::numerical_error, start, rules);
+    } else {
+      takeStep(it_, alpha);
+      evaluated = false;
     }
   }
 }
@@ -54,9 +55,11 @@ Outcome InteriorPointSolver::checkTermination(const Program& program, const Meas
   const double primal = measures.primal;
   const double merit = std::max({primal, measures.dual, measures.gap});
   if (primal <= kPrimalToleranceFraction * tol && measures.dual <= tol && measures.gap <= tol) return Outcome::optimal;
-  if (!quadratic_ && !phase1_ && primal <= kPrimalToleranceFraction * tol && merit <= kNonQuadraticToleranceFactor * tol)
+  if (model_->relaxedOptimality() && primal <= kPrimalToleranceFraction * tol && merit <= kNonQuadraticToleranceFactor * tol)
     return Outcome::optimal;
-  if ((phase1_ || primal > tol) && k > 0 && certifiesInfeasibility(program, phase1_)) return Outcome::infeasible;
+  if ((model_->searchesCertificate() || primal > tol) && k > 0 &&
+      certifiesInfeasibility(program, model_->searchesCertificate()))
+    return Outcome::infeasible;
   const bool certifiable = best_merit_ <= settings_.certify_tolerance && best_primal_ <= kPrimalToleranceFraction * tol;
   const bool progress = merit < (certifiable ? kCertifiableProgress : 1.0) * best_merit_;
   if (merit < best_merit_) storeBest(merit, primal);
@@ -71,7 +74,7 @@ Outcome InteriorPointSolver::checkTermination(const Program& program, const Meas
   }
   // On an infeasible wrench the primal residual stalls while y grows; phase 1
   // certifies that in a few iterations, where this attempt would run to the end.
-  if (rules.may_bail && !phase1_ && k >= kBailFirst && primal > kBailResidual * tol &&
+  if (rules.may_bail && model_->mayBail() && k >= kBailFirst && primal > kBailResidual * tol &&
       primal > kBailShrink * primal_history_[(k - kBailWindow) % kPrimalHistory])
     return finishAttempt(program, Outcome::looks_infeasible, start, rules);
   primal_history_[k % kPrimalHistory] = primal;
@@ -94,21 +97,21 @@ double InteriorPointSolver::chooseStep(const Measures& measures, int k, bool& fi
   // boundary, 1 − √μ instead of step_fraction; with a non-quadratic φ that
   // costs iterations instead (its Hessian moves).
   const double fraction =
-      quadratic_ ? std::max(settings_.step_fraction, 1.0 - std::sqrt(barrier_)) : settings_.step_fraction;
+      model_->nearBoundarySteps() ? std::max(settings_.step_fraction, 1.0 - std::sqrt(barrier_)) : settings_.step_fraction;
   double alpha = std::min(1.0, fraction * step_affine);
   // The last step of a quadratic stack: when the affine step alone lands
   // within the tolerance (its residuals shrink by 1 − α exactly), take it
   // and skip the corrector's solve; the next check confirms it.
-  if (quadratic_ && !phase1_ && (1.0 - alpha) * measures.primal <= kPrimalToleranceFraction * tol &&
+  if (model_->affineShortcuts() && (1.0 - alpha) * measures.primal <= kPrimalToleranceFraction * tol &&
       (1.0 - alpha) * measures.dual <= tol && largestPairAfter(alpha) <= tol * measures.objective_scale) {
     final_step = true;
     return alpha;
   }
   // The first step of an attempt (from a warm start, in practice): when the
   // affine step is all but full, it is taken as it is, without the corrector.
-  const bool affine_only = quadratic_ && !phase1_ && k == 0 && alpha_affine >= kAffineOnlyStep;
+  const bool affine_only = model_->affineShortcuts() && k == 0 && alpha_affine >= kAffineOnlyStep;
   double sigma = std::pow(1.0 - alpha_affine, kCentringExponent);
-  if (!quadratic_ && !phase1_ && barrier_ > 0)
+  if (model_->lagCentring() && barrier_ > 0)
     sigma = std::max(sigma, std::min(kLagCentringMax, kLagCentring * res_.x.cwiseAbs().maxCoeff() / barrier_));
   if (!affine_only) {
     correctorDirection(sigma);
@@ -122,15 +125,15 @@ double InteriorPointSolver::chooseStep(const Measures& measures, int k, bool& fi
     alpha = std::min(1.0, fraction * maxStep(d_, 1e300));
   }
   // Stay in the central path's neighbourhood (isCentred).
-  const double cut = quadratic_ ? kCutQuadratic : kCutNonQuadratic;
-  for (int backtrack = 0; backtrack < (quadratic_ ? kCutsQuadratic : kCutsNonQuadratic) && !isCentred(alpha);
+  const double cut = model_->quadratic ? kCutQuadratic : kCutNonQuadratic;
+  for (int backtrack = 0; backtrack < (model_->quadratic ? kCutsQuadratic : kCutsNonQuadratic) && !isCentred(alpha);
        ++backtrack)
     alpha *= cut;
   // Nor, on a quadratic stack, let the gap grow: the second-order term
   // α² Δsᵀ Δz can outweigh the centred decrease, and such steps can
   // alternate with shrinking ones forever. (A non-quadratic φ needs the
   // freedom: its Hessian moves, and the guard there stalls rows.)
-  if (quadratic_)
+  if (model_->gapGuard())
     for (int backtrack = 0; backtrack < kGapHalvings && complementarityAfter(alpha) > barrier_; ++backtrack)
       alpha *= 0.5;
   return alpha;

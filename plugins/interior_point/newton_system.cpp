@@ -39,7 +39,7 @@ bool InteriorPointSolver::computeScalings(bool identity_scaling) {
 // K_b assembled and factored, with the smallest regularisation that factors.
 bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
   if (!computeScalings(identity_scaling)) return false;
-  const double hessian_scale = phase1_ ? 0.0 : c_ * F_ * F_;
+  const double hessian_scale = model_->hasObjective() ? c_ * F_ * F_ : 0.0;
   for (double reg : tuning::kRegularizations) {
     for (int bi = 0; bi < kkt_.numBlocks(); ++bi) {
       BlockKkt::Block& b = kkt_.block(bi);
@@ -69,7 +69,7 @@ bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
         for (size_t b = 0; b < row.positions.size(); ++b)
           K(row.positions[a], row.positions[b]) += d * row.coefficients[a] * row.coefficients[b];
     }
-    if (kkt_.factor(reg, reg, phase1_ ? 1.0 : 0.0)) return true;
+    if (kkt_.factor(reg, reg, model_->wrenchRowsRelaxed() ? 1.0 : 0.0)) return true;
   }
   return false;
 }
@@ -118,7 +118,7 @@ void InteriorPointSolver::newtonDirection(const Residuals& r, PrimalDual& d) {
 // Newton system without the cones' −Dᵀ dz.
 void InteriorPointSolver::stationarityOf(const Residuals& r, const PrimalDual& d, VectorXd& out) {
   out = r.x;
-  const double hessian_scale = phase1_ ? 0.0 : c_ * F_ * F_;
+  const double hessian_scale = model_->hasObjective() ? c_ * F_ * F_ : 0.0;
   for (int bi = 0; bi < kkt_.numBlocks(); ++bi) {
     BlockKkt::Block& b = kkt_.block(bi);
     const int nb = static_cast<int>(b.vars.size());

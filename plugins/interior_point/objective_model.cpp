@@ -13,7 +13,7 @@ bool InteriorPointSolver::evaluate(const Program& program, bool with_hessian) {
   x_original_ = F_ * it_.x;
   gradient_.setZero();
   objective_ = 0;
-  if (phase1_) return true;  // no objective: only the distance to the wrench
+  if (!model_->hasObjective()) return true;  // phase 1: only the distance to the wrench
   program.refreshWorkspace(workspace_);  // the terms' numbers of this instance, once per instance
   if (with_hessian)
     for (size_t b = 0; b < hessian_.size(); ++b) hessian_[b] = hessian_fixed_[b];

@@ -39,7 +39,7 @@ struct JacobianWriter {
 
 // Returns whether a polished answer was kept (it is then best_ and it_).
 bool InteriorPointSolver::polishActiveSet(const Program& program, Clock::time_point start) {
-  if (!quadratic_ || phase1_ || !polish_enabled_) return false;
+  if (!model_->polishes() || !polish_enabled_) return false;
   base_ = it_;  // the best iterate, where gradient_ was evaluated
   const double dual_scale = dualScale();
   const bool ambiguous = classifyForPolish(dual_scale, tuning::kBoundaryMargin);

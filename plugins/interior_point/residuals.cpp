@@ -27,7 +27,7 @@ void InteriorPointSolver::computeResiduals() {
     }
     for (int k = 0; k < nb; ++k) res_.x[b.vars[k]] += b.v[k];
   }
-  if (phase1_) res_.y.head<6>() -= it_.y.head<6>();  // A x − r = b with r = y at the optimum
+  if (model_->wrenchRowsRelaxed()) res_.y.head<6>() -= it_.y.head<6>();  // A x − r = b with r = y at the optimum
   for (int l = 0; l < num_lin_; ++l) {
     const InequalityRow& row = lin_[l];
     const std::vector<int>& vars = kkt_.block(row.block).vars;
@@ -56,7 +56,7 @@ void InteriorPointSolver::computeResiduals() {
 // The stationarity residual's normalisation (scaled units): the gradient, at least
 // the objective's unit (phase 1 minimises ½||A x − b||², whose scale is 1).
 double InteriorPointSolver::dualScale() const {
-  return std::max(phase1_ ? 1.0 : c_ * F_, gradient_.cwiseAbs().maxCoeff());
+  return std::max(model_->hasObjective() ? c_ * F_ : 1.0, gradient_.cwiseAbs().maxCoeff());
 }
 
 // Relative to the wrench, to the gradient, and to max(1, |φ|) in original units.
@@ -65,7 +65,7 @@ InteriorPointSolver::Measures InteriorPointSolver::measure() const {
   m.primal = std::max({res_.y.cwiseAbs().maxCoeff(), num_lin_ ? res_.lin.cwiseAbs().maxCoeff() : 0.0,
                        num_cones_ ? res_.cone.cwiseAbs().maxCoeff() : 0.0}) / b_norm_;
   m.dual = res_.x.cwiseAbs().maxCoeff() / dualScale();
-  const double objective_scale = std::max(phase1_ ? 1.0 : c_, std::abs(c_ * objective_));
+  const double objective_scale = std::max(model_->hasObjective() ? c_ : 1.0, std::abs(c_ * objective_));
   m.gap = largest_pair_ / objective_scale;
   m.objective_scale = objective_scale;
   m.descent = m.primal + res_.x.cwiseAbs().maxCoeff() + barrier_;

@@ -17,7 +17,8 @@ void InteriorPointSolver::setup(const Program& program) {
   num_eq_ = static_cast<int>(eq_.size());
   m_ = 6 + num_eq_;
   num_lin_ = static_cast<int>(program.inequalities().size());
-  quadratic_ = program.isQuadratic();
+  objective_model_ = program.isQuadratic() ? &kQuadraticObjective : &kNonlinearObjective;
+  model_ = objective_model_;
   workspace_ = program.makeWorkspace();
 
   buildBlocks(program);

@@ -17,11 +17,11 @@ void InteriorPointSolver::coldStart(const Program& program, const VectorXd* forc
   it_.z_lin.setZero();
   it_.s_cone.setZero();
   it_.z_cone.setZero();
-  evaluate(program, !quadratic_);
+  evaluate(program, model_->evaluatesHessian());
   computeResiduals();  // r_lin = −h, r_cone = 0, r_y = −b
   // A non-quadratic φ's gradient at 0 says little about φ near the answer
   // (cop_margin's is all penalty): start from its curvature alone.
-  if (!quadratic_ && !phase1_) res_.x.setZero();
+  if (model_->startsInsideCones()) res_.x.setZero();
   res_.c_lin.setZero();
   res_.c_cone.setZero();
   if (!assembleAndFactor(true)) return;
@@ -40,7 +40,7 @@ void InteriorPointSolver::coldStart(const Program& program, const VectorXd* forc
     it_.s_cone[3 * j] += shift_s;
     it_.z_cone[3 * j] += shift_z;
   }
-  if (!quadratic_ && !phase1_) {
+  if (model_->startsInsideCones()) {
     // Start a non-quadratic φ where it is well behaved: forces inside their
     // cones, the terms' auxiliaries set from them (cop_margin's f_min, F_max
     // otherwise start deep in an exponential, where Newton crawls at 1/r per
@@ -112,7 +112,7 @@ void InteriorPointSolver::warmStart() {
     it_.s_cone.segment<3>(3 * j) = s;
     it_.z_cone.segment<3>(3 * j) = z;
   }
-  if (!quadratic_) forcesFromSlacks();
+  if (!model_->quadratic) forcesFromSlacks();
 }
 
 }  // namespace forcedist::plugins::interior_point
