@@ -104,6 +104,64 @@ class BrokenTerm final : public ObjectiveTerm {
   Defect defect_;
 };
 
+/// Σ (fx − τ̃₀)² over every force, τ̃₀ the robot instance's first generalized
+/// force (kept in its workspace); `forgets` leaves τ̃₀ out of the gradient,
+/// which only an instance with τ̃₀ ≠ 0 shows.
+struct FirstTorque final : TermWorkspace {
+  double tau0 = 0;
+};
+
+class TorqueReadingBinding final : public TermBinding {
+ public:
+  TorqueReadingBinding(bool forgets, std::vector<ContactSlice> slices) : forgets_(forgets), slices_(std::move(slices)) {}
+  void hessianPattern(HessianPattern& entries) const override {
+    for (const ContactSlice& s : slices_)
+      for (int j = 0; j < s.num_forces; ++j) entries.emplace_back(s.force(j), s.force(j));
+  }
+  std::unique_ptr<TermWorkspace> makeWorkspace() const override { return std::make_unique<FirstTorque>(); }
+  void updateWorkspace(const TermInstance& instance, TermWorkspace& workspace) const noexcept override {
+    static_cast<FirstTorque&>(workspace).tau0 = instance.program.robotInstance().tau[0];
+  }
+
+ protected:
+  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian,
+              TermWorkspace* workspace) const override {
+    if (!workspace) return false;
+    const double tau0 = static_cast<const FirstTorque*>(workspace)->tau0;
+    value = 0;
+    if (gradient) gradient->setZero();
+    if (hessian) hessian->setZero();
+    for (const ContactSlice& s : slices_)
+      for (int j = 0; j < s.num_forces; ++j) {
+        const int k = s.force(j);
+        value += (x[k] - tau0) * (x[k] - tau0);
+        if (gradient) (*gradient)[k] = 2 * (x[k] - (forgets_ ? 0.0 : tau0));
+        if (hessian) (*hessian)(k, k) = 2;
+      }
+    return true;
+  }
+
+ private:
+  bool forgets_;
+  std::vector<ContactSlice> slices_;
+};
+
+class TorqueReadingTerm final : public ObjectiveTerm {
+ public:
+  explicit TorqueReadingTerm(bool forgets) : forgets_(forgets) {}
+  bool needsRobot() const override { return true; }
+
+ protected:
+  std::shared_ptr<TermBinding> doBind(TermBinder& binder) const override {
+    std::vector<ContactSlice> slices;
+    for (size_t c = 0; c < binder.contacts().size(); ++c) slices.push_back(binder.bindContact(static_cast<int>(c)));
+    return std::make_shared<TorqueReadingBinding>(forgets_, std::move(slices));
+  }
+
+ private:
+  bool forgets_;
+};
+
 /// interior_point's answer, spoiled in one way.
 enum class WrongAnswer { zero_forces, calls_feasible_infeasible, calls_pulling_optimal, not_the_optimum, gives_up };
 
@@ -186,6 +244,30 @@ TEST(Conformance, ATermWithAWrongGradientOrAFalseClaimFails) {
   plugin.build = [](const Params&) { return std::make_shared<BrokenTerm>(Defect::none); };
   registries.objectives.add(plugin);
   const conformance::PluginReport report = conformance::checkTermPlugin(registries, "sound");
+  EXPECT_TRUE(report.passed()) << conformance::describe(report);
+  EXPECT_GT(report.checks, 0);
+}
+
+// A term that reads the robot's state is checked on the kit's robot, in an
+// instance of its own: one whose gradient forgets that state fails.
+TEST(Conformance, ATermThatNeedsARobotIsCheckedOnTheKitsRobot) {
+  for (const bool forgets : {false, true}) {
+    SCOPED_TRACE(forgets ? "forgets the state" : "sound");
+    Registries registries = test::builtinRegistries();
+    TermPlugin plugin;
+    plugin.name = "robot_term";
+    plugin.build = [forgets](const Params&) { return std::make_shared<TorqueReadingTerm>(forgets); };
+    registries.objectives.add(plugin);
+    const conformance::PluginReport report = conformance::checkTermPlugin(registries, "robot_term");
+    EXPECT_GT(report.checks, 0);
+    EXPECT_EQ(report.passed(), !forgets) << conformance::describe(report);
+    if (forgets) {
+      EXPECT_TRUE(anyFailureMentions(report, "on the kit's robot")) << conformance::describe(report);
+    }
+  }
+  // And joint_torque is checked, not skipped, on the contacts it takes.
+  Registries registries = test::builtinRegistries();
+  const conformance::PluginReport report = conformance::checkTermPlugin(registries, "joint_torque");
   EXPECT_TRUE(report.passed()) << conformance::describe(report);
   EXPECT_GT(report.checks, 0);
 }

@@ -110,13 +110,10 @@ PluginReport checkTermPlugin(const Registries& registries, const std::string& na
       report.failures.push_back(std::string("cannot be built from its defaults: ") + e.what());
       return report;
     }
-    if (term->needsRobot()) {
-      report.skipped.push_back("needs a robot (the kit has none)");
-      return report;
-    }
+    std::shared_ptr<Robot> robot = term->needsRobot() ? fixtureRobot() : nullptr;
     std::unique_ptr<Program> program;
     try {
-      program = std::make_unique<Program>(contact_fixture.contacts, std::vector<TermItem>{{name, name, 1.0, term}});
+      program = std::make_unique<Program>(contact_fixture.contacts, std::vector<TermItem>{{name, name, 1.0, term}}, robot);
     } catch (const TermBindError& e) {
       // A term that does not take these contacts says so with the field to fix.
       if (e.field().empty())
@@ -125,7 +122,11 @@ PluginReport checkTermPlugin(const Registries& registries, const std::string& na
         report.skipped.push_back(fixture + ": " + e.field() + ": " + e.what());
       continue;
     }
-    checkOn(*program, fixture, options, report);
+    if (robot) {
+      std::mt19937 rng(options.seed);
+      setFixtureInstance(*program, rng);
+    }
+    checkOn(*program, fixture + (robot ? " on the kit's robot" : ""), options, report);
   }
   return report;
 }

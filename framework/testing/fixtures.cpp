@@ -1,6 +1,7 @@
 #include "fixtures.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "forcedist/error.hpp"
 
@@ -87,6 +88,55 @@ class ForceNorm final : public ObjectiveTerm {
 };
 
 }  // namespace
+
+namespace {
+
+class FixtureRobot final : public Robot {
+ public:
+  FixtureRobot() : limits_(kFixtureJoints) {
+    for (int j = 0; j < kFixtureJoints; ++j) {
+      joints_.push_back("joint" + std::to_string(j));
+      limits_[j] = 20.0 + 40.0 * j;
+    }
+    limits_[kFixtureJoints - 1] = std::numeric_limits<double>::infinity();  // a joint the model leaves unlimited
+    links_ = {"base"};
+    for (const std::string& joint : joints_) links_.push_back(joint + "_link");
+  }
+  const std::vector<std::string>& jointNames() const override { return joints_; }
+  const std::vector<std::string>& linkNames() const override { return links_; }
+  const VectorXd& effortLimits() const override { return limits_; }
+  double totalMass() const override { return 30.0; }
+  int jointChildLink(int joint) const override { return joint + 1; }
+  Pose jointFrameInChild(int) const override { return Pose(); }
+  bool setState(const RobotState&) noexcept override { return false; }
+  void generalizedVelocity(VectorXd& velocity) const noexcept override { velocity.setZero(); }
+  Pose linkPose(int) const noexcept override { return Pose(); }
+  void pointJacobian(int, const Vector3d&, Matrix6Xd& jacobian) const noexcept override { jacobian.setZero(); }
+  bool inverseDynamics(const RobotAcceleration&, VectorXd&) noexcept override { return false; }
+  Wrench contactWrenchOf(const VectorXd&, const Vector3d&) const noexcept override { return Wrench(); }
+  Vector3d centerOfMass() const noexcept override { return Vector3d::Zero(); }
+  void massMatrix(MatrixXd& mass) const noexcept override { mass.setIdentity(); }
+  void biasForces(VectorXd& bias) const noexcept override { bias.setZero(); }
+  void gravityForces(VectorXd& gravity) const noexcept override { gravity.setZero(); }
+
+ private:
+  std::vector<std::string> joints_, links_;
+  VectorXd limits_;
+};
+
+}  // namespace
+
+std::shared_ptr<Robot> fixtureRobot() { return std::make_shared<FixtureRobot>(); }
+
+void setFixtureInstance(Program& program, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  RobotInstance& instance = program.robotInstance();
+  for (int i = 0; i < instance.tau.size(); ++i) instance.tau[i] = 50.0 * u(rng);
+  for (Matrix6Xd& jacobian : instance.contact_jacobians)
+    for (Eigen::Index r = 0; r < jacobian.rows(); ++r)
+      for (Eigen::Index c = 0; c < jacobian.cols(); ++c) jacobian(r, c) = u(rng);
+  program.instanceChanged();
+}
 
 TermItem forceNormItem() { return TermItem{"kit_force_norm", "kit_force_norm", 1.0, std::make_shared<ForceNorm>()}; }
 

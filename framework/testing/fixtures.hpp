@@ -1,6 +1,7 @@
 #pragma once
 // The kit's fixtures: contacts built from each contact plugin at poses of
 // its own, a quadratic objective over forces only, random admissible points.
+#include <memory>
 #include <optional>
 #include <random>
 #include <string>
@@ -27,6 +28,16 @@ std::vector<ContactFixture> contactFixtures(const Registries& registries);
 /// Σ ||f||² over every force of every contact (extras untouched): the kit's
 /// objective for solvers, independent of the term plugins.
 TermItem forceNormItem();
+
+/// A robot for terms that need one (needsRobot()): a floating base and
+/// kFixtureJoints joints with effort limits (one of them unlimited), whose
+/// state the kit never sets: what such a term reads is the program's
+/// RobotInstance, which setFixtureInstance fills.
+constexpr int kFixtureJoints = 5;
+std::shared_ptr<Robot> fixtureRobot();
+/// A random robot instance for `program` (built with fixtureRobot()): τ̃ and
+/// each contact's Jacobian drawn, then Program::instanceChanged().
+void setFixtureInstance(Program& program, std::mt19937& rng);
 
 /// A random point of `program` that its contacts admit: forces inside their
 /// cones (shear ≤ 0.8 μ fz, fz in [10, 300] N), extras at their start values.
