@@ -104,6 +104,14 @@ TEST(Simulation, BadScenariosNameTheirFileLineAndField) {
   e = scenarioError(std::string(kHeader) + "    right_hand: {position: [0.40, -0.22, 0.85]}\nwrold: {}\n");
   EXPECT_NE(e.find("scenario.wrold: unknown key"), std::string::npos) << e;
 
+  // A list or a map as a key is named where it is, not "bad conversion".
+  e = scenarioError(std::string(kHeader) + "    right_hand: {position: [0.40, -0.22, 0.85]}\n? [a, b]\n: 1\n");
+  EXPECT_NE(e.find(":7:"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a name as the key"), std::string::npos) << e;
+  e = scenarioError(std::string(kHeader) + "    right_hand: {position: [0.40, -0.22, 0.85]}\n"
+                    "  posture: {? {a: 1} : 0.2}\n");
+  EXPECT_NE(e.find("initial.posture: expected a name as the key"), std::string::npos) << e;
+
   // A start the robot cannot reach is bad input, found before the run.
   Registries registries = test::builtinRegistries();
   Scenario far = loadScenario(test::sourcePath("examples/scenarios/hand_on_table_reaching.yaml"), registries);

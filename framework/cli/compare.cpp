@@ -121,60 +121,55 @@ std::string millimetres(double metres) {
   return buf;
 }
 
-int runCompare(const CompareOptions& opt) {
-  if (!opt.labels.empty() && opt.labels.size() != opt.configs.size())
-    throw ConfigError("--labels: " + std::to_string(opt.labels.size()) + " labels for " +
-                      std::to_string(opt.configs.size()) + " configs");
-  std::vector<std::string> inputs = opt.configs;
-  inputs.push_back(opt.wrenches);
-  OutputFile table_file(opt.table, inputs);  // opened now: a bad path fails before the runs
-  OutputFile plot(opt.plot, inputs);
-  std::vector<Run> runs;
-  std::string series_path = opt.wrenches;
-  for (size_t k = 0; k < opt.configs.size(); ++k) {
-    Registries registries;
-    registerAllBuiltins(registries);
-    Run run;
-    run.label = opt.labels.empty() ? stem(opt.configs[k]) : opt.labels[k];
-    run.stack = loadStack(opt.configs[k], registries);
-    if (series_path.empty()) series_path = run.stack.wrenches_path;
-    if (series_path.empty())
-      throw ConfigError(opt.configs[k] + ": no wrench series: give --wrenches CSV or `wrenches:` in the config");
-    SeriesInput rows(run.stack, opt.configs[k], series_path, "");
+namespace {
 
-    Program& program = *run.stack.program;
-    Solution solution = makeSolution(program);
-    SeriesSummary summary(program);
-    run.panel.title = run.label;
-    run.panel.program = &program;
-    run.panel.cop_world.resize(program.contacts().size());
-    solveSeries(run.stack, rows, solution, [&](const SeriesRow& row) {
-      run.cop_rows.emplace_back(program.contacts().size(), nanPoint());
-      run.effort_rows.push_back(std::numeric_limits<double>::quiet_NaN());
-      ++run.counts[row.status];
-      if (!row.error.empty()) return;
-      summary.add(solution);
-      if (!isFeasible(row.status)) return;
-      run.times.push_back(solution.solve_us);
-      run.iterations.push_back(solution.iterations);
-      double effort = 0;
-      for (size_t c = 0; c < program.contacts().size(); ++c)
-        if (program.contacts()[c].effortPoint()) effort += ankleEffort(program.contacts()[c], solution.contacts[c]);
-      run.effort_rows.back() = effort;
-      for (size_t c = 0; c < program.contacts().size(); ++c) {
-        const Vector2d& cop = solution.contacts[c].cop;
-        if (!cop.allFinite()) continue;
-        const Vector3d world = program.pose(static_cast<int>(c)).toWorld(Vector3d(cop.x(), cop.y(), 0));
-        run.panel.cop_world[c].push_back(world);
-        run.cop_rows.back()[c] = world;
-      }
-    });
-    run.contacts = summary.contacts();
-    run.total_effort = summary.meanTotalEffort();
-    runs.push_back(std::move(run));
-  }
+/// Solves the series with one stack (`series_path` empty: the stack's own
+/// `wrenches:`, which then becomes the series of the stacks after it).
+Run solveRun(const std::string& config, const std::string& label, std::string& series_path) {
+  Registries registries;
+  registerAllBuiltins(registries);
+  Run run;
+  run.label = label;
+  run.stack = loadStack(config, registries);
+  if (series_path.empty()) series_path = run.stack.wrenches_path;
+  if (series_path.empty())
+    throw ConfigError(config + ": no wrench series: give --wrenches CSV or `wrenches:` in the config");
+  SeriesInput rows(run.stack, config, series_path, "");
 
-  // The table: one row per stack and polygon contact.
+  Program& program = *run.stack.program;
+  Solution solution = makeSolution(program);
+  SeriesSummary summary(program);
+  run.panel.title = run.label;
+  run.panel.program = &program;
+  run.panel.cop_world.resize(program.contacts().size());
+  solveSeries(run.stack, rows, solution, [&](const SeriesRow& row) {
+    run.cop_rows.emplace_back(program.contacts().size(), nanPoint());
+    run.effort_rows.push_back(std::numeric_limits<double>::quiet_NaN());
+    ++run.counts[row.status];
+    if (!row.error.empty()) return;
+    summary.add(solution);
+    if (!isFeasible(row.status)) return;
+    run.times.push_back(solution.solve_us);
+    run.iterations.push_back(solution.iterations);
+    double effort = 0;
+    for (size_t c = 0; c < program.contacts().size(); ++c)
+      if (program.contacts()[c].effortPoint()) effort += ankleEffort(program.contacts()[c], solution.contacts[c]);
+    run.effort_rows.back() = effort;
+    for (size_t c = 0; c < program.contacts().size(); ++c) {
+      const Vector2d& cop = solution.contacts[c].cop;
+      if (!cop.allFinite()) continue;
+      const Vector3d world = program.pose(static_cast<int>(c)).toWorld(Vector3d(cop.x(), cop.y(), 0));
+      run.panel.cop_world[c].push_back(world);
+      run.cop_rows.back()[c] = world;
+    }
+  });
+  run.contacts = summary.contacts();
+  run.total_effort = summary.meanTotalEffort();
+  return run;
+}
+
+/// Paper fig. 9's comparison: one row per stack and polygon contact.
+std::string marginTable(const std::vector<Run>& runs) {
   std::string table = "| stack | contact | mean CoP margin (mm) | min CoP margin (mm) | mean ankle effort (N²m²) | "
                       "vs " + runs.front().label + " | statuses | median solve (µs) |\n"
                       "|---|---|---:|---:|---:|---:|---|---:|\n";
@@ -204,7 +199,25 @@ int runCompare(const CompareOptions& opt) {
                   percentChange(run.total_effort, runs.front().total_effort).c_str());
     table += line;
   }
-  table += "\n" + formulationTable(runs);
+  return table;
+}
+
+}  // namespace
+
+int runCompare(const CompareOptions& opt) {
+  if (!opt.labels.empty() && opt.labels.size() != opt.configs.size())
+    throw ConfigError("--labels: " + std::to_string(opt.labels.size()) + " labels for " +
+                      std::to_string(opt.configs.size()) + " configs");
+  std::vector<std::string> inputs = opt.configs;
+  inputs.push_back(opt.wrenches);
+  OutputFile table_file(opt.table, inputs);  // opened now: a bad path fails before the runs
+  OutputFile plot(opt.plot, inputs);
+  std::vector<Run> runs;
+  std::string series_path = opt.wrenches;
+  for (size_t k = 0; k < opt.configs.size(); ++k)
+    runs.push_back(solveRun(opt.configs[k], opt.labels.empty() ? stem(opt.configs[k]) : opt.labels[k], series_path));
+
+  const std::string table = marginTable(runs) + "\n" + formulationTable(runs);
   std::cout << table;
   OutputFile console("", {}, true);  // the table went to standard output: check it got there
   console.finish();

@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
+#include <memory>
 
 #include "builtins.hpp"
 #include "compare.hpp"
@@ -41,6 +43,83 @@ struct SolveOptions {
   DdsOptions dds;
 };
 
+OutputFormat formatOf(const SolveOptions& opt) {
+  if (!opt.format.empty()) return parseOutputFormat(opt.format);
+  if (opt.out.size() > 4 && opt.out.compare(opt.out.size() - 4, 4, ".csv") == 0) return OutputFormat::csv;
+  return OutputFormat::jsonl;
+}
+
+/// What `solve --plot` draws, one entry per row; kept only with a plot, so
+/// that without one memory does not grow with the series.
+class PlotTrace {
+ public:
+  PlotTrace(const Program& program, bool enabled) : enabled_(enabled) {
+    trace_.cop.resize(program.contacts().size());
+    trace_.normal_force.resize(program.contacts().size());
+  }
+  void add(double t, const Solution* solved) {
+    if (!enabled_) return;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    trace_.t.push_back(t);
+    for (size_t c = 0; c < trace_.cop.size(); ++c) {
+      trace_.cop[c].push_back(solved ? solved->contacts[c].cop : Vector2d::Constant(nan));
+      trace_.normal_force[c].push_back(solved ? solved->contacts[c].normal_force : nan);
+    }
+  }
+  const SeriesTrace& trace() const { return trace_; }
+
+ private:
+  bool enabled_;
+  SeriesTrace trace_;
+};
+
+/// The first few non-optimal rows of each status and reason in full on
+/// stderr; the rest counted at the end.
+class RowMessages {
+ public:
+  RowMessages(std::string series, bool quiet) : series_(std::move(series)), quiet_(quiet) {}
+  void add(const SeriesRow& row, const Solution& solution) {
+    if (row.status == Status::optimal || quiet_) return;
+    const std::string what = std::string(toString(row.status)) +
+                             (solution.reason && *solution.reason ? std::string(": ") + solution.reason : "");
+    if (++counts_[what] <= kPerReason) std::cerr << series_ << ":line " << row.line << ": t=" << row.t << ": " << what << '\n';
+  }
+  void printRest() const {
+    for (const auto& [what, count] : counts_)
+      if (count > kPerReason) std::cerr << series_ << ": " << count - kPerReason << " more rows: " << what << '\n';
+  }
+
+ private:
+  static constexpr int kPerReason = 3;
+  std::string series_;
+  bool quiet_;
+  std::map<std::string, int> counts_;  // status and reason → rows
+};
+
+std::unique_ptr<transports::SolutionPublisher> publisherFor(const SolveOptions& opt, const Stack& stack) {
+  if (!opt.publish) return nullptr;
+  const transports::DdsSettings dds = opt.dds.resolve(stack);
+  auto publisher = std::make_unique<transports::SolutionPublisher>(dds, *stack.program);
+  if (!publisher->waitForSubscriber(std::chrono::milliseconds(static_cast<int>(opt.publish_wait_s * 1000))))
+    std::cerr << "publishing on " << dds.solutionTopic() << " with no subscriber yet\n";
+  return publisher;
+}
+
+/// The summary on stderr (stdout stays the solution stream).
+void printSolveSummary(const SolveOptions& opt, const Stack& stack, const SeriesTally& tally,
+                       const SeriesSummary& summary) {
+  std::cerr << tally.statusLine(stack.solver_type) << '\n' << tally.timingLine() << '\n';
+  std::string margins;
+  const std::vector<ContactSummary> contacts = summary.contacts();
+  for (size_t c = 0; c < contacts.size(); ++c)
+    if (std::isfinite(contacts[c].min_margin))
+      margins += (margins.empty() ? " " : ", ") + stack.program->contacts()[c].name() + " " +
+                 millimetres(contacts[c].min_margin) + " mm";
+  if (!margins.empty()) std::cerr << "minimum CoP margin:" << margins << '\n';
+  if (!opt.out.empty()) std::cerr << "solutions: " << opt.out << '\n';
+  if (!opt.plot.empty()) std::cerr << "plot: " << opt.plot << '\n';
+}
+
 int runSolve(const SolveOptions& opt) {
   Registries registries;
   registerAllBuiltins(registries);
@@ -49,45 +128,18 @@ int runSolve(const SolveOptions& opt) {
   SeriesInput input(stack, opt.config, opt.wrenches, opt.motion);
   const std::string& series_path = input.path();
 
-  OutputFormat format = OutputFormat::jsonl;
-  if (!opt.format.empty())
-    format = parseOutputFormat(opt.format);
-  else if (opt.out.size() > 4 && opt.out.compare(opt.out.size() - 4, 4, ".csv") == 0)
-    format = OutputFormat::csv;
   const std::vector<std::string> inputs = {opt.config, series_path};
   OutputFile solutions(opt.out, inputs, true);
   OutputFile plot(opt.plot, inputs);  // opened now: a bad path fails before the run, not after it
-  std::ostream& out = solutions.stream();
-  auto writer = makeSolutionWriter(format, out, program, stack.policy != Stack::Policy::fail);
-
+  auto writer = makeSolutionWriter(formatOf(opt), solutions.stream(), program, stack.policy != Stack::Policy::fail);
   Solution solution = makeSolution(program);
-  std::unique_ptr<transports::SolutionPublisher> publisher;
-  if (opt.publish) {
-    const transports::DdsSettings dds = opt.dds.resolve(stack);
-    publisher = std::make_unique<transports::SolutionPublisher>(dds, program);
-    if (!publisher->waitForSubscriber(std::chrono::milliseconds(static_cast<int>(opt.publish_wait_s * 1000))))
-      std::cerr << "publishing on " << dds.solutionTopic() << " with no subscriber yet\n";
-  }
+  const std::unique_ptr<transports::SolutionPublisher> publisher = publisherFor(opt, stack);
   SeriesTally tally;
   SeriesSummary summary(program);  // the smallest CoP margin of each polygon contact
-  // Only a plot keeps something per row: without one, memory does not grow with the series.
-  const bool tracing = plot.enabled();
-  SeriesTrace trace;
-  trace.cop.resize(program.contacts().size());
-  trace.normal_force.resize(program.contacts().size());
-  auto traceRow = [&](double t, bool solved) {
-    if (!tracing) return;
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    trace.t.push_back(t);
-    for (size_t c = 0; c < program.contacts().size(); ++c) {
-      trace.cop[c].push_back(solved ? solution.contacts[c].cop : Vector2d::Constant(nan));
-      trace.normal_force[c].push_back(solved ? solution.contacts[c].normal_force : nan);
-    }
-  };
+  PlotTrace trace(program, plot.enabled());
+  RowMessages messages(series_path, opt.quiet);
   constexpr size_t kProgressSteps = 1000;  // the bar follows the bytes read
   ProgressBar progress(kProgressSteps);
-  std::map<std::string, int> messages;  // status and reason → rows
-  constexpr int kMessagesPerReason = 3;
 
   solveSeries(stack, input, solution, [&](const SeriesRow& row) {
     if (!row.error.empty()) {
@@ -98,16 +150,10 @@ int runSolve(const SolveOptions& opt) {
       tally.add(row.status, solution);
       writer->write(row.t, row.line, solution);
       if (publisher) publisher->publish(solution, row.index, static_cast<std::int64_t>(std::llround(row.t * 1e9)));
-      if (row.status != Status::optimal && !opt.quiet) {
-        // The first few rows of each status and reason in full; the rest counted at the end.
-        const std::string what = std::string(toString(row.status)) +
-                                 (solution.reason && *solution.reason ? std::string(": ") + solution.reason : "");
-        if (++messages[what] <= kMessagesPerReason)
-          std::cerr << series_path << ":line " << row.line << ": t=" << row.t << ": " << what << '\n';
-      }
+      messages.add(row, solution);
       summary.add(solution);
     }
-    traceRow(row.t, row.error.empty() && isFeasible(row.status));
+    trace.add(row.t, row.error.empty() && isFeasible(row.status) ? &solution : nullptr);
     if (progress.enabled()) progress.update(static_cast<size_t>(input.progress() * (kProgressSteps - 1)));
   });
   progress.update(kProgressSteps);
@@ -115,25 +161,11 @@ int runSolve(const SolveOptions& opt) {
   writer.reset();  // a format's closing text, if any, goes out before the check
   solutions.finish();
   if (plot.enabled()) {
-    plot.stream() << copPlotSvg(program, trace, opt.config + " — " + series_path);
+    plot.stream() << copPlotSvg(program, trace.trace(), opt.config + " — " + series_path);
     plot.finish();
   }
-
-  // Summary on stderr, so that stdout stays the solution stream.
-  for (const auto& [what, count] : messages)
-    if (count > kMessagesPerReason)
-      std::cerr << series_path << ": " << count - kMessagesPerReason << " more rows: " << what << '\n';
-  std::cerr << tally.statusLine(stack.solver_type) << '\n' << tally.timingLine() << '\n';
-  std::string margins;
-  const std::vector<ContactSummary> contacts = summary.contacts();
-  for (size_t c = 0; c < contacts.size(); ++c)
-    if (std::isfinite(contacts[c].min_margin))
-      margins += (margins.empty() ? " " : ", ") + program.contacts()[c].name() + " " +
-                 millimetres(contacts[c].min_margin) + " mm";
-  if (!margins.empty()) std::cerr << "minimum CoP margin:" << margins << '\n';
-  if (!opt.out.empty()) std::cerr << "solutions: " << opt.out << '\n';
-  if (!opt.plot.empty()) std::cerr << "plot: " << opt.plot << '\n';
-
+  messages.printRest();
+  printSolveSummary(opt, stack, tally, summary);
   return tally.exitCode();
 }
 
@@ -219,134 +251,147 @@ int runPlugins(const std::vector<std::string>& libraries) {
   return kExitOk;
 }
 
-}  // namespace
-}  // namespace forcedist::cli
+/// One subcommand: its CLI11 app and what runs it (its options live in
+/// the closure, which CLI11 has bound them to).
+struct Command {
+  CLI::App* app;
+  std::function<int()> run;
+};
 
-int main(int argc, char** argv) {
-  using namespace forcedist::cli;
-  CLI::App app{"forcedist: distribute a desired net contact wrench over robot contacts"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "forcedist 0.1.0");
-
-  SolveOptions solve;
-  auto* solve_cmd = app.add_subcommand(
-      "solve", "solve a wrench series (or, with `robot:`, a motion series) with a stack config");
-  solve_cmd->add_option("config", solve.config, "stack config (YAML)")->required()->check(CLI::ExistingFile);
-  std::vector<std::string> solve_wrenches, solve_motions;
-  solve_cmd->add_option("--wrenches", solve_wrenches,
-                        "wrench series CSV (default: the config's `wrenches:`); several: each to --out-dir")
+Command addSolve(CLI::App& app) {
+  struct Options {
+    SolveOptions solve;
+    std::vector<std::string> wrenches, motions;
+    std::string out_dir;
+    int jobs = 0;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("solve", "solve a wrench series (or, with `robot:`, a motion series) with a stack config");
+  cmd->add_option("config", o->solve.config, "stack config (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--wrenches", o->wrenches, "wrench series CSV (default: the config's `wrenches:`); several: each to --out-dir")
       ->check(CLI::ExistingFile);
-  solve_cmd->add_option("--motion", solve_motions,
-                        "robot motion series CSV, for a stack with `robot:` (default: the config's `motion:`); several: "
-                        "each to --out-dir")
+  cmd->add_option("--motion", o->motions,
+                  "robot motion series CSV, for a stack with `robot:` (default: the config's `motion:`); several: "
+                  "each to --out-dir")
       ->check(CLI::ExistingFile);
-  solve_cmd->add_option("--out", solve.out, "solutions file (default: stdout)");
-  std::string solve_out_dir;
-  int solve_jobs = 0;
-  solve_cmd->add_option("--out-dir", solve_out_dir,
-                        "with several series: the directory each one's solutions go to, as <series name>.jsonl (or .csv)");
-  solve_cmd->add_option("--jobs", solve_jobs, "with several series: how many to solve at once (default: one per core)")
+  cmd->add_option("--out", o->solve.out, "solutions file (default: stdout)");
+  cmd->add_option("--out-dir", o->out_dir,
+                  "with several series: the directory each one's solutions go to, as <series name>.jsonl (or .csv)");
+  cmd->add_option("--jobs", o->jobs, "with several series: how many to solve at once (default: one per core)")
       ->check(CLI::PositiveNumber);
-  solve_cmd->add_option("--format", solve.format, "jsonl or csv (default: from --out's extension, else jsonl)")
+  cmd->add_option("--format", o->solve.format, "jsonl or csv (default: from --out's extension, else jsonl)")
       ->check(CLI::IsMember({"jsonl", "csv"}));
-  solve_cmd->add_option("--plot", solve.plot, "write an SVG of each polygon's CoP trace and the normal forces");
-  solve_cmd->add_flag("--quiet", solve.quiet, "do not report each non-optimal row on stderr");
-  solve_cmd->add_flag("--publish", solve.publish, "also publish every solution on the DDS solution topic (docs/dds.md)");
-  solve_cmd->add_option("--publish-wait", solve.publish_wait_s, "seconds to wait for a subscriber before the first row")
+  cmd->add_option("--plot", o->solve.plot, "write an SVG of each polygon's CoP trace and the normal forces");
+  cmd->add_flag("--quiet", o->solve.quiet, "do not report each non-optimal row on stderr");
+  cmd->add_flag("--publish", o->solve.publish, "also publish every solution on the DDS solution topic (docs/dds.md)");
+  cmd->add_option("--publish-wait", o->solve.publish_wait_s, "seconds to wait for a subscriber before the first row")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  solve.dds.addTo(*solve_cmd);
+  o->solve.dds.addTo(*cmd);
+  return {cmd, [o] {
+            SolveOptions& solve = o->solve;
+            if (!o->wrenches.empty() && !o->motions.empty())
+              throw ConfigError("give wrench series (--wrenches) or motion series (--motion), not both");
+            const std::vector<std::string>& series = o->motions.empty() ? o->wrenches : o->motions;
+            if (series.size() <= 1) {
+              if (!o->out_dir.empty()) throw ConfigError("--out-dir is for several series; give --out for one");
+              if (!o->wrenches.empty()) solve.wrenches = o->wrenches.front();
+              if (!o->motions.empty()) solve.motion = o->motions.front();
+              return runSolve(solve);
+            }
+            if (o->out_dir.empty()) throw ConfigError("several series need --out-dir (one solutions file each)");
+            if (!solve.out.empty() || !solve.plot.empty() || solve.publish)
+              throw ConfigError("--out, --plot and --publish take one series; with several, each goes to --out-dir");
+            return runSolveMany({solve.config, series, !o->motions.empty(), o->out_dir, solve.format, o->jobs});
+          }};
+}
 
-  CompareOptions compare;
-  auto* compare_cmd = app.add_subcommand(
+Command addCompare(CLI::App& app) {
+  auto o = std::make_shared<CompareOptions>();
+  auto* cmd = app.add_subcommand(
       "compare", "solve one wrench series with several stacks; print a table of CoP margins and ankle effort "
                  "(relative to the first stack, paper fig. 9) and one comparing them as formulations (size, "
                  "solve times, effort, CoP distances: paper Table 1); plot the CoPs side by side");
-  compare_cmd->add_option("configs", compare.configs, "stack configs (YAML), the first is the baseline")
+  cmd->add_option("configs", o->configs, "stack configs (YAML), the first is the baseline")
       ->required()
       ->check(CLI::ExistingFile);
-  compare_cmd->add_option("--labels", compare.labels, "one label per config (default: the file names)")
-      ->delimiter(',');
-  compare_cmd->add_option("--wrenches", compare.wrenches, "wrench series CSV (default: the first config's `wrenches:`)")
+  cmd->add_option("--labels", o->labels, "one label per config (default: the file names)")->delimiter(',');
+  cmd->add_option("--wrenches", o->wrenches, "wrench series CSV (default: the first config's `wrenches:`)")
       ->check(CLI::ExistingFile);
-  compare_cmd->add_option("--plot", compare.plot, "write an SVG: one top view of the CoPs per stack, and the table");
-  compare_cmd->add_option("--table", compare.table, "also write the table to this Markdown file");
+  cmd->add_option("--plot", o->plot, "write an SVG: one top view of the CoPs per stack, and the table");
+  cmd->add_option("--table", o->table, "also write the table to this Markdown file");
+  return {cmd, [o] { return runCompare(*o); }};
+}
 
-  ExportOptions export_options;
-  auto* export_cmd = app.add_subcommand(
+Command addExport(CLI::App& app) {
+  auto o = std::make_shared<ExportOptions>();
+  auto* cmd = app.add_subcommand(
       "export", "write every instance of a series as a standard conic QP (CVXOPT's coneqp form, JSON Lines), "
                 "with forcedist's answer beside it, to run another solver on the same instances (docs/export.md)");
-  export_cmd->add_option("config", export_options.config, "stack config (YAML)")->required()->check(CLI::ExistingFile);
-  export_cmd->add_option("--wrenches", export_options.wrenches, "wrench series CSV (default: the config's `wrenches:`)")
+  cmd->add_option("config", o->config, "stack config (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--wrenches", o->wrenches, "wrench series CSV (default: the config's `wrenches:`)")
       ->check(CLI::ExistingFile);
-  export_cmd->add_option("--motion", export_options.motion, "motion series CSV, for a stack with `robot:`")
-      ->check(CLI::ExistingFile);
-  export_cmd->add_option("--out", export_options.out, "output file (default: stdout)");
+  cmd->add_option("--motion", o->motion, "motion series CSV, for a stack with `robot:`")->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "output file (default: stdout)");
+  return {cmd, [o] { return runExport(*o); }};
+}
 
-  std::string check_config;
-  auto* check_cmd = app.add_subcommand("check", "validate a stack config and print the composed stack");
-  check_cmd->add_option("config", check_config, "stack config (YAML)")->required()->check(CLI::ExistingFile);
+Command addCheck(CLI::App& app) {
+  auto config = std::make_shared<std::string>();
+  auto* cmd = app.add_subcommand("check", "validate a stack config and print the composed stack");
+  cmd->add_option("config", *config, "stack config (YAML)")->required()->check(CLI::ExistingFile);
+  return {cmd, [config] { return runCheck(*config); }};
+}
 
-  SimulateOptions simulate;
-  auto* simulate_cmd = app.add_subcommand(
+Command addSimulate(CLI::App& app) {
+  auto o = std::make_shared<SimulateOptions>();
+  auto* cmd = app.add_subcommand(
       "simulate", "run a scenario in DART: track its motion with the stack's distribution and check the measured "
                   "contact forces against the plan (exit 0 pass, 3 a criterion failed)");
-  simulate_cmd->add_option("scenario", simulate.scenario, "scenario (YAML)")->required()->check(CLI::ExistingFile);
-  simulate_cmd->add_option("--log", simulate.log, "write a JSONL record every log_interval (planned and measured)");
-  simulate_cmd->add_option("--plot", simulate.plot, "write an SVG of planned and measured normal force per contact");
-  simulate_cmd->add_option("--duration", simulate.duration, "simulated seconds (default: the scenario's)")
+  cmd->add_option("scenario", o->scenario, "scenario (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--log", o->log, "write a JSONL record every log_interval (planned and measured)");
+  cmd->add_option("--plot", o->plot, "write an SVG of planned and measured normal force per contact");
+  cmd->add_option("--duration", o->duration, "simulated seconds (default: the scenario's)")
       ->check(CLI::NonNegativeNumber);
+  return {cmd, [o] { return runSimulate(*o); }};
+}
 
-  std::string serve_config;
-  DdsOptions serve_dds;
-  auto* serve_cmd = app.add_subcommand(
+Command addServe(CLI::App& app) {
+  struct Options {
+    std::string config;
+    DdsOptions dds;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand(
       "serve", "answer DDS requests with the stack's solutions, one per request, until SIGINT/SIGTERM "
                "(docs/dds.md)");
-  serve_cmd->add_option("config", serve_config, "stack config (YAML)")->required()->check(CLI::ExistingFile);
-  serve_dds.addTo(*serve_cmd);
+  cmd->add_option("config", o->config, "stack config (YAML)")->required()->check(CLI::ExistingFile);
+  o->dds.addTo(*cmd);
+  return {cmd, [o] { return runServe(o->config, o->dds); }};
+}
 
-  std::vector<std::string> libraries;
-  auto* plugins_cmd = app.add_subcommand("plugins", "list registered plugins and their parameters");
-  plugins_cmd->add_option("--load", libraries, "also load these plugin libraries")->check(CLI::ExistingFile);
+Command addPlugins(CLI::App& app) {
+  auto libraries = std::make_shared<std::vector<std::string>>();
+  auto* cmd = app.add_subcommand("plugins", "list registered plugins and their parameters");
+  cmd->add_option("--load", *libraries, "also load these plugin libraries")->check(CLI::ExistingFile);
+  return {cmd, [libraries] { return runPlugins(*libraries); }};
+}
 
-  ConformanceCliOptions conformance;
-  auto* conformance_cmd = app.add_subcommand(
+Command addConformance(CLI::App& app) {
+  auto o = std::make_shared<ConformanceCliOptions>();
+  auto* cmd = app.add_subcommand(
       "conformance", "check every registered plugin (and those loaded) against the conformance kit: derivatives, "
                      "declared convexity, wrench rows, solver answers and certificates (docs/plugins.md)");
-  conformance_cmd->add_option("--load", conformance.libraries, "also load these plugin libraries")
-      ->check(CLI::ExistingFile);
-  conformance_cmd->add_option("--only", conformance.only, "check only the plugins of these names");
+  cmd->add_option("--load", o->libraries, "also load these plugin libraries")->check(CLI::ExistingFile);
+  cmd->add_option("--only", o->only, "check only the plugins of these names");
+  return {cmd, [o] { return runConformance(*o); }};
+}
 
+/// Runs a command; its errors become the documented exit codes.
+int runGuarded(const Command& command) {
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? kExitOk : kExitBadInput;
-  }
-  try {
-    if (*solve_cmd) {
-      if (!solve_wrenches.empty() && !solve_motions.empty())
-        throw forcedist::ConfigError("give wrench series (--wrenches) or motion series (--motion), not both");
-      const std::vector<std::string>& series = solve_motions.empty() ? solve_wrenches : solve_motions;
-      if (series.size() <= 1) {
-        if (!solve_out_dir.empty()) throw forcedist::ConfigError("--out-dir is for several series; give --out for one");
-        if (!solve_wrenches.empty()) solve.wrenches = solve_wrenches.front();
-        if (!solve_motions.empty()) solve.motion = solve_motions.front();
-        return runSolve(solve);
-      }
-      if (solve_out_dir.empty()) throw forcedist::ConfigError("several series need --out-dir (one solutions file each)");
-      if (!solve.out.empty() || !solve.plot.empty() || solve.publish)
-        throw forcedist::ConfigError("--out, --plot and --publish take one series; with several, each goes to --out-dir");
-      return runSolveMany({solve.config, series, !solve_motions.empty(), solve_out_dir, solve.format, solve_jobs});
-    }
-    if (*compare_cmd) return runCompare(compare);
-    if (*check_cmd) return runCheck(check_config);
-    if (*export_cmd) return runExport(export_options);
-    if (*simulate_cmd) return runSimulate(simulate);
-    if (*serve_cmd) return runServe(serve_config, serve_dds);
-    if (*plugins_cmd) return runPlugins(libraries);
-    if (*conformance_cmd) return runConformance(conformance);
-  } catch (const forcedist::ConfigError& e) {
+    return command.run();
+  } catch (const ConfigError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return kExitBadInput;
   } catch (const OutputError& e) {
@@ -356,5 +401,25 @@ int main(int argc, char** argv) {
     std::cerr << "internal error: " << e.what() << '\n';
     return kExitInternal;
   }
+}
+
+}  // namespace
+}  // namespace forcedist::cli
+
+int main(int argc, char** argv) {
+  using namespace forcedist::cli;
+  CLI::App app{"forcedist: distribute a desired net contact wrench over robot contacts"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "forcedist 0.1.0");
+  const std::vector<Command> commands = {addSolve(app),    addCompare(app), addExport(app),  addCheck(app),
+                                         addSimulate(app), addServe(app),   addPlugins(app), addConformance(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+  for (const Command& command : commands)
+    if (*command.app) return runGuarded(command);
   return kExitInternal;
 }

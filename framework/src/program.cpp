@@ -80,6 +80,17 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
     robot_instance_.contact_jacobians.assign(contacts_.size(), Matrix6Xd::Zero(6, robot_->numDofs()));
   }
   if (contacts_.empty()) throw std::invalid_argument("a program needs at least one contact");
+  // The order of the rows is part of the program (solvers and exports index them).
+  layOutContacts();
+  addContactExtras();
+  addFrictionPyramids();
+  addNormalForceBounds();
+  bindTerms();
+  buildWrenchRows();
+}
+
+// Each contact's forces (3 variables per force point) then its extras.
+void Program::layOutContacts() {
   const char* axes[3] = {"fx", "fy", "fz"};
   for (size_t c = 0; c < contacts_.size(); ++c) {
     const ContactModel& contact = contacts_[c];
@@ -97,6 +108,10 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
     }
   }
   contact_offsets_.push_back(num_force_variables_);  // sentinel: start of auxiliaries
+}
+
+// The extras' units and starts, their rows, and their bilinear moments.
+void Program::addContactExtras() {
   is_length_.assign(num_force_variables_, false);
   start_values_.assign(num_force_variables_, 0.0);
   for (size_t c = 0; c < contacts_.size(); ++c) {
@@ -120,7 +135,10 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
         bilinear_.push_back(BilinearEntry{3 + k, contact_offsets_[c] + b.a, contact_offsets_[c] + b.b, 0.0});
   }
 
-  // A friction pyramid is k rows per force: n_i · (fx, fy) − c μ fz ≤ 0.
+}
+
+// A friction pyramid is k rows per force: n_i · (fx, fy) − c μ fz ≤ 0.
+void Program::addFrictionPyramids() {
   for (const ForceBlock& force : forces_) {
     if (force.cone) continue;
     const ContactModel& contact = contacts_[force.contact];
@@ -135,7 +153,10 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
     }
   }
 
-  // Normal-force bounds are linear rows on Σ fz of the contact.
+}
+
+// Normal-force bounds are linear rows on Σ fz of the contact.
+void Program::addNormalForceBounds() {
   max_normal_row_.assign(contacts_.size(), -1);
   for (size_t c = 0; c < contacts_.size(); ++c) {
     const ContactModel& contact = contacts_[c];
@@ -161,6 +182,10 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
     }
   }
 
+}
+
+// Each term's binding: its variables, auxiliaries and rows after the contacts'.
+void Program::bindTerms() {
   num_variables_ = num_force_variables_;
   for (TermItem& item : terms_) {
     if (!item.term) throw std::invalid_argument("term '" + item.name + "' has no implementation");
@@ -185,6 +210,11 @@ Program::Program(std::vector<ContactModel> contacts, std::vector<TermItem> terms
     wrench_slack_.insert(wrench_slack_.end(), binder.wrench_slack.begin(), binder.wrench_slack.end());
   }
 
+}
+
+// A for the contacts' poses (moments about the contacts' centroid), and the
+// instance's starting numbers.
+void Program::buildWrenchRows() {
   Vector3d centroid = Vector3d::Zero();
   for (const ContactModel& contact : contacts_) centroid += contact.pose().position;
   moment_point_ = centroid / static_cast<double>(contacts_.size());

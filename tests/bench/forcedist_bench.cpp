@@ -128,9 +128,9 @@ std::vector<Wrench> smoothSeries(const Program& program, int rows) {
 
 /// Runs `wrenches` through interior_point (`passes` times, each with a fresh
 /// stack from `make_fast`), then every stride-th of them through ipopt: in
-/// that order, so that Ipopt's memory traffic does not sit in
-/// interior_point's caches (interleaved, the margin stack's max was 407 µs
-/// instead of ~250).
+/// that order, so that Ipopt's memory traffic does not evict
+/// interior_point's working set between its rows (interleaved runs inflate
+/// interior_point's worst rows).
 void runCase(const std::string& name, const std::function<Stack()>& make_fast, Stack& reference,
              const std::vector<Wrench>& wrenches, int stride, int passes) {
   Figures ip, fastest, ref, ip_on_ref_rows;

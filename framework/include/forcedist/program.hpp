@@ -203,6 +203,14 @@ class Program {
   void startAuxiliaries(VectorXd& x, Workspace& workspace) const;
 
  private:
+  // Assembly, in this order (the constructor).
+  void layOutContacts();
+  void addContactExtras();
+  void addFrictionPyramids();
+  void addNormalForceBounds();
+  void bindTerms();
+  void buildWrenchRows();
+
   void updateWrenchMap(int contact);
   void updateTarget();
   void mapPreviousToTerms() noexcept;
