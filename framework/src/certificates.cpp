@@ -4,14 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include "active_set.hpp"
+
 namespace forcedist {
 namespace {
 
-double rowValue(const LinearRow& row, const VectorXd& x) {
-  double v = 0;
-  for (size_t k = 0; k < row.indices.size(); ++k) v += row.coefficients[k] * x[row.indices[k]];
-  return v;
-}
+using detail::rowValue;
 
 void addRowTransposed(const LinearRow& row, double multiplier, VectorXd& out) {
   for (size_t k = 0; k < row.indices.size(); ++k)
@@ -210,36 +208,21 @@ void recoverMultipliers(const Program& program, Solution& s, double force_scale,
   double phi = 0;
   if (!program.evalObjective(x, ws, phi, &gradient, nullptr)) return;
 
-  enum class Kind { interior, surface, apex };
-  std::vector<Kind> kind(program.numForces());
-  std::vector<bool> apex_row(n, false);
+  // The guess the polish starts from; an apex force's rows leave stationarity.
+  const detail::ActiveSet set = detail::guessActiveSet(program, x, eps);
+  std::vector<bool> apex_row(static_cast<size_t>(n), false);
+  std::vector<int> surface;
   for (int j = 0; j < program.numForces(); ++j) {
-    const ForceBlock& force = program.forces()[j];
-    const Vector3d f = x.segment<3>(force.offset);
-    if (!force.cone) {  // a friction pyramid's facets are inequality rows
-      kind[j] = Kind::interior;
-    } else if (f.norm() <= eps) {
-      kind[j] = Kind::apex;
-      for (int a = 0; a < 3; ++a) apex_row[force.offset + a] = true;
-    } else if (force.friction * f.z() - f.head<2>().norm() <= eps) {
-      kind[j] = Kind::surface;
-    } else {
-      kind[j] = Kind::interior;
-    }
+    if (set.force[j] == detail::ForceState::apex)
+      for (int a = 0; a < 3; ++a) apex_row[program.forces()[j].offset + a] = true;
+    if (set.force[j] == detail::ForceState::surface) surface.push_back(j);
   }
   // Unknowns: y (6), ν (equalities), z (active inequalities), λ (surface forces).
   const auto& eqs = program.equalities();
   const auto& ineqs = program.inequalities();
   std::vector<int> active;
-  for (size_t k = 0; k < ineqs.size(); ++k) {
-    double v = 0;
-    for (size_t i = 0; i < ineqs[k].indices.size(); ++i)
-      v += ineqs[k].coefficients[i] * x[ineqs[k].indices[i]];
-    if (ineqs[k].rhs - v <= eps) active.push_back(static_cast<int>(k));
-  }
-  std::vector<int> surface;
-  for (int j = 0; j < program.numForces(); ++j)
-    if (kind[j] == Kind::surface) surface.push_back(j);
+  for (size_t k = 0; k < ineqs.size(); ++k)
+    if (set.row[k]) active.push_back(static_cast<int>(k));
   const int ne = static_cast<int>(eqs.size()), na = static_cast<int>(active.size());
   const int unknowns = 6 + ne + na + static_cast<int>(surface.size());
 
@@ -279,7 +262,7 @@ void recoverMultipliers(const Program& program, Solution& s, double force_scale,
   s.cone_dual.setZero();
   for (int j = 0; j < program.numForces(); ++j) {
     const ForceBlock& force = program.forces()[j];
-    if (kind[j] == Kind::interior) continue;
+    if (set.force[j] == detail::ForceState::interior) continue;
     s.cone_dual.segment<3>(3 * j) = r.segment<3>(force.offset);
   }
 }

@@ -4,23 +4,15 @@
 #include <cmath>
 #include <limits>
 
+#include "active_set.hpp"
+
 namespace forcedist {
 namespace {
 
-enum class ForceState { interior, surface, apex };
-
-double rowValue(const LinearRow& row, const VectorXd& x) {
-  double v = 0;
-  for (size_t k = 0; k < row.indices.size(); ++k) v += row.coefficients[k] * x[row.indices[k]];
-  return v;
-}
-
-// One active set: which forces sit at the apex or on the cone surface, which
-// inequality rows hold with equality.
-struct ActiveSet {
-  std::vector<ForceState> force;
-  std::vector<bool> row;
-};
+using detail::ActiveSet;
+using detail::ForceState;
+using detail::guessActiveSet;
+using detail::rowValue;
 
 class Polisher {
  public:
@@ -206,24 +198,87 @@ double worstViolation(const Program& program, const Solution& s, double scale) {
 
 }  // namespace
 
+/// Rounds of active-set corrections before the least-violating point is kept.
+constexpr int kCorrectionRounds = 20;
+/// Hysteresis of the corrections: a constraint is added for a violation above
+/// kAddViolation × the force scale, released for a dual of the wrong sign
+/// beyond kReleaseDual × the duals' scale (well below the KKT tolerance the
+/// caller checks): a weakly active constraint (dual ≈ 0) is degenerate and
+/// may sit on either side, and this keeps the corrections from cycling.
+constexpr double kAddViolation = 1e-10, kReleaseDual = 1e-7;
+
+namespace {
+
+/// After a failed solve: gives up the guessed constraint that is violated
+/// most (a surface force goes to the apex, an apex force into the cone's
+/// interior, a tight row is released). False when there is none to give up.
+bool relaxWorst(const Polisher& polisher, ActiveSet& set) {
+  const int worst = polisher.worstConstraint();
+  if (worst == -1) return false;
+  if (worst <= -2) set.row[-2 - worst] = false;
+  else if (set.force[worst] == ForceState::surface) set.force[worst] = ForceState::apex;
+  else set.force[worst] = ForceState::interior;
+  return true;
+}
+
+/// One primal-dual correction of `set` at the polished point (x, duals in
+/// `trial`): the first force or row whose guess its dual or its value
+/// contradicts is flipped (an apex force leaving is moved onto the side its
+/// dual points to). Returns whether anything changed.
+bool correctActiveSet(const Program& program, const Solution& trial, double eps, double force_scale, ActiveSet& set,
+                      VectorXd& x) {
+  const double tiny = kAddViolation * force_scale;
+  for (int j = 0; j < program.numForces(); ++j) {
+    const ForceBlock& force = program.forces()[j];
+    if (!force.cone) continue;
+    const Vector3d f = x.segment<3>(force.offset);
+    const Vector3d sd = trial.cone_dual.segment<3>(3 * j);
+    const double mu = force.friction;
+    const double release = kReleaseDual * std::max(1.0, trial.cone_dual.cwiseAbs().maxCoeff());
+    switch (set.force[j]) {
+      case ForceState::apex:
+        if (mu * sd.head<2>().norm() - sd.z() > release) {
+          // The force wants out of the apex, towards the direction of K that
+          // most decreases the Lagrangian: on the surface, opposite the
+          // dual's tangential part (straight up if it has none).
+          const double side = sd.head<2>().norm();
+          if (side > 0) {
+            set.force[j] = ForceState::surface;
+            const Vector2d dir = -sd.head<2>() / side;
+            x.segment<3>(force.offset) = eps * Vector3d(mu * dir.x(), mu * dir.y(), 1.0);
+          } else {
+            set.force[j] = ForceState::interior;
+            x.segment<3>(force.offset) = eps * Vector3d(0, 0, 1);
+          }
+          return true;
+        }
+        break;
+      case ForceState::surface:
+        if (f.z() <= tiny) return set.force[j] = ForceState::apex, true;
+        if (sd.z() < -release) return set.force[j] = ForceState::interior, true;
+        break;
+      case ForceState::interior:
+        if (f.head<2>().norm() - mu * f.z() > tiny) return set.force[j] = f.z() > tiny ? ForceState::surface : ForceState::apex, true;
+        break;
+    }
+  }
+  const double release = kReleaseDual * std::max(1.0, trial.inequality_dual.cwiseAbs().maxCoeff());
+  for (size_t k = 0; k < set.row.size(); ++k) {
+    const LinearRow& row = program.inequalities()[k];
+    if (set.row[k] && trial.inequality_dual[k] < -release) return set.row[k] = false, true;
+    if (!set.row[k] && rowValue(row, x) - row.rhs > tiny) return set.row[k] = true, true;
+  }
+  return false;
+}
+
+}  // namespace
+
 bool polishSolution(const Program& program, Solution& s, double force_scale, double tol,
                     int max_newton_steps) {
   Polisher polisher(program, force_scale);
   const double eps = tol * polisher.scale();
   VectorXd x = s.x, pi;
-
-  ActiveSet set;
-  set.force.resize(program.numForces());
-  for (int j = 0; j < program.numForces(); ++j) {
-    const ForceBlock& force = program.forces()[j];
-    const Vector3d f = x.segment<3>(force.offset);
-    if (!force.cone) set.force[j] = ForceState::interior;  // its facets are rows of the set
-    else if (f.norm() <= eps) set.force[j] = ForceState::apex;
-    else if (force.friction * f.z() - f.head<2>().norm() <= eps) set.force[j] = ForceState::surface;
-    else set.force[j] = ForceState::interior;
-  }
-  for (const LinearRow& row : program.inequalities()) set.row.push_back(row.rhs - rowValue(row, x) <= eps);
-
+  ActiveSet set = guessActiveSet(program, x, eps);
   // Primal-dual active-set corrections: release a constraint whose dual has the
   // wrong sign, add one the polished point violates; a few rounds at most.
   // Degenerate optima can make the corrections cycle between sets whose
@@ -232,80 +287,17 @@ bool polishSolution(const Program& program, Solution& s, double force_scale, dou
   // caller's certificate decides.
   Solution best = s;
   double best_violation = std::numeric_limits<double>::infinity();
-  for (int round = 0; round < 20; ++round) {
+  for (int round = 0; round < kCorrectionRounds; ++round) {
     VectorXd x_try = x;
     if (!polisher.solve(set, x_try, pi, max_newton_steps)) {
-      // The guessed constraints cannot all hold: give up the one that is
-      // violated most (a surface force goes to the apex, an apex force into
-      // the cone's interior, a tight row is released) and try again from x.
-      const int worst = polisher.worstConstraint();
-      if (worst == -1) return false;
-      if (worst <= -2) {
-        set.row[-2 - worst] = false;
-      } else if (set.force[worst] == ForceState::surface) {
-        set.force[worst] = ForceState::apex;
-      } else {
-        set.force[worst] = ForceState::interior;
-      }
-      continue;
+      if (!relaxWorst(polisher, set)) return false;
+      continue;  // from x again
     }
     Solution trial = s;
     polisher.exportDuals(x_try, pi, trial);
     const double violation = worstViolation(program, trial, polisher.scale());
     if (violation < best_violation) best_violation = violation, best = trial;
-    bool changed = false;
-    // Hysteresis: a weakly active constraint (dual ≈ 0) is degenerate and may
-    // sit on either side; releasing it only for a clearly wrong sign, and
-    // adding one only for a clear violation, prevents cycling. `release` stays
-    // well below the KKT tolerance the caller checks.
-    const double tiny = 1e-10 * polisher.scale();
-    const double release = 1e-7;
-    for (int j = 0; j < program.numForces() && !changed; ++j) {
-      const ForceBlock& force = program.forces()[j];
-      if (!force.cone) continue;
-      const Vector3d f = x_try.segment<3>(force.offset);
-      const Vector3d sd = trial.cone_dual.segment<3>(3 * j);
-      const double mu = force.friction;
-      const double dual_scale = std::max(1.0, trial.cone_dual.cwiseAbs().maxCoeff());
-      switch (set.force[j]) {
-        case ForceState::apex:
-          if (mu * sd.head<2>().norm() - sd.z() > release * dual_scale) {
-            // The force wants out of the apex, towards the direction of K that
-            // most decreases the Lagrangian: on the surface, opposite the
-            // dual's tangential part (straight up if it has none).
-            const double side = sd.head<2>().norm();
-            if (side > 0) {
-              set.force[j] = ForceState::surface;
-              const Vector2d dir = -sd.head<2>() / side;
-              x_try.segment<3>(force.offset) = eps * Vector3d(mu * dir.x(), mu * dir.y(), 1.0);
-            } else {
-              set.force[j] = ForceState::interior;
-              x_try.segment<3>(force.offset) = eps * Vector3d(0, 0, 1);
-            }
-            changed = true;
-          }
-          break;
-        case ForceState::surface:
-          if (f.z() <= tiny) set.force[j] = ForceState::apex, changed = true;
-          else if (sd.z() < -release * dual_scale) set.force[j] = ForceState::interior, changed = true;
-          break;
-        case ForceState::interior:
-          if (f.head<2>().norm() - mu * f.z() > tiny) {
-            set.force[j] = f.z() > tiny ? ForceState::surface : ForceState::apex;
-            changed = true;
-          }
-          break;
-      }
-    }
-    for (size_t k = 0; k < set.row.size() && !changed; ++k) {
-      const LinearRow& row = program.inequalities()[k];
-      const double z = trial.inequality_dual[k];
-      if (set.row[k] && z < -release * std::max(1.0, trial.inequality_dual.cwiseAbs().maxCoeff()))
-        set.row[k] = false, changed = true;
-      else if (!set.row[k] && rowValue(row, x_try) - row.rhs > tiny)
-        set.row[k] = true, changed = true;
-    }
-    if (!changed) {
+    if (!correctActiveSet(program, trial, eps, polisher.scale(), set, x_try)) {
       s = std::move(trial);
       return true;
     }
