@@ -262,6 +262,7 @@ bool correctActiveSet(const Program& program, const Solution& trial, double eps,
         break;
     }
   }
+  if (set.row.empty()) return false;
   const double release = kReleaseDual * std::max(1.0, trial.inequality_dual.cwiseAbs().maxCoeff());
   for (size_t k = 0; k < set.row.size(); ++k) {
     const LinearRow& row = program.inequalities()[k];
