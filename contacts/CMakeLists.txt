@@ -1,4 +1,4 @@
 # Contact-model plugins. They know only the framework.
 forcedist_layer_library(forcedist_contacts contacts
-  SOURCES polygon_contact.cpp point_contact.cpp surface_contact.cpp
+  SOURCES builtins.cpp polygon_contact.cpp point_contact.cpp surface_contact.cpp
   PUBLIC_LINK forcedist_framework)

@@ -12,10 +12,4 @@ ContactPlugin pointPlugin() {
   return plugin;
 }
 
-void registerBuiltins(Registries& registries) {
-  registries.contacts.add(polygonPlugin());
-  registries.contacts.add(pointPlugin());
-  registries.contacts.add(surfacePlugin());
-}
-
 }  // namespace forcedist::contacts

@@ -74,14 +74,4 @@ TermPlugin forceNormPlugin() {
   return plugin;
 }
 
-void registerBuiltins(Registries& registries) {
-  registries.objectives.add(ankleEffortPlugin());
-  registries.objectives.add(copMarginPlugin());
-  registries.objectives.add(forceNormPlugin());
-  registries.objectives.add(jointTorquePlugin());
-  registries.objectives.add(wrenchTrackingPlugin());
-  registries.objectives.add(copTrackingPlugin());
-  registries.objectives.add(forceRatePlugin());
-}
-
 }  // namespace forcedist::objectives
