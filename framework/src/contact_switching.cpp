@@ -201,6 +201,79 @@ void ContactSwitching::advance(const Program& program, double t) noexcept {
   started_ = true;
 }
 
+// The stack program's numbers of this instance into the variant's program.
+void ContactSwitching::setVariantInstance(const Program& program, Built& built) const noexcept {
+  Program& vp = *built.variant.program;
+  // The target less what the managed contacts impose (their forces at their origins).
+  Wrench target = program.wrench();
+  for (size_t m = 0; m < managed_.size(); ++m) {
+    const Pose& pose = program.pose(managed_[m]);
+    const Vector3d force = pose.rotation * imposed_[m];
+    target.force -= force;
+    target.moment -= (pose.position - target.reference_point).cross(force);
+  }
+  vp.setWrench(target);
+  const bool robot = vp.robot() != nullptr;
+  if (robot) vp.robotInstance().tau = program.robotInstance().tau;
+  for (size_t k = 0; k < built.contacts.size(); ++k) {
+    const int c = built.contacts[k];
+    vp.setPose(static_cast<int>(k), program.pose(c));
+    if (robot) vp.robotInstance().contact_jacobians[k] = program.robotInstance().contact_jacobians[static_cast<size_t>(c)];
+  }
+  for (size_t r = 0; r < built.ramping.size(); ++r)
+    vp.setNormalForceLimit(built.ramping[r], limit_[static_cast<size_t>(built.ramping_switch[r])]);
+  // The stack's previous answer (whatever combination gave it), for terms such as force_rate.
+  built.previous.setZero();
+  for (size_t k = 0; k < built.contacts.size(); ++k) {
+    const int c = built.contacts[k];
+    const int size = program.contacts()[static_cast<size_t>(c)].numVariables();
+    built.previous.segment(vp.contactOffset(static_cast<int>(k)), size) =
+        program.previousAnswer().segment(program.contactOffset(c), size);
+  }
+  vp.setPreviousAnswer(built.previous);
+  vp.instanceChanged();
+
+}
+
+// The variant's answer `s` in the stack program's layout; switched-off contacts carry nothing.
+void ContactSwitching::mapAnswerBack(const Program& program, const Built& built, const Solution& s,
+                                     Solution& out) const noexcept {
+  const Program& vp = *built.variant.program;
+  out.status = s.status;
+  out.reason = s.reason;
+  out.objective = s.objective;
+  out.iterations = s.iterations;
+  out.solve_us = s.solve_us;
+  out.x.setZero();
+  out.equality_dual.setZero();
+  out.inequality_dual.setZero();
+  out.cone_dual.setZero();
+  int variant_force = 0;
+  for (size_t k = 0; k < built.contacts.size(); ++k) {
+    const int c = built.contacts[k];
+    const int size = program.contacts()[static_cast<size_t>(c)].numVariables();
+    out.x.segment(program.contactOffset(c), size) = s.x.segment(vp.contactOffset(static_cast<int>(k)), size);
+    int stack_force = 0;
+    while (program.forces()[static_cast<size_t>(stack_force)].contact != c) ++stack_force;
+    const int forces = program.contacts()[static_cast<size_t>(c)].numForces();
+    out.cone_dual.segment(3 * stack_force, 3 * forces) = s.cone_dual.segment(3 * variant_force, 3 * forces);
+    variant_force += forces;
+  }
+  for (size_t m = 0; m < managed_.size(); ++m) out.x.segment<3>(program.contactOffset(managed_[m])) = imposed_[m];
+  // Multipliers of the wrench rows pair with moments about the stack's moment
+  // point: y·w is the same number when y_force gains y_moment × (p_stack − p_variant).
+  auto toStackPoint = [&](const Vector6d& y) {
+    Vector6d moved = y;
+    moved.head<3>() += y.tail<3>().cross(built.moment_offset);
+    return moved;
+  };
+  out.wrench_dual = toStackPoint(s.wrench_dual);
+  out.has_certificate = s.has_certificate;
+  out.certificate = s.has_certificate ? toStackPoint(s.certificate) : Vector6d::Zero();
+  computeContactResults(program, out);
+  computeJointTorques(program, out);
+}
+
 Status ContactSwitching::solveCurrent(const Program& program, Solution& out) noexcept {
   for (size_t c = 0; c < out.contacts.size(); ++c) {
     out.contacts[c].phase = phase(static_cast<int>(c));
@@ -222,75 +295,9 @@ Status ContactSwitching::solveCurrent(const Program& program, Solution& out) noe
   Built* built = variants_[static_cast<size_t>(variantIndex())].get();
   if (!built) return without(Status::invalid_input, "every contact is switched off: nothing can carry the wrench");
   if (!built->variant.why_not.empty()) return without(Status::not_applicable, built->variant.why_not.c_str());
-
-  // The stack program's numbers into the variant's.
-  Program& vp = *built->variant.program;
-  // The target less what the managed contacts impose (their forces at their origins).
-  Wrench target = program.wrench();
-  for (size_t m = 0; m < managed_.size(); ++m) {
-    const Pose& pose = program.pose(managed_[m]);
-    const Vector3d force = pose.rotation * imposed_[m];
-    target.force -= force;
-    target.moment -= (pose.position - target.reference_point).cross(force);
-  }
-  vp.setWrench(target);
-  const bool robot = vp.robot() != nullptr;
-  if (robot) vp.robotInstance().tau = program.robotInstance().tau;
-  for (size_t k = 0; k < built->contacts.size(); ++k) {
-    const int c = built->contacts[k];
-    vp.setPose(static_cast<int>(k), program.pose(c));
-    if (robot) vp.robotInstance().contact_jacobians[k] = program.robotInstance().contact_jacobians[static_cast<size_t>(c)];
-  }
-  for (size_t r = 0; r < built->ramping.size(); ++r)
-    vp.setNormalForceLimit(built->ramping[r], limit_[static_cast<size_t>(built->ramping_switch[r])]);
-  // The stack's previous answer (whatever combination gave it), for terms such as force_rate.
-  built->previous.setZero();
-  for (size_t k = 0; k < built->contacts.size(); ++k) {
-    const int c = built->contacts[k];
-    const int size = program.contacts()[static_cast<size_t>(c)].numVariables();
-    built->previous.segment(vp.contactOffset(static_cast<int>(k)), size) =
-        program.previousAnswer().segment(program.contactOffset(c), size);
-  }
-  vp.setPreviousAnswer(built->previous);
-  vp.instanceChanged();
-
-  Solution& s = built->solution;
-  solveInstance(vp, *built->variant.solver, s);
-
-  // Its answer in the stack program's layout; switched-off contacts carry nothing.
-  out.status = s.status;
-  out.reason = s.reason;
-  out.objective = s.objective;
-  out.iterations = s.iterations;
-  out.solve_us = s.solve_us;
-  out.x.setZero();
-  out.equality_dual.setZero();
-  out.inequality_dual.setZero();
-  out.cone_dual.setZero();
-  int variant_force = 0;
-  for (size_t k = 0; k < built->contacts.size(); ++k) {
-    const int c = built->contacts[k];
-    const int size = program.contacts()[static_cast<size_t>(c)].numVariables();
-    out.x.segment(program.contactOffset(c), size) = s.x.segment(vp.contactOffset(static_cast<int>(k)), size);
-    int stack_force = 0;
-    while (program.forces()[static_cast<size_t>(stack_force)].contact != c) ++stack_force;
-    const int forces = program.contacts()[static_cast<size_t>(c)].numForces();
-    out.cone_dual.segment(3 * stack_force, 3 * forces) = s.cone_dual.segment(3 * variant_force, 3 * forces);
-    variant_force += forces;
-  }
-  for (size_t m = 0; m < managed_.size(); ++m) out.x.segment<3>(program.contactOffset(managed_[m])) = imposed_[m];
-  // Multipliers of the wrench rows pair with moments about the stack's moment
-  // point: y·w is the same number when y_force gains y_moment × (p_stack − p_variant).
-  auto toStackPoint = [&](const Vector6d& y) {
-    Vector6d moved = y;
-    moved.head<3>() += y.tail<3>().cross(built->moment_offset);
-    return moved;
-  };
-  out.wrench_dual = toStackPoint(s.wrench_dual);
-  out.has_certificate = s.has_certificate;
-  out.certificate = s.has_certificate ? toStackPoint(s.certificate) : Vector6d::Zero();
-  computeContactResults(program, out);
-  computeJointTorques(program, out);
+  setVariantInstance(program, *built);
+  solveInstance(*built->variant.program, *built->variant.solver, built->solution);
+  mapAnswerBack(program, *built, built->solution, out);
   return out.status;
 }
 

@@ -85,6 +85,8 @@ class ContactSwitching {
   int variantIndex() const;
   void advance(const Program& program, double t) noexcept;
   Status solveCurrent(const Program& program, Solution& solution) noexcept;
+  void setVariantInstance(const Program& program, Built& built) const noexcept;
+  void mapAnswerBack(const Program& program, const Built& built, const Solution& answer, Solution& out) const noexcept;
 
   std::vector<int> switchable_;        ///< stack contact index of each switchable contact
   std::vector<int> switchable_index_;  ///< per stack contact, its index in switchable_ or -1
