@@ -96,23 +96,35 @@ RequestApplier::RequestApplier(Stack& stack) : stack_(stack) {
   acceleration_.joints = VectorXd::Zero(nj);
 }
 
+namespace {
+
+Pose poseOf(const forcedist::msg::ContactState& c) {
+  Pose pose;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) pose.rotation(i, j) = c.rotation()[static_cast<size_t>(3 * i + j)];
+  pose.position = vec3(c.position());
+  return pose;
+}
+
+int indexOf(const Program& program, const std::string& name) {
+  for (size_t k = 0; k < program.contacts().size(); ++k)
+    if (program.contacts()[k].name() == name) return static_cast<int>(k);
+  return -1;
+}
+
+}  // namespace
+
 bool RequestApplier::apply(const forcedist::msg::Request& r, std::string& reason) {
-  Program& program = *stack_.program;
-  // Every contact entry is checked before any is applied: a refused request changes nothing.
-  auto poseOf = [](const forcedist::msg::ContactState& c) {
-    Pose pose;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) pose.rotation(i, j) = c.rotation()[static_cast<size_t>(3 * i + j)];
-    pose.position = vec3(c.position());
-    return pose;
-  };
-  auto indexOf = [&](const std::string& name) {
-    for (size_t k = 0; k < program.contacts().size(); ++k)
-      if (program.contacts()[k].name() == name) return static_cast<int>(k);
-    return -1;
-  };
+  // Everything is checked before anything is applied: a refused request changes nothing.
+  if (!checkContacts(r, reason)) return false;
+  if (stack_.binding ? !applyRobotState(r, reason) : !applyWrench(r, reason)) return false;
+  applyContacts(r);
+  return true;
+}
+
+bool RequestApplier::checkContacts(const forcedist::msg::Request& r, std::string& reason) const {
   for (const forcedist::msg::ContactState& c : r.contacts()) {
-    const int index = indexOf(c.name());
+    const int index = indexOf(*stack_.program, c.name());
     if (index < 0) {
       reason = "unknown contact '" + c.name() + "'";
       return false;
@@ -133,48 +145,55 @@ bool RequestApplier::apply(const forcedist::msg::Request& r, std::string& reason
       return false;
     }
   }
-  auto applyContacts = [&] {  // once the rest of the request is in
-    for (const forcedist::msg::ContactState& c : r.contacts()) {
-      const int index = indexOf(c.name());
-      if (stack_.switching) {
-        stack_.switching->setActive(index, c.active());
-        stack_.switching->setImposedForce(index, vec3(c.imposed_force()));  // managed contacts only
-      }
-      if (c.active() && !stack_.binding) program.setPose(index, poseOf(c));
+  return true;
+}
+
+// Once the rest of the request is in: phases, imposed forces, poses.
+void RequestApplier::applyContacts(const forcedist::msg::Request& r) {
+  Program& program = *stack_.program;
+  for (const forcedist::msg::ContactState& c : r.contacts()) {
+    const int index = indexOf(program, c.name());
+    if (stack_.switching) {
+      stack_.switching->setActive(index, c.active());
+      stack_.switching->setImposedForce(index, vec3(c.imposed_force()));  // managed contacts only
     }
-  };
-  if (stack_.binding) {
-    if (!r.has_robot_state()) {
-      reason = "this stack has a robot: send its state and accelerations (has_robot_state)";
-      return false;
-    }
-    const size_t nj = static_cast<size_t>(stack_.robot->numJoints());
-    if (r.joint_positions().size() != nj || r.joint_velocities().size() != nj || r.joint_accelerations().size() != nj) {
-      reason = "joint_positions, joint_velocities and joint_accelerations need one entry per joint of the robot";
-      return false;
-    }
-    const auto& q = r.base_orientation();
-    if (!rotationFromQuaternion(q[0], q[1], q[2], q[3], kUnitTolerance, state_.base.rotation)) {
-      reason = "base_orientation is not a unit quaternion";
-      return false;
-    }
-    state_.base.position = vec3(r.base_position());
-    state_.base_linear_velocity = vec3(r.base_linear_velocity());
-    state_.base_angular_velocity = vec3(r.base_angular_velocity());
-    acceleration_.base_linear = vec3(r.base_linear_acceleration());
-    acceleration_.base_angular = vec3(r.base_angular_acceleration());
-    for (size_t j = 0; j < nj; ++j) {
-      state_.joint_positions[static_cast<Eigen::Index>(j)] = r.joint_positions()[j];
-      state_.joint_velocities[static_cast<Eigen::Index>(j)] = r.joint_velocities()[j];
-      acceleration_.joints[static_cast<Eigen::Index>(j)] = r.joint_accelerations()[j];
-    }
-    if (!stack_.binding->apply(state_, acceleration_, vec3(r.reference_point()), program)) {
-      reason = "the robot state or accelerations hold NaN or Inf";
-      return false;
-    }
-    applyContacts();
-    return true;
+    if (c.active() && !stack_.binding) program.setPose(index, poseOf(c));
   }
+}
+
+bool RequestApplier::applyRobotState(const forcedist::msg::Request& r, std::string& reason) {
+  if (!r.has_robot_state()) {
+    reason = "this stack has a robot: send its state and accelerations (has_robot_state)";
+    return false;
+  }
+  const size_t nj = static_cast<size_t>(stack_.robot->numJoints());
+  if (r.joint_positions().size() != nj || r.joint_velocities().size() != nj || r.joint_accelerations().size() != nj) {
+    reason = "joint_positions, joint_velocities and joint_accelerations need one entry per joint of the robot";
+    return false;
+  }
+  const auto& q = r.base_orientation();
+  if (!rotationFromQuaternion(q[0], q[1], q[2], q[3], kUnitTolerance, state_.base.rotation)) {
+    reason = "base_orientation is not a unit quaternion";
+    return false;
+  }
+  state_.base.position = vec3(r.base_position());
+  state_.base_linear_velocity = vec3(r.base_linear_velocity());
+  state_.base_angular_velocity = vec3(r.base_angular_velocity());
+  acceleration_.base_linear = vec3(r.base_linear_acceleration());
+  acceleration_.base_angular = vec3(r.base_angular_acceleration());
+  for (size_t j = 0; j < nj; ++j) {
+    state_.joint_positions[static_cast<Eigen::Index>(j)] = r.joint_positions()[j];
+    state_.joint_velocities[static_cast<Eigen::Index>(j)] = r.joint_velocities()[j];
+    acceleration_.joints[static_cast<Eigen::Index>(j)] = r.joint_accelerations()[j];
+  }
+  if (!stack_.binding->apply(state_, acceleration_, vec3(r.reference_point()), *stack_.program)) {
+    reason = "the robot state or accelerations hold NaN or Inf";
+    return false;
+  }
+  return true;
+}
+
+bool RequestApplier::applyWrench(const forcedist::msg::Request& r, std::string& reason) {
   if (r.has_robot_state()) {
     reason = "this stack has no robot: send the desired wrench, not a robot state";
     return false;
@@ -187,8 +206,7 @@ bool RequestApplier::apply(const forcedist::msg::Request& r, std::string& reason
     reason = "NaN or Inf in the wrench or its reference point";
     return false;
   }
-  program.setWrench(w);
-  applyContacts();
+  stack_.program->setWrench(w);
   return true;
 }
 

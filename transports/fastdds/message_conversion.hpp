@@ -28,6 +28,11 @@ class RequestApplier {
   bool apply(const forcedist::msg::Request& request, std::string& reason);
 
  private:
+  bool checkContacts(const forcedist::msg::Request& request, std::string& reason) const;
+  void applyContacts(const forcedist::msg::Request& request);
+  bool applyRobotState(const forcedist::msg::Request& request, std::string& reason);
+  bool applyWrench(const forcedist::msg::Request& request, std::string& reason);
+
   Stack& stack_;
   RobotState state_;
   RobotAcceleration acceleration_;
