@@ -26,6 +26,12 @@ constexpr double kDivergedSpeed = 100.0;
 /// A contact carries load for the CoP comparison above this share of body weight.
 constexpr double kLoadedShare = 0.05;
 constexpr double kPi = 3.14159265358979323846;
+/// m/s²: the robot's weight, which the criteria's loads are shares of.
+constexpr double kStandardGravity = 9.81;
+/// A log record is due at t once t is within this of its time (rounding of k · step).
+constexpr double kLogTimeSlack = 1e-12;
+/// Ticks between two progress reports.
+constexpr int kProgressEveryTicks = 100;
 
 /// What DART measured at one stack contact in one step, in the contact's frame.
 struct Measured {
@@ -74,7 +80,7 @@ class Run {
     Tracker tracker(s_, w_.robot, contacts);
     const Robot& model = *s_.stack.robot;
     const int nj = model.numJoints();
-    weight_ = model.totalMass() * 9.81;
+    weight_ = model.totalMass() * kStandardGravity;
     height0_ = w_.robot->getBodyNode(0)->getWorldTransform().translation().z();
     acc_.assign(attachments.size(), {});
     for (size_t c = 0; c < attachments.size(); ++c)
@@ -84,45 +90,21 @@ class Run {
     VectorXd torques = VectorXd::Zero(w_.robot->getNumDofs());
     VectorXd applied_joint = VectorXd::Zero(nj);
     bool have_torques = false;
-    RobotState state;
-    state.joint_positions = VectorXd::Zero(nj);
-    state.joint_velocities = VectorXd::Zero(nj);
-    RobotAcceleration acceleration;
-    acceleration.joints = VectorXd::Zero(nj);
+    state_.joint_positions = VectorXd::Zero(nj);
+    state_.joint_velocities = VectorXd::Zero(nj);
+    acceleration_.joints = VectorXd::Zero(nj);
     std::vector<double> tick_us;
     double worst_effort = 0;
     double next_log = 0;
     const int steps = static_cast<int>(std::lround(s_.duration / s_.step));
     const auto start = Clock::now();
-    dd::BodyNode* root = w_.robot->getBodyNode(0);
 
     for (int k = 0; k < steps; ++k) {
       const double t = k * s_.step;
-      const VectorXd& dq = w_.robot->getVelocities();
-      if (!w_.robot->getPositions().allFinite() || !dq.allFinite() || dq.cwiseAbs().maxCoeff() > kDivergedSpeed) {
-        result.failure = "diverged at t = " + num(t) + " s (a generalized speed beyond " + num(kDivergedSpeed) + ")";
-        break;
-      }
-      if (root->getWorldTransform().translation().z() < s_.criteria.min_height * height0_) {
-        result.failure = "fell at t = " + num(t) + " s (the root below " + num(s_.criteria.min_height) +
-                         " of its initial height)";
-        break;
-      }
-      // Controller: tracker → inverse dynamics → distribution → joint torques.
+      result.failure = whyStop(t);
+      if (!result.failure.empty()) break;
       const auto tick_start = Clock::now();
-      const VectorXd& qdd = tracker.accelerations(t);
-      const Eigen::Isometry3d& T = root->getWorldTransform();
-      state.base = Pose{T.linear(), T.translation()};
-      state.base_linear_velocity = root->getLinearVelocity();
-      state.base_angular_velocity = root->getAngularVelocity();
-      state.joint_positions = w_.robot->getPositions().tail(nj);
-      state.joint_velocities = dq.tail(nj);
-      w_.robot->setAccelerations(qdd);
-      acceleration.base_linear = root->getLinearAcceleration();
-      acceleration.base_angular = root->getAngularAcceleration();
-      acceleration.joints = qdd.tail(nj);
-      s_.stack.binding->apply(state, acceleration, s_.stack.reference_point, program_);
-      const Status status = solveStackInstance(s_.stack, t, solution);
+      const Status status = controlTick(t, tracker, solution);
       if (isFeasible(status)) {
         applied_joint = solution.joint_torques;
         have_torques = true;
@@ -141,21 +123,12 @@ class Run {
       torques.tail(nj) = applied_joint;
       w_.robot->setForces(torques);
       w_.world->step();
-
-      updateFrames();
-      measure();
-      result.t.push_back(t);
-      for (size_t c = 0; c < measured_.size(); ++c) {
-        result.contacts[c].planned_normal.push_back(isFeasible(status) ? solution.contacts[c].normal_force : NAN);
-        result.contacts[c].measured_normal.push_back(measured_[c].force.z());
-      }
-      accumulate(t, solution, isFeasible(status));
-      worst_com_error_ = std::max(worst_com_error_, (w_.robot->getCOM() - tracker.comReference(t + s_.step)).norm());
-      if (log && t + 1e-12 >= next_log) {
+      record(t, status, solution, tracker, result);
+      if (log && t + kLogTimeSlack >= next_log) {
         writeLog(*log, t, status, solution, tracker);
         next_log += s_.log_interval;
       }
-      if (progress && k % 100 == 0) progress(t);
+      if (progress && k % kProgressEveryTicks == 0) progress(t);
       ++result.ticks;
     }
     result.wall_time = std::chrono::duration<double>(Clock::now() - start).count();
@@ -169,6 +142,49 @@ class Run {
   }
 
  private:
+  /// Why the run must stop before the tick at t (diverged, fell), or empty.
+  std::string whyStop(double t) const {
+    const VectorXd& dq = w_.robot->getVelocities();
+    if (!w_.robot->getPositions().allFinite() || !dq.allFinite() || dq.cwiseAbs().maxCoeff() > kDivergedSpeed)
+      return "diverged at t = " + num(t) + " s (a generalized speed beyond " + num(kDivergedSpeed) + ")";
+    if (w_.robot->getBodyNode(0)->getWorldTransform().translation().z() < s_.criteria.min_height * height0_)
+      return "fell at t = " + num(t) + " s (the root below " + num(s_.criteria.min_height) + " of its initial height)";
+    return {};
+  }
+
+  /// The controller of one tick: tracker → inverse dynamics → distribution.
+  Status controlTick(double t, Tracker& tracker, Solution& solution) {
+    const int nj = static_cast<int>(state_.joint_positions.size());
+    dd::BodyNode* root = w_.robot->getBodyNode(0);
+    const VectorXd& dq = w_.robot->getVelocities();
+    const VectorXd& qdd = tracker.accelerations(t);
+    const Eigen::Isometry3d& T = root->getWorldTransform();
+    state_.base = Pose{T.linear(), T.translation()};
+    state_.base_linear_velocity = root->getLinearVelocity();
+    state_.base_angular_velocity = root->getAngularVelocity();
+    state_.joint_positions = w_.robot->getPositions().tail(nj);
+    state_.joint_velocities = dq.tail(nj);
+    w_.robot->setAccelerations(qdd);
+    acceleration_.base_linear = root->getLinearAcceleration();
+    acceleration_.base_angular = root->getAngularAcceleration();
+    acceleration_.joints = qdd.tail(nj);
+    s_.stack.binding->apply(state_, acceleration_, s_.stack.reference_point, program_);
+    return solveStackInstance(s_.stack, t, solution);
+  }
+
+  /// What the step left: frames, measured forces, the planned and measured series, the criteria's sums.
+  void record(double t, Status status, const Solution& solution, const Tracker& tracker, SimulationResult& result) {
+    updateFrames();
+    measure();
+    result.t.push_back(t);
+    for (size_t c = 0; c < measured_.size(); ++c) {
+      result.contacts[c].planned_normal.push_back(isFeasible(status) ? solution.contacts[c].normal_force : NAN);
+      result.contacts[c].measured_normal.push_back(measured_[c].force.z());
+    }
+    accumulate(t, solution, isFeasible(status));
+    worst_com_error_ = std::max(worst_com_error_, (w_.robot->getCOM() - tracker.comReference(t + s_.step)).norm());
+  }
+
   /// Every contact frame where the step left it: what measure, accumulate and the log read.
   void updateFrames() {
     const auto& attachments = s_.stack.binding->attachments();
@@ -283,6 +299,8 @@ class Run {
   std::vector<Accumulator> acc_;
   double weight_ = 0, height0_ = 0, worst_com_error_ = 0;
   std::string first_unsolved_;
+  RobotState state_;               ///< the robot's state of the tick, as the distribution reads it
+  RobotAcceleration acceleration_;  ///< the tracker's accelerations of the tick
 };
 
 }  // namespace
