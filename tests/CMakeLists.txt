@@ -67,6 +67,7 @@ forcedist_test(test_simulation)
 forcedist_test(test_robot_realtime)
 add_dependencies(test_robot_realtime forcedist_motions)
 forcedist_test(test_dds)
+target_link_libraries(test_dds PRIVATE yaml-cpp)  # the broken-request corpus
 add_dependencies(test_dds forcedist_dds_controller)
 forcedist_test(test_dds_realtime)
 forcedist_test(test_dds_throughput PROPERTIES RUN_SERIAL TRUE)

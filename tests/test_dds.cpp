@@ -9,13 +9,18 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <sstream>
 #include <cmath>
 #include <set>
 #include <thread>
+#include <filesystem>
+#include <map>
 #include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 #include "dds_test_support.hpp"
 #include "forcedist/transports/dds_client.hpp"
@@ -38,6 +43,71 @@ forcedist::msg::Request standing(std::uint64_t sequence) {
   r.moment({0, -17.6, 0});
   r.reference_point({0, 0, 0});
   return r;
+}
+
+/// One file of tests/data/broken_requests: a request a controller got wrong
+/// (or an impossible one), the stack it is sent to, and what the answer must say.
+struct BrokenRequest {
+  std::string file, stack, expect;
+  std::string request;  ///< as YAML text: a YAML::Node assigned to another overwrites what it refers to
+  bool repeat_sequence = false;
+};
+
+std::vector<BrokenRequest> brokenRequests() {
+  std::vector<BrokenRequest> out;
+  for (const auto& entry : std::filesystem::directory_iterator(test::sourcePath("tests/data/broken_requests"))) {
+    const std::string name = entry.path().filename().string();
+    if (name.find("_stack.yaml") != std::string::npos) continue;  // a stack the requests go to
+    const YAML::Node node = YAML::LoadFile(entry.path().string());
+    out.push_back({name, node["stack"].as<std::string>(), node["expect"].as<std::string>(), YAML::Dump(node["request"]),
+                   node["repeat_sequence"] && node["repeat_sequence"].as<bool>()});
+  }
+  std::sort(out.begin(), out.end(), [](const BrokenRequest& a, const BrokenRequest& b) { return a.file < b.file; });
+  return out;
+}
+
+template <class Array>
+void readArray(const YAML::Node& node, Array& into) {
+  if (!node) return;
+  for (size_t k = 0; k < into.size() && k < node.size(); ++k) into[k] = node[k].as<double>();
+}
+
+/// The request a corpus file describes; a robot stack's joint arrays get one
+/// entry per joint plus the file's `joints:` offsets, and `joint_nan` puts a
+/// NaN in one of them.
+forcedist::msg::Request requestOf(const std::string& text, int joints) {
+  const YAML::Node r = YAML::Load(text);
+  forcedist::msg::Request m;
+  readArray(r["force"], m.force());
+  readArray(r["moment"], m.moment());
+  readArray(r["reference_point"], m.reference_point());
+  m.has_robot_state(r["has_robot_state"] && r["has_robot_state"].as<bool>());
+  readArray(r["base_position"], m.base_position());
+  readArray(r["base_orientation"], m.base_orientation());
+  readArray(r["base_linear_acceleration"], m.base_linear_acceleration());
+  if (m.has_robot_state()) {
+    auto count = [&](const char* key) {
+      const int offset = r["joints"] && r["joints"][key] ? r["joints"][key].as<int>() : 0;
+      return static_cast<size_t>(std::max(0, joints + offset));
+    };
+    m.joint_positions().assign(count("positions"), 0.0);
+    m.joint_velocities().assign(count("velocities"), 0.0);
+    m.joint_accelerations().assign(count("accelerations"), 0.0);
+    if (r["joint_nan"] && r["joint_nan"].as<std::string>() == "velocities" && !m.joint_velocities().empty())
+      m.joint_velocities()[0] = std::nan("");
+  }
+  if (const YAML::Node contacts = r["contacts"]) {
+    m.contacts().resize(contacts.size());
+    for (size_t k = 0; k < contacts.size(); ++k) {
+      forcedist::msg::ContactState& c = m.contacts()[k];
+      c.name(contacts[k]["name"].as<std::string>());
+      c.active(contacts[k]["active"].as<bool>());
+      readArray(contacts[k]["position"], c.position());
+      readArray(contacts[k]["rotation"], c.rotation());
+      readArray(contacts[k]["imposed_force"], c.imposed_force());
+    }
+  }
+  return m;
 }
 
 }  // namespace
@@ -110,6 +180,49 @@ TEST(Dds, EveryRequestGetsExactlyOneMatchingSolutionAt1kHz) {
   EXPECT_EQ(duplicates, 0u);
   EXPECT_EQ(mismatched, 0u);
   EXPECT_EQ(node.stop(), 0);  // SIGTERM: a clean shutdown
+}
+
+// The broken-request corpus, each file sent to a node of its stack as a
+// controller would send it: each gets its answer (invalid_input with the
+// reason, or the honest status of an impossible wrench), and the request after
+// it is solved: the node keeps serving and a refused request changed nothing.
+TEST(Dds, EveryRequestOfTheBrokenCorpusIsAnsweredAndTheNextIsSolved) {
+  std::map<std::string, std::vector<BrokenRequest>> by_stack;
+  for (BrokenRequest& b : brokenRequests()) by_stack[b.stack].push_back(std::move(b));
+  size_t files = 0;
+  for (const auto& [stack, requests] : by_stack) files += requests.size();
+  EXPECT_GE(files, 25u);
+  Registries registries = test::builtinRegistries();
+  int node_index = 0;
+  for (const auto& [stack_path, requests] : by_stack) {
+    SCOPED_TRACE(stack_path);
+    const Stack stack = loadStack(test::sourcePath(stack_path), registries, LoadStage::checked);
+    const int joints = stack.robot ? stack.robot->numJoints() : 0;
+    const transports::DdsSettings s = isolated("corpus" + std::to_string(node_index++));
+    Node node(test::sourcePath(stack_path), s);
+    transports::DistributionClient client(s);
+    ASSERT_TRUE(client.waitForNode(20s));
+    // What a sound request to this stack looks like: standing still.
+    const std::string sound = stack.robot ? "{has_robot_state: true, base_position: [0, 0, 0.93], base_orientation: [1, 0, 0, 0]}"
+                                          : "{force: [0, 0, 588.6], moment: [0, -17.6, 0]}";
+    std::uint64_t sequence = 0;
+    forcedist::msg::Solution solution;
+    auto ask = [&](forcedist::msg::Request r, std::uint64_t number) {
+      r.sequence_number(number);
+      EXPECT_TRUE(client.send(r));
+      EXPECT_TRUE(client.receive(solution, 5s));
+      EXPECT_EQ(solution.sequence_number(), number);
+      return solution.status() + ": " + solution.reason();
+    };
+    for (const BrokenRequest& b : requests) {
+      SCOPED_TRACE(b.file);
+      if (b.repeat_sequence) ask(requestOf(b.request, joints), ++sequence);
+      const std::string answer = ask(requestOf(b.request, joints), b.repeat_sequence ? sequence : ++sequence);
+      EXPECT_NE(answer.find(b.expect), std::string::npos) << answer;
+      const std::string next = ask(requestOf(sound, joints), ++sequence);
+      EXPECT_EQ(next.rfind("optimal", 0), 0u) << next;
+    }
+  }
 }
 
 TEST(Dds, MalformedRequestsAreAnsweredInvalidAndTheNodeKeepsServing) {

@@ -1,0 +1,4 @@
+# One joint acceleration short.
+stack: examples/stacks/humanoid/double_support.yaml
+request: {has_robot_state: true, base_position: [0, 0, 0.93], base_orientation: [1, 0, 0, 0], joints: {accelerations: -1}}
+expect: 'invalid_input: joint_positions, joint_velocities and joint_accelerations need one entry per joint'
