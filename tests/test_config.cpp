@@ -95,11 +95,11 @@ class CountingSolver final : public Solver {
   CountingSolver(std::unique_ptr<Solver> inner, int& setups) : inner_(std::move(inner)), setups_(setups) {}
   SolverCapabilities capabilities() const override { return inner_->capabilities(); }
   std::string whyNotApplicable(const Program& program) const override { return inner_->whyNotApplicable(program); }
-  void setup(const Program& program) override {
+  void doSetup(const Program& program) override {
     ++setups_;
     inner_->setup(program);
   }
-  void solve(const Program& program, Solution& solution) noexcept override { inner_->solve(program, solution); }
+  void doSolve(const Program&, Solution& solution) noexcept override { inner_->solve(solution); }
 
  private:
   std::unique_ptr<Solver> inner_;

@@ -170,9 +170,9 @@ class BrokenSolver final : public Solver {
   BrokenSolver(std::unique_ptr<Solver> inner, WrongAnswer wrong) : inner_(std::move(inner)), wrong_(wrong) {}
   SolverCapabilities capabilities() const override { return inner_->capabilities(); }
   std::string whyNotApplicable(const Program& program) const override { return inner_->whyNotApplicable(program); }
-  void setup(const Program& program) override { inner_->setup(program); }
-  void solve(const Program& program, Solution& s) noexcept override {
-    inner_->solve(program, s);
+  void doSetup(const Program& program) override { inner_->setup(program); }
+  void doSolve(const Program& program, Solution& s) noexcept override {
+    inner_->solve(s);
     switch (wrong_) {
       case WrongAnswer::zero_forces:
         s.x.setZero();

@@ -240,3 +240,27 @@ TEST(TermBinding, WorkspacesFollowThePreviousAnswer) {
   const TermBinding& binding = *program.terms()[0].binding;
   EXPECT_FALSE(binding.eval(x, value, nullptr, nullptr, nullptr));
 }
+
+// The program is given to a solver once, at setup: a solver asked about
+// another program, or never set up, answers invalid_input and says so
+// instead of reading a program it was not built for.
+TEST(SolverContract, ASolverAnswersOnlyTheProgramItWasSetUpFor) {
+  Registries registries = test::builtinRegistries();
+  Stack a = test::stackFromYaml("contacts:\n" + test::twoFeetContacts() + "objectives: [{type: ankle_effort}]\n", registries);
+  Stack b = test::stackFromYaml("contacts:\n" + test::twoFeetContacts() + "objectives: [{type: ankle_effort}]\n", registries);
+  Wrench w;
+  w.force = Vector3d(0, 0, 600);
+  a.program->setWrench(w);
+  b.program->setWrench(w);
+  Solution solution = makeSolution(*a.program);
+  EXPECT_EQ(solveInstance(*b.program, *a.solver, solution), Status::invalid_input);
+  EXPECT_NE(std::string(solution.reason).find("set up for another program"), std::string::npos) << solution.reason;
+  EXPECT_EQ(solveInstance(*a.program, *a.solver, solution), Status::optimal);
+  auto fresh = registries.solvers.get("interior_point").build(test::defaultParams(registries.solvers.get("interior_point").params));
+  EXPECT_EQ(fresh->program(), nullptr);
+  fresh->solve(solution);
+  EXPECT_EQ(solution.status, Status::invalid_input);
+  fresh->setup(*b.program);
+  EXPECT_EQ(fresh->program(), b.program.get());
+  EXPECT_EQ(solveInstance(*b.program, *fresh, solution), Status::optimal);
+}

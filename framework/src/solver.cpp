@@ -10,9 +10,11 @@ namespace forcedist {
 Status solveInstance(const Program& program, Solver& solver, Solution& solution) noexcept {
   solution.has_certificate = false;
   solution.reason = "";
-  if (!program.instanceIsValid()) {
+  const bool bound = solver.program() == &program;
+  if (!bound || !program.instanceIsValid()) {
     solution.status = Status::invalid_input;
-    solution.reason = "NaN or Inf in the wrench or a pose, or a rotation that is not orthonormal";
+    solution.reason = bound ? "NaN or Inf in the wrench or a pose, or a rotation that is not orthonormal"
+                            : "the solver is set up for another program (or none)";
     solution.x.setZero();
     solution.objective = 0;
     solution.iterations = 0;
@@ -23,7 +25,7 @@ Status solveInstance(const Program& program, Solver& solver, Solution& solution)
     return solution.status;
   }
   const auto start = std::chrono::steady_clock::now();
-  solver.solve(program, solution);
+  solver.solve(solution);
   const auto stop = std::chrono::steady_clock::now();
   solution.solve_us = std::chrono::duration<double, std::micro>(stop - start).count();
   computeContactResults(program, solution);

@@ -50,7 +50,7 @@ class AnalyticSolver final : public Solver {
     return {};
   }
 
-  void setup(const Program& program) override {
+  void doSetup(const Program& program) override {
     applicable_ = whyNotApplicable(program).empty();
     if (!applicable_) return;  // solve() answers not_applicable
     weight_ = program.terms()[0].weight * program.terms()[0].binding->effortForm()->scale;
@@ -85,7 +85,7 @@ class AnalyticSolver final : public Solver {
     }
   }
 
-  void solve(const Program& program, Solution& solution) noexcept override {
+  void doSolve(const Program& program, Solution& solution) noexcept override {
     solution.iterations = 0;
     solution.objective = 0;
     const char* why = applicable_ ? closedForm(program, solution.x)

@@ -89,9 +89,9 @@ class InteriorPointSolver final : public Solver {
   std::string whyNotApplicable(const Program& program) const override {
     return program.isConvex() && !program.hasContactExtras() ? std::string() : kNotConvex;
   }
-  void setup(const Program& program) override;
+  void doSetup(const Program& program) override;
   void resetWarmStart() override { has_previous_ = false; }
-  void solve(const Program& program, Solution& solution) noexcept override;
+  void doSolve(const Program& program, Solution& solution) noexcept override;
 
  private:
   // --- the attempt plan (interior_point_solver.cpp) ---

@@ -11,7 +11,7 @@
 namespace forcedist::plugins {
 namespace interior_point {
 
-void InteriorPointSolver::solve(const Program& program, Solution& solution) noexcept {
+void InteriorPointSolver::doSolve(const Program& program, Solution& solution) noexcept {
   if (!applicable_) {
     solution.status = Status::not_applicable;
     solution.reason = kNotConvex;

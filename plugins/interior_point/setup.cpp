@@ -7,7 +7,7 @@
 
 namespace forcedist::plugins::interior_point {
 
-void InteriorPointSolver::setup(const Program& program) {
+void InteriorPointSolver::doSetup(const Program& program) {
   applicable_ = whyNotApplicable(program).empty();
   if (!applicable_) return;  // solve() answers not_applicable
   n_ = program.numVariables();

@@ -36,7 +36,7 @@ class IpoptSolver final : public Solver {
     return c;
   }
 
-  void setup(const Program& program) override {
+  void doSetup(const Program& program) override {
     convex_ = program.isConvex();
     optimize_ = new IpoptProgram(program, IpoptProgram::Mode::optimize);
     certified_ = makeSolution(program);
@@ -64,7 +64,7 @@ class IpoptSolver final : public Solver {
 
   void resetWarmStart() override { has_previous_ = false; }
 
-  void solve(const Program& program, Solution& solution) noexcept override {
+  void doSolve(const Program& program, Solution& solution) noexcept override {
     try {
       solveOrThrow(program, solution);
     } catch (const std::exception&) {

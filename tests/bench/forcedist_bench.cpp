@@ -297,7 +297,7 @@ void runAnalytic(const std::string& root, const std::vector<Wrench>& wrenches) {
   std::vector<Wrench> answered;
   for (const Wrench& w : wrenches) {
     program.setWrench(w);
-    analytic.solver->solve(program, s);
+    analytic.solver->solve(s);
     if (isFeasible(s.status)) answered.push_back(w);
   }
   if (answered.empty()) return;
@@ -307,7 +307,7 @@ void runAnalytic(const std::string& root, const std::vector<Wrench>& wrenches) {
     const auto start = std::chrono::steady_clock::now();
     for (const Wrench& w : answered) {
       program.setWrench(w);
-      analytic.solver->solve(program, s);
+      analytic.solver->solve(s);
       checksum += s.x[2];
     }
     const auto stop = std::chrono::steady_clock::now();
