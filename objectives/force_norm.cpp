@@ -40,12 +40,7 @@ class ForceNorm final : public ObjectiveTerm {
 
  protected:
   std::shared_ptr<TermBinding> doBind(TermBinder& binder) const override {
-    std::vector<int> forces;
-    for (int index : selectContacts(binder, names_, [](const ContactModel&) { return true; })) {
-      const ContactSlice slice = binder.bindContact(index);
-      for (int j = 0; j < slice.num_forces; ++j)
-        for (int a = 0; a < 3; ++a) forces.push_back(slice.force(j) + a);
-    }
+    std::vector<int> forces = bindForceComponents(binder, names_);
     return std::make_shared<ForceNormBinding>(std::move(forces), weights_);
   }
 

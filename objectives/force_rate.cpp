@@ -57,12 +57,7 @@ class ForceRate final : public ObjectiveTerm {
 
  protected:
   std::shared_ptr<TermBinding> doBind(TermBinder& binder) const override {
-    std::vector<int> forces;
-    for (int index : selectContacts(binder, names_, [](const ContactModel&) { return true; })) {
-      const ContactSlice slice = binder.bindContact(index);
-      for (int j = 0; j < slice.num_forces; ++j)
-        for (int a = 0; a < 3; ++a) forces.push_back(slice.force(j) + a);
-    }
+    std::vector<int> forces = bindForceComponents(binder, names_);
     if (forces.empty()) throw ParamError("contacts", "no contact left for force_rate");
     return std::make_shared<ForceRateBinding>(std::move(forces), binder.localSize());
   }

@@ -38,6 +38,19 @@ inline std::vector<int> selectContacts(const TermBinder& binder,
   return selected;
 }
 
+/// Binds the named contacts (every contact when `names` is empty) and
+/// returns the local indices of their force components, fx, fy, fz of each
+/// force in order; a contact's extras (a CoP, a normal moment) are not forces.
+inline std::vector<int> bindForceComponents(TermBinder& binder, const std::vector<std::string>& names) {
+  std::vector<int> components;
+  for (int index : selectContacts(binder, names, [](const ContactModel&) { return true; })) {
+    const ContactSlice slice = binder.bindContact(index);
+    for (int j = 0; j < slice.num_forces; ++j)
+      for (int a = 0; a < 3; ++a) components.push_back(slice.force(j) + a);
+  }
+  return components;
+}
+
 inline ParamSpec contactsParam(const std::string& default_rule) {
   ParamSpec spec = optionalParam("contacts", ParamType::string_list,
                                  "contacts the term applies to (default: " + default_rule + ")");
