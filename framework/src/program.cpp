@@ -134,7 +134,6 @@ void Program::addContactExtras() {
       for (int k = 0; k < 3; ++k)
         bilinear_.push_back(BilinearEntry{3 + k, contact_offsets_[c] + b.a, contact_offsets_[c] + b.b, 0.0});
   }
-
 }
 
 // A friction pyramid is k rows per force: n_i · (fx, fy) − c μ fz ≤ 0.
@@ -152,7 +151,6 @@ void Program::addFrictionPyramids() {
       inequalities_.push_back(std::move(row));
     }
   }
-
 }
 
 // Normal-force bounds are linear rows on Σ fz of the contact.
@@ -181,7 +179,6 @@ void Program::addNormalForceBounds() {
       inequalities_.push_back(upper);
     }
   }
-
 }
 
 // Each term's binding: its variables, auxiliaries and rows after the contacts'.
@@ -209,7 +206,6 @@ void Program::bindTerms() {
     for (auto& row : binder.inequalities) inequalities_.push_back(std::move(row));
     wrench_slack_.insert(wrench_slack_.end(), binder.wrench_slack.begin(), binder.wrench_slack.end());
   }
-
 }
 
 // A for the contacts' poses (moments about the contacts' centroid), and the

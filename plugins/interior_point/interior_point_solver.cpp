@@ -61,8 +61,10 @@ Attempt InteriorPointSolver::nextAttempt(Attempt finished, Outcome outcome) cons
                  ? Attempt::none
                  : Attempt::cold;
     case Attempt::cold:
-      return outcome == Outcome::looks_infeasible || (objective_model_->stallGoesToPhaseOne() && outcome == Outcome::stalled) ? Attempt::phase1
-                                                                                                  : Attempt::none;
+      return outcome == Outcome::looks_infeasible ||
+                     (objective_model_->stallGoesToPhaseOne() && outcome == Outcome::stalled)
+                 ? Attempt::phase1
+                 : Attempt::none;
     case Attempt::phase1:
       return outcome == Outcome::infeasible ? Attempt::none : Attempt::restart;
     case Attempt::restart:

@@ -45,8 +45,6 @@ class WrenchRows final : public RowSource {
   double progress() const override {
     return rows_.empty() ? 1.0 : static_cast<double>(current_ + 1) / static_cast<double>(rows_.size());
   }
-  /// Back to before the first row (for another pass).
-  void rewind() { current_ = static_cast<size_t>(-1); }
 
  private:
   std::vector<WrenchRow> rows_;
