@@ -4,12 +4,10 @@
 #include <cmath>
 #include <limits>
 
-#include "active_set.hpp"
+#include "forcedist/active_set_polish.hpp"
 
 namespace forcedist {
 namespace {
-
-using detail::rowValue;
 
 void addRowTransposed(const LinearRow& row, double multiplier, VectorXd& out) {
   for (size_t k = 0; k < row.indices.size(); ++k)
@@ -46,13 +44,13 @@ KktResiduals kktResiduals(const Program& program, const Solution& s, Program::Wo
   program.addWrenchJacobianTransposed(x, s.wrench_dual, r);
   const auto& eqs = program.equalities();
   for (size_t k = 0; k < eqs.size(); ++k) {
-    primal = std::max(primal, std::abs(rowValue(eqs[k], x) - eqs[k].rhs));
+    primal = std::max(primal, std::abs(eqs[k].valueAt(x) - eqs[k].rhs));
     addRowTransposed(eqs[k], s.equality_dual[k], r);
     dual_norm = std::max(dual_norm, std::abs(s.equality_dual[k]));
   }
   const auto& ineqs = program.inequalities();
   for (size_t k = 0; k < ineqs.size(); ++k) {
-    const double slack = ineqs[k].rhs - rowValue(ineqs[k], x);
+    const double slack = ineqs[k].rhs - ineqs[k].valueAt(x);
     const double z = s.inequality_dual[k];
     primal = std::max(primal, -slack);
     dual = std::max(dual, -z);
@@ -209,20 +207,21 @@ void recoverMultipliers(const Program& program, Solution& s, double force_scale,
   if (!program.evalObjective(x, ws, phi, &gradient, nullptr)) return;
 
   // The guess the polish starts from; an apex force's rows leave stationarity.
-  const detail::ActiveSet set = detail::guessActiveSet(program, x, eps);
+  ActiveSetGuess set;
+  guessActiveSet(program, x, eps, set);
   std::vector<bool> apex_row(static_cast<size_t>(n), false);
   std::vector<int> surface;
   for (int j = 0; j < program.numForces(); ++j) {
-    if (set.force[j] == detail::ForceState::apex)
+    if (set.force[j] == ConeGuess::unloaded)
       for (int a = 0; a < 3; ++a) apex_row[program.forces()[j].offset + a] = true;
-    if (set.force[j] == detail::ForceState::surface) surface.push_back(j);
+    if (set.force[j] == ConeGuess::on_surface) surface.push_back(j);
   }
   // Unknowns: y (6), ν (equalities), z (active inequalities), λ (surface forces).
   const auto& eqs = program.equalities();
   const auto& ineqs = program.inequalities();
   std::vector<int> active;
   for (size_t k = 0; k < ineqs.size(); ++k)
-    if (set.row[k]) active.push_back(static_cast<int>(k));
+    if (set.row_active[k]) active.push_back(static_cast<int>(k));
   const int ne = static_cast<int>(eqs.size()), na = static_cast<int>(active.size());
   const int unknowns = 6 + ne + na + static_cast<int>(surface.size());
 
@@ -262,7 +261,7 @@ void recoverMultipliers(const Program& program, Solution& s, double force_scale,
   s.cone_dual.setZero();
   for (int j = 0; j < program.numForces(); ++j) {
     const ForceBlock& force = program.forces()[j];
-    if (set.force[j] == detail::ForceState::interior) continue;
+    if (set.force[j] == ConeGuess::free) continue;
     s.cone_dual.segment<3>(3 * j) = r.segment<3>(force.offset);
   }
 }

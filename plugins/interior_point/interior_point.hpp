@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "block_kkt.hpp"
+#include "forcedist/active_set_polish.hpp"
 #include "forcedist/program.hpp"
 #include "forcedist/solver.hpp"
 #include "problem_data.hpp"
@@ -167,17 +168,11 @@ class InteriorPointSolver final : public Solver {
   bool certifiesInfeasibility(const Program& program, bool thorough);
 
   // --- polish.cpp ---
-  /// What the polish makes of a cone or a row (polish_kind_).
-  enum PolishKind { kFree, kUnloaded, kOnBoundary, kFreeRow, kActiveRow };
   bool polishActiveSet(const Program& program, Clock::time_point start);
   bool classifyForPolish(double dual_scale, double flat);
   bool polishFrom(const Program& program, Clock::time_point start);
-  bool solveActiveSet();
-  int polishStart();
-  void polishResidual(int N, bool factor);
-  void polishCones(int k, bool factor);
+  void polishStart();
   void polishResult();
-  bool flipContradictedGuesses();
 
   Settings settings_;
   static constexpr const char* kNotConvex =
@@ -235,14 +230,11 @@ class InteriorPointSolver final : public Solver {
   Vector6d certificate_ = Vector6d::Zero();
   VectorXd phase1_x_;  ///< phase 1's answer (scaled), for the restart after it
 
-  // Active-set polish: a dense Newton system, sized at setup.
-  MatrixXd polish_jacobian_;
-  VectorXd polish_residual_, polish_unknowns_;
-  std::vector<int> polish_pivots_, polish_kind_;  ///< polish_kind_: per cone, then per row
-  VectorXd polish_gamma_;        ///< per cone on its boundary: z = γ J s
-  std::vector<int> polish_flips_;  ///< per cone: how often a guess was flipped
-  bool polished_ = false;        ///< this solve's answer was polished; base_ holds the interior point
-  bool polish_enabled_ = true;
+  // Active-set polish: the shared one's dense system, sized at setup.
+  ActiveSetPolish polish_;
+  ActiveSetGuess polish_guess_;
+  PolishPoint polish_start_, polish_result_;  ///< base_, and a polished point, in the program's units
+  bool polished_ = false;  ///< this solve's answer was polished; base_ holds the interior point
 
   // Warm start: the previous answer in original units.
   bool has_previous_ = false;

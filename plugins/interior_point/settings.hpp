@@ -103,17 +103,8 @@ constexpr int kMaxPolishSize = 640;
 constexpr double kBoundaryMargin = 1e-6, kBoundaryMarginWide = 1e-4;
 /// A side this small (relative) vanishes outright.
 constexpr double kVanishing = 1e-6;
-/// Rounds of guesses, and Newton steps per round.
-constexpr int kPolishRounds = 4, kPolishNewtonSteps = 6;
-/// The chord's Jacobian is taken again where a step gained less than this factor.
-constexpr double kChordRefactor = 0.5;
-/// The polish Newton stops at this residual relative to its unknowns.
-constexpr double kPolishConverged = 1e-15;
-/// Regularisation of the polish's Jacobian (not of its fixed point): the
-/// optimum need not be unique (ankle effort has a line of optima).
-constexpr double kPolishRegularization = 1e-9;
-/// A guess is contradicted when its constraint is violated by more than this (relative).
-constexpr double kContradiction = 1e-12;
+/// Rounds of guesses (the polish's own constants: PolishSettings).
+constexpr int kPolishRounds = 4;
 
 }  // namespace tuning
 }  // namespace forcedist::plugins::interior_point

@@ -24,6 +24,13 @@ void InteriorPointSolver::doSetup(const Program& program) {
   buildBlocks(program);
   buildConesAndRows(program);
   sizeWorkspace();
+  // (A dense system: beyond ~40 contacts it would cost megabytes, and the polish is skipped.)
+  PolishSettings polish_settings;
+  polish_settings.surface_multiplier = SurfaceMultiplier::per_force;  // the start is an interior iterate
+  polish_.setup(program, tuning::kMaxPolishSize, polish_settings);
+  polish_guess_.reset(program);
+  polish_start_.resize(program);
+  polish_result_.resize(program);
 
   // The Hessian at a generic point: the cache for quadratic stacks, and the
   // reference that makes the scaled objective O(1).
@@ -143,17 +150,6 @@ void InteriorPointSolver::sizeWorkspace() {
   hessian_times_dx_ = VectorXd::Zero(n_);
   for (PrimalDual* v : {&it_, &best_, &previous_, &d_, &base_}) v->resize(n_, m_, num_lin_, num_cones_);
   scaling_.resize(num_cones_);
-  // (A dense system: beyond ~40 contacts it would cost megabytes, and the polish is skipped.)
-  const int polish_size = n_ + m_ + num_lin_ + 3 * num_cones_;
-  polish_enabled_ = polish_size <= tuning::kMaxPolishSize;
-  const int storage = polish_enabled_ ? polish_size : 0;
-  polish_jacobian_ = MatrixXd::Zero(storage, storage);
-  polish_residual_ = VectorXd::Zero(storage);
-  polish_unknowns_ = VectorXd::Zero(storage);
-  polish_pivots_.assign(storage, 0);
-  polish_kind_.assign(num_cones_ + num_lin_, 0);
-  polish_gamma_ = VectorXd::Zero(num_cones_);
-  polish_flips_.assign(num_cones_, 0);
   jnorm2_s_ = VectorXd::Ones(num_cones_);
   jnorm2_z_ = VectorXd::Ones(num_cones_);
 }

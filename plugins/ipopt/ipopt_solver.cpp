@@ -38,6 +38,7 @@ class IpoptSolver final : public Solver {
 
   void doSetup(const Program& program) override {
     convex_ = program.isConvex();
+    if (convex_) polish_.setup(program);
     optimize_ = new IpoptProgram(program, IpoptProgram::Mode::optimize);
     certified_ = makeSolution(program);
     optimize_->on_iterate = [this, &program](const double* x_scaled, double barrier, double inf_pr,
@@ -258,7 +259,7 @@ class IpoptSolver final : public Solver {
     // thresholds before giving up on the polish.
     for (double active_tol : {1e-6, 1e-8, 1e-4, 1e-2}) {
       Solution polished = candidate;
-      if (!polishSolution(program, polished, scale, active_tol) ||
+      if (!polish_.polish(polished, scale, active_tol) ||
           !program.evalObjective(polished.x, workspace_, polished.objective, nullptr, nullptr))
         continue;
       last_kkt_ = kktResiduals(program, polished, workspace_, scratch_);
@@ -363,6 +364,7 @@ class IpoptSolver final : public Solver {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
   Ipopt::SmartPtr<IpoptProgram> optimize_, feasibility_;
   Program::Workspace workspace_;
+  PrimalPolish polish_;  // convex programs only
   VectorXd scratch_;
   KktResiduals last_kkt_;
   Solution certified_;

@@ -56,6 +56,12 @@ struct LinearRow {
   double rhs = 0;
   std::string origin;  ///< who declared it, for messages
   bool from_term = false;  ///< declared by an objective term (not a contact bound)
+  /// Σ coefficient · x[index]: the row's left-hand side at x.
+  double valueAt(const VectorXd& x) const {
+    double v = 0;
+    for (size_t k = 0; k < indices.size(); ++k) v += coefficients[k] * x[indices[k]];
+    return v;
+  }
 };
 
 /// One bilinear product in the wrench rows: w[row] += coefficient · x[i] · x[j].

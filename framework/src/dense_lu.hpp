@@ -1,6 +1,6 @@
 #pragma once
 // Dense LU with partial pivoting, in place on the leading N × N block of a
-// matrix sized once (the active-set polish's Newton system): nothing is
+// matrix sized once (the active-set polish's Newton system, active_set_polish.cpp): nothing is
 // allocated, unlike Eigen's decompositions, which keep their own storage.
 #include <cmath>
 #include <utility>
@@ -8,7 +8,7 @@
 
 #include "forcedist/types.hpp"
 
-namespace forcedist::plugins {
+namespace forcedist::detail {
 
 /// M's leading N × N block becomes L (unit, below) and U; false when singular.
 inline bool luInPlace(MatrixXd& M, int N, std::vector<int>& pivots) {
@@ -41,4 +41,4 @@ inline void luSolveInPlace(const MatrixXd& M, int N, const std::vector<int>& piv
   }
 }
 
-}  // namespace forcedist::plugins
+}  // namespace forcedist::detail

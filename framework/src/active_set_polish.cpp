@@ -1,0 +1,443 @@
+#include "forcedist/active_set_polish.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "dense_lu.hpp"
+
+namespace forcedist {
+namespace {
+
+/// Writes the Jacobian only on the steps that factor it (the chord reuses the last one).
+struct JacobianWriter {
+  MatrixXd& J;
+  bool factor;
+  void set(int i, int j, double v) const {
+    if (factor) J(i, j) = v;
+  }
+  void add(int i, int j, double v) const {
+    if (factor) J(i, j) += v;
+  }
+};
+
+int numEqualityRows(const Program& program) { return 6 + static_cast<int>(program.equalities().size()); }
+
+/// The fraction of a damped step's length by which it must reduce the residual (Armijo).
+constexpr double kSufficientDecrease = 1e-4;
+
+/// Below this the tangential force has no direction (the surface's normal is undefined at the apex).
+constexpr double kTiny = 1e-300;
+
+/// The gradient of μ f_z − ||f_xy||: the inward normal of the cone's surface at f.
+Vector3d surfaceNormal(const Vector3d& f, double mu) {
+  const double r = std::max(f.head<2>().norm(), kTiny);
+  return Vector3d(-f.x() / r, -f.y() / r, mu);
+}
+
+}  // namespace
+
+// s_j per unit of the surface force's multiplier: n (π) or (−f_x, −f_y, μ² f_z) (γ).
+Vector3d ActiveSetPolish::surfaceMultiplierDirection(const Vector3d& f, double mu) const noexcept {
+  if (settings_.surface_multiplier == SurfaceMultiplier::per_force) return Vector3d(-f.x(), -f.y(), mu * mu * f.z());
+  return surfaceNormal(f, mu);
+}
+
+void ActiveSetGuess::reset(const Program& program) {
+  force.assign(static_cast<size_t>(program.numForces()), ConeGuess::free);
+  row_active.assign(program.inequalities().size(), 0);
+  flips.assign(static_cast<size_t>(program.numForces()), 0);
+}
+
+void guessActiveSet(const Program& program, const VectorXd& x, double eps, ActiveSetGuess& guess) {
+  guess.reset(program);
+  for (int j = 0; j < program.numForces(); ++j) {
+    const ForceBlock& force = program.forces()[j];
+    const Vector3d f = x.segment<3>(force.offset);
+    if (!force.cone) continue;
+    if (f.norm() <= eps) guess.force[j] = ConeGuess::unloaded;
+    else if (force.friction * f.z() - f.head<2>().norm() <= eps) guess.force[j] = ConeGuess::on_surface;
+  }
+  for (size_t k = 0; k < program.inequalities().size(); ++k) {
+    const LinearRow& row = program.inequalities()[k];
+    guess.row_active[k] = row.rhs - row.valueAt(x) <= eps;
+  }
+}
+
+void PolishPoint::resize(const Program& program) {
+  x = VectorXd::Zero(program.numVariables());
+  wrench_dual.setZero();
+  equality_dual = VectorXd::Zero(static_cast<Eigen::Index>(program.equalities().size()));
+  inequality_dual = VectorXd::Zero(static_cast<Eigen::Index>(program.inequalities().size()));
+  cone_dual = VectorXd::Zero(3 * program.numForces());
+}
+
+void PolishPoint::from(const Solution& s) {
+  x = s.x;
+  wrench_dual = s.wrench_dual;
+  equality_dual = s.equality_dual;
+  inequality_dual = s.inequality_dual;
+  cone_dual = s.cone_dual;
+}
+
+void PolishPoint::to(Solution& s) const {
+  s.x = x;
+  s.wrench_dual = wrench_dual;
+  s.equality_dual = equality_dual;
+  s.inequality_dual = inequality_dual;
+  s.cone_dual = cone_dual;
+}
+
+void ActiveSetPolish::setup(const Program& program, int max_unknowns, PolishSettings settings) {
+  program_ = &program;
+  settings_ = settings;
+  n_ = program.numVariables();
+  m_ = numEqualityRows(program);
+  int cones = 0;
+  for (const ForceBlock& force : program.forces()) cones += force.cone ? 1 : 0;
+  max_unknowns_ = n_ + m_ + static_cast<int>(program.inequalities().size()) + 3 * cones;
+  enabled_ = max_unknowns_ <= max_unknowns;
+  quadratic_ = program.isQuadratic();
+  const int storage = enabled_ ? max_unknowns_ : 0;
+  jacobian_ = MatrixXd::Zero(storage, storage);
+  residual_vector_ = VectorXd::Zero(storage);
+  unknowns_vector_ = VectorXd::Zero(storage);
+  step_ = VectorXd::Zero(storage);
+  backup_ = VectorXd::Zero(storage);
+  pivots_.assign(static_cast<size_t>(storage), 0);
+  row_unknown_.assign(program.inequalities().size(), -1);
+  force_unknown_.assign(static_cast<size_t>(program.numForces()), -1);
+  workspace_ = program.makeWorkspace();
+  for (VectorXd* v : {&gradient_, &gradient_start_, &x_start_, &x_original_}) *v = VectorXd::Zero(n_);
+  hessian_ = MatrixXd::Zero(enabled_ ? n_ : 0, enabled_ ? n_ : 0);
+}
+
+PolishScale ActiveSetPolish::suggestScale(const VectorXd& x) noexcept {
+  PolishScale scale;
+  scale.force = program_->forceScale();
+  double phi = 0;
+  if (!enabled_ || !program_->evalObjective(x, workspace_, phi, &gradient_, &hessian_)) return scale;
+  const double curvature = hessian_.diagonal().cwiseAbs().maxCoeff();
+  const double slope = gradient_.cwiseAbs().maxCoeff();
+  if (curvature > 0) scale.objective = 1.0 / (scale.force * scale.force * curvature);
+  else if (slope > 0) scale.objective = 1.0 / (scale.force * slope);
+  return scale;
+}
+
+// Assigns each guessed constraint its unknowns after x and y; returns their number.
+int ActiveSetPolish::layOut(const ActiveSetGuess& guess) noexcept {
+  int k = n_ + m_;
+  for (size_t l = 0; l < row_unknown_.size(); ++l) row_unknown_[l] = guess.row_active[l] ? k++ : -1;
+  for (size_t j = 0; j < force_unknown_.size(); ++j) {
+    force_unknown_[j] = -1;
+    if (!program_->forces()[j].cone || guess.force[j] == ConeGuess::free) continue;
+    force_unknown_[j] = k;
+    k += guess.force[j] == ConeGuess::unloaded ? 3 : 1;
+  }
+  return k;
+}
+
+// The unknowns at `start`, scaled: x̃ = x / F, multipliers × c F; a surface
+// force's multiplier from s_j's component along its direction.
+void ActiveSetPolish::startUnknowns(const ActiveSetGuess& guess, const PolishPoint& start) noexcept {
+  VectorXd& u = unknowns_vector_;
+  const double F = scale_.force, dual = scale_.objective * F;
+  u.head(n_) = start.x / F;
+  u.segment<6>(n_) = dual * start.wrench_dual;
+  u.segment(n_ + 6, m_ - 6) = dual * start.equality_dual;
+  for (size_t l = 0; l < row_unknown_.size(); ++l)
+    if (row_unknown_[l] >= 0) u[row_unknown_[l]] = std::max(dual * start.inequality_dual[l], 0.0);
+  for (size_t j = 0; j < force_unknown_.size(); ++j) {
+    const int k = force_unknown_[j];
+    if (k < 0) continue;
+    const Vector3d sd = dual * start.cone_dual.segment<3>(3 * j);
+    if (guess.force[j] == ConeGuess::unloaded) {
+      u.segment<3>(k) = sd;
+      continue;
+    }
+    // The multiplier's component along s_j's direction on the surface.
+    const ForceBlock& force = program_->forces()[j];
+    const Vector3d direction = surfaceMultiplierDirection(u.segment<3>(force.offset), force.friction);
+    u[k] = std::max(0.0, sd.dot(direction)) / std::max(direction.squaredNorm(), kTiny);
+  }
+}
+
+// φ's gradient (and Hessian) at the unknowns' x, original units.
+bool ActiveSetPolish::evalObjective(bool with_hessian) noexcept {
+  x_original_ = scale_.force * unknowns_vector_.head(n_);
+  double phi = 0;
+  return program_->evalObjective(x_original_, workspace_, phi, &gradient_, with_hessian ? &hessian_ : nullptr);
+}
+
+bool ActiveSetPolish::solve(const ActiveSetGuess& guess, const PolishPoint& start, PolishScale scale,
+                            PolishPoint& out) noexcept {
+  if (!enabled_) return false;
+  scale_ = scale;
+  double b_max = program_->wrenchTarget().cwiseAbs().maxCoeff();
+  for (const LinearRow& row : program_->equalities()) b_max = std::max(b_max, std::abs(row.rhs));
+  b_norm_ = std::max(1.0, b_max) / scale_.force;
+  unknowns_ = layOut(guess);
+  startUnknowns(guess, start);
+  x_start_ = start.x;
+  // A quadratic φ: ∇φ(x) = ∇φ(x₀) + H (x − x₀), evaluated once.
+  if (quadratic_) {
+    if (!evalObjective(true)) return false;
+    gradient_start_ = gradient_;
+  }
+  const int N = unknowns_;
+  VectorXd& F = residual_vector_;
+  VectorXd& u = unknowns_vector_;
+  double previous = std::numeric_limits<double>::infinity();
+  bool factor = true;
+  for (int newton = 0; newton <= settings_.newton_steps; ++newton) {
+    if (!quadratic_ && !evalObjective(factor)) return false;
+    assemble(guess, factor);
+    if (!F.head(N).allFinite()) return false;
+    const double residual = F.head(N).cwiseAbs().maxCoeff();
+    residual_ = residual;
+    if (residual <= settings_.converged * std::max(1.0, u.head(N).cwiseAbs().maxCoeff())) break;
+    if (newton == settings_.newton_steps) break;  // the residual at the last step's result is known now
+    if (!factor && residual > settings_.chord_refactor * previous) {
+      factor = true;  // the same step again, with the Jacobian taken here
+      --newton;
+      continue;
+    }
+    previous = residual;
+    if (factor) {
+      MatrixXd& J = jacobian_;
+      for (int i = 0; i < n_; ++i) J(i, i) += settings_.regularization;
+      for (int i = n_; i < N; ++i) J(i, i) -= settings_.regularization;
+      if (!detail::luInPlace(J, N, pivots_)) return false;
+    }
+    F.head(N) *= -1.0;
+    detail::luSolveInPlace(jacobian_, N, pivots_, F);
+    if (!F.head(N).allFinite()) return false;
+    factor = false;
+    if (settings_.step_halvings == 0) {
+      u.head(N) += F.head(N);
+      continue;
+    }
+    if (!dampedStep(guess, residual)) break;  // no step reduces the residual: this is as close as it gets
+  }
+  exportResult(guess, out);
+  return true;
+}
+
+// Backtracking along the Newton step in residual_vector_: the first of 1, ½,
+// ¼, … that reduces the largest residual (the surface constraints curve
+// sharply near the apex, where a full step can overshoot). False, with the
+// unknowns unchanged, when none does.
+bool ActiveSetPolish::dampedStep(const ActiveSetGuess& guess, double residual) noexcept {
+  const int N = unknowns_;
+  step_.head(N) = residual_vector_.head(N);
+  backup_.head(N) = unknowns_vector_.head(N);
+  double alpha = 1.0;
+  for (int halving = 0; halving <= settings_.step_halvings; ++halving, alpha *= 0.5) {
+    unknowns_vector_.head(N) = backup_.head(N) + alpha * step_.head(N);
+    if (!quadratic_ && !evalObjective(false)) continue;
+    assemble(guess, false);
+    const double trial = residual_vector_.head(N).cwiseAbs().maxCoeff();
+    if (trial < (1 - kSufficientDecrease * alpha) * residual) return true;
+  }
+  unknowns_vector_.head(N) = backup_.head(N);
+  if (!quadratic_) evalObjective(false);
+  assemble(guess, false);
+  return false;
+}
+
+// The residual of the guess's KKT conditions at the unknowns (and its
+// Jacobian when `factor`): stationarity, A x − b, the active rows, the cones.
+void ActiveSetPolish::assemble(const ActiveSetGuess& guess, bool factor) noexcept {
+  VectorXd& F = residual_vector_;
+  const VectorXd& u = unknowns_vector_;
+  const JacobianWriter J{jacobian_, factor};
+  const int N = unknowns_;
+  if (factor) jacobian_.topLeftCorner(N, N).setZero();
+  F.head(N).setZero();
+  const double Fs = scale_.force, c = scale_.objective;
+  const double gradient_scale = c * Fs, hessian_scale = c * Fs * Fs;
+  // Stationarity's φ part.
+  if (quadratic_) {
+    for (int i = 0; i < n_; ++i) {
+      double sum = gradient_scale * gradient_start_[i];
+      for (int j = 0; j < n_; ++j) sum += hessian_scale * hessian_(i, j) * (u[j] - x_start_[j] / Fs);
+      F[i] = sum;
+    }
+  } else {
+    F.head(n_) = gradient_scale * gradient_;
+  }
+  if (factor)
+    for (int j = 0; j < n_; ++j)
+      for (int i = 0; i < n_; ++i) jacobian_(i, j) = hessian_scale * hessian_(i, j);
+  // A x = b: the wrench rows (dense), the terms' equalities.
+  const Matrix6Xd& W = program_->wrenchMap();
+  for (int i = 0; i < n_; ++i)
+    for (int e = 0; e < 6; ++e) {
+      const double a = W(e, i);
+      if (a == 0.0) continue;
+      J.set(i, n_ + e, a);
+      J.set(n_ + e, i, a);
+      F[i] += a * u[n_ + e];
+      F[n_ + e] += a * u[i];
+    }
+  for (int e = 0; e < 6; ++e) F[n_ + e] -= program_->wrenchTarget()[e] / Fs;
+  auto linearRow = [&](const LinearRow& row, int k) {
+    for (size_t a = 0; a < row.indices.size(); ++a) {
+      const int g = row.indices[a];
+      J.add(g, k, row.coefficients[a]);
+      J.add(k, g, row.coefficients[a]);
+      F[g] += row.coefficients[a] * u[k];
+      F[k] += row.coefficients[a] * u[g];
+    }
+    F[k] -= row.rhs / Fs;
+  };
+  const auto& equalities = program_->equalities();
+  for (size_t e = 0; e < equalities.size(); ++e) linearRow(equalities[e], n_ + 6 + static_cast<int>(e));
+  for (size_t l = 0; l < row_unknown_.size(); ++l)
+    if (row_unknown_[l] >= 0) linearRow(program_->inequalities()[l], row_unknown_[l]);
+  addCones(guess, factor);
+}
+
+// The cones' part of assemble: an unloaded force's −s_j and f_j = 0; a
+// surface force's −s_j (SurfaceMultiplier) and μ f_z − ||f_xy||.
+void ActiveSetPolish::addCones(const ActiveSetGuess& guess, bool factor) noexcept {
+  VectorXd& F = residual_vector_;
+  const VectorXd& u = unknowns_vector_;
+  const JacobianWriter J{jacobian_, factor};
+  for (size_t j = 0; j < force_unknown_.size(); ++j) {
+    const int k = force_unknown_[j];
+    if (k < 0) continue;
+    const ForceBlock& force = program_->forces()[j];
+    const int o = force.offset;
+    const double mu = force.friction;
+    const Vector3d f = u.segment<3>(o);
+    if (guess.force[j] == ConeGuess::unloaded) {
+      for (int a = 0; a < 3; ++a) {
+        F[o + a] -= u[k + a];
+        J.set(o + a, k + a, -1.0);
+        J.set(k + a, o + a, 1.0);
+        F[k + a] = f[a];
+      }
+      continue;
+    }
+    const Vector3d normal = surfaceNormal(f, mu);
+    if (settings_.surface_multiplier == SurfaceMultiplier::per_force) {
+      // s_j = γ (−f_x, −f_y, μ² f_z): bilinear in (γ, f).
+      const double gamma = u[k];
+      F.segment<3>(o) += gamma * Vector3d(f.x(), f.y(), -mu * mu * f.z());
+      J.add(o, o, gamma);
+      J.add(o + 1, o + 1, gamma);
+      J.add(o + 2, o + 2, -gamma * mu * mu);
+      J.set(o, k, f.x());
+      J.set(o + 1, k, f.y());
+      J.set(o + 2, k, -mu * mu * f.z());
+    } else {
+      // s_j = π n; ∂(−π n)/∂f_xy = π (I − ûûᵀ) / ||f_xy||: the surface's curvature.
+      const double pi = u[k];
+      const double r = std::max(f.head<2>().norm(), kTiny);
+      F.segment<3>(o) -= pi * normal;
+      const Vector2d uh = f.head<2>() / r;
+      const Eigen::Matrix2d curvature = pi * (Eigen::Matrix2d::Identity() - uh * uh.transpose()) / r;
+      for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b) J.add(o + a, o + b, curvature(a, b));
+      for (int a = 0; a < 3; ++a) J.set(o + a, k, -normal[a]);
+    }
+    for (int a = 0; a < 3; ++a) J.set(k, o + a, normal[a]);
+    F[k] = mu * f.z() - f.head<2>().norm();
+  }
+}
+
+// The unknowns in the program's units; multipliers of free constraints zero.
+void ActiveSetPolish::exportResult(const ActiveSetGuess& guess, PolishPoint& out) const noexcept {
+  const VectorXd& u = unknowns_vector_;
+  const double F = scale_.force, dual = 1.0 / (scale_.objective * F);
+  out.x = F * u.head(n_);
+  out.wrench_dual = dual * u.segment<6>(n_);
+  out.equality_dual = dual * u.segment(n_ + 6, m_ - 6);
+  for (size_t l = 0; l < row_unknown_.size(); ++l)
+    out.inequality_dual[l] = row_unknown_[l] >= 0 ? dual * u[row_unknown_[l]] : 0.0;
+  out.cone_dual.setZero();
+  for (size_t j = 0; j < force_unknown_.size(); ++j) {
+    const int k = force_unknown_[j];
+    if (k < 0) continue;
+    if (guess.force[j] == ConeGuess::unloaded) {
+      out.cone_dual.segment<3>(3 * j) = dual * u.segment<3>(k);
+    } else {
+      const ForceBlock& force = program_->forces()[j];
+      out.cone_dual.segment<3>(3 * j) =
+          dual * u[k] * surfaceMultiplierDirection(u.segment<3>(force.offset), force.friction);
+    }
+  }
+}
+
+bool ActiveSetPolish::flipContradicted(ActiveSetGuess& guess, const PolishPoint& result) const noexcept {
+  const double tiny = settings_.contradiction;
+  bool flipped = false;
+  for (size_t j = 0; j < force_unknown_.size(); ++j) {
+    const ForceBlock& force = program_->forces()[j];
+    if (!force.cone) continue;
+    const double mu = force.friction;
+    const Vector3d f = result.x.segment<3>(force.offset);
+    ConeGuess& g = guess.force[j];
+    if (g == ConeGuess::free) {
+      const double outside = f.head<2>().norm() - mu * f.z();
+      const double size = std::hypot(mu * f.z(), f.head<2>().norm());
+      if (outside > tiny * size) {
+        // (A force that left its cone free and pulls inward on its surface
+        // wants no load: the second flip makes it unloaded; so does one that
+        // left it below the apex, where no point of the surface is near.)
+        const bool below_apex = f.z() <= tiny * size;
+        g = below_apex || guess.flips[j]++ ? ConeGuess::unloaded : ConeGuess::on_surface;
+        flipped = true;
+      }
+    } else if (g == ConeGuess::on_surface && unknowns_vector_[force_unknown_[j]] < 0) {  // π < 0
+      g = guess.flips[j]++ ? ConeGuess::unloaded : ConeGuess::free;
+      flipped = true;
+    } else if (g == ConeGuess::on_surface && f.norm() <= settings_.apex * b_norm_ * scale_.force) {
+      g = ConeGuess::unloaded;
+      flipped = true;
+    } else if (g == ConeGuess::unloaded) {
+      // In the Lorentz cone's coordinates z = (s_z / μ, s_x, s_y): outside means the force wants load.
+      const Vector3d sd = result.cone_dual.segment<3>(3 * j);
+      const Vector3d z(sd.z() / mu, sd.x(), sd.y());
+      if (z.tail<2>().norm() - z[0] > tiny * z.norm()) {
+        g = ConeGuess::on_surface;
+        flipped = true;
+      }
+    }
+  }
+  const double row_tiny = tiny * b_norm_ * scale_.force;
+  for (size_t l = 0; l < row_unknown_.size(); ++l) {
+    const LinearRow& row = program_->inequalities()[l];
+    unsigned char& active = guess.row_active[l];
+    if (!active && row.valueAt(result.x) - row.rhs > row_tiny) {
+      active = 1;
+      flipped = true;
+    } else if (active && result.inequality_dual[l] < 0) {
+      active = 0;
+      flipped = true;
+    }
+  }
+  return flipped;
+}
+
+bool ActiveSetPolish::relaxWorst(ActiveSetGuess& guess) const noexcept {
+  const VectorXd& F = residual_vector_;
+  Eigen::Index worst = 0;
+  F.segment(n_, unknowns_ - n_).cwiseAbs().maxCoeff(&worst);
+  const int k = n_ + static_cast<int>(worst);
+  if (k < n_ + m_) return false;  // the wrench's or an equality's
+  for (size_t l = 0; l < row_unknown_.size(); ++l)
+    if (row_unknown_[l] == k) return guess.row_active[l] = 0, true;
+  for (size_t j = 0; j < force_unknown_.size(); ++j) {
+    const int first = force_unknown_[j];
+    if (first < 0) continue;
+    const int last = first + (guess.force[j] == ConeGuess::unloaded ? 2 : 0);
+    if (k < first || k > last) continue;
+    guess.force[j] = guess.force[j] == ConeGuess::on_surface ? ConeGuess::unloaded : ConeGuess::free;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace forcedist
