@@ -194,7 +194,8 @@ bool ActiveSetPolish::solve(const ActiveSetGuess& guess, const PolishPoint& star
     assemble(guess, factor);
     if (!F.head(N).allFinite()) return false;
     const double residual = F.head(N).cwiseAbs().maxCoeff();
-    residual_ = residual;
+    residual_ = std::max(F.head(n_).cwiseAbs().maxCoeff() / std::max(1.0, gradient_scale_),
+                         F.segment(n_, N - n_).cwiseAbs().maxCoeff());
     if (residual <= settings_.converged * std::max(1.0, u.head(N).cwiseAbs().maxCoeff())) break;
     if (newton == settings_.newton_steps) break;  // the residual at the last step's result is known now
     if (!factor && residual > settings_.chord_refactor * previous) {
@@ -266,6 +267,7 @@ void ActiveSetPolish::assemble(const ActiveSetGuess& guess, bool factor) noexcep
   } else {
     F.head(n_) = gradient_scale * gradient_;
   }
+  gradient_scale_ = F.head(n_).cwiseAbs().maxCoeff();
   if (factor)
     for (int j = 0; j < n_; ++j)
       for (int i = 0; i < n_; ++i) jacobian_(i, j) = hessian_scale * hessian_(i, j);
@@ -423,21 +425,32 @@ bool ActiveSetPolish::flipContradicted(ActiveSetGuess& guess, const PolishPoint&
 
 bool ActiveSetPolish::relaxWorst(ActiveSetGuess& guess) const noexcept {
   const VectorXd& F = residual_vector_;
-  Eigen::Index worst = 0;
-  F.segment(n_, unknowns_ - n_).cwiseAbs().maxCoeff(&worst);
-  const int k = n_ + static_cast<int>(worst);
-  if (k < n_ + m_) return false;  // the wrench's or an equality's
+  const VectorXd& u = unknowns_vector_;
+  // The guessed constraint with the largest residual; when the wrench's or
+  // an equality's residual is larger still (the guess leaves them no
+  // solution), the one whose multiplier pushes hardest against them.
+  const bool balance_worst = F.segment(n_, m_).cwiseAbs().maxCoeff() >=
+                             (unknowns_ > n_ + m_ ? F.segment(n_ + m_, unknowns_ - n_ - m_).cwiseAbs().maxCoeff() : 0.0);
+  auto size = [&](int k, int count) {
+    return balance_worst ? u.segment(k, count).norm() : F.segment(k, count).cwiseAbs().maxCoeff();
+  };
+  double worst = -1;
+  int worst_row = -1, worst_force = -1;
   for (size_t l = 0; l < row_unknown_.size(); ++l)
-    if (row_unknown_[l] == k) return guess.row_active[l] = 0, true;
+    if (row_unknown_[l] >= 0 && size(row_unknown_[l], 1) > worst) worst = size(row_unknown_[l], 1), worst_row = static_cast<int>(l);
   for (size_t j = 0; j < force_unknown_.size(); ++j) {
-    const int first = force_unknown_[j];
-    if (first < 0) continue;
-    const int last = first + (guess.force[j] == ConeGuess::unloaded ? 2 : 0);
-    if (k < first || k > last) continue;
-    guess.force[j] = guess.force[j] == ConeGuess::on_surface ? ConeGuess::unloaded : ConeGuess::free;
+    const int k = force_unknown_[j];
+    if (k < 0) continue;
+    const double v = size(k, guess.force[j] == ConeGuess::unloaded ? 3 : 1);
+    if (v > worst) worst = v, worst_force = static_cast<int>(j), worst_row = -1;
+  }
+  if (worst_force >= 0) {
+    ConeGuess& g = guess.force[static_cast<size_t>(worst_force)];
+    g = g == ConeGuess::on_surface ? ConeGuess::unloaded : ConeGuess::free;
     return true;
   }
-  return false;
+  if (worst_row >= 0) return guess.row_active[static_cast<size_t>(worst_row)] = 0, true;
+  return false;  // nothing guessed to give up
 }
 
 }  // namespace forcedist

@@ -106,7 +106,8 @@ class ActiveSetPolish {
   /// result (multipliers of constraints the guess leaves free are zero).
   /// False when φ cannot be evaluated or the system cannot be factored.
   bool solve(const ActiveSetGuess& guess, const PolishPoint& start, PolishScale scale, PolishPoint& out) noexcept;
-  /// The last solve's largest KKT residual in the scaled units (load 1, φ O(1)).
+  /// The last solve's largest KKT residual in the scaled units (load 1, φ
+  /// O(1)), stationarity relative to φ's gradient (at least 1).
   double residual() const { return residual_; }
   /// Flips every guess the last solve's result contradicts; false when none.
   /// A free force leaving its cone goes to its surface, the second time (or
@@ -115,9 +116,10 @@ class ActiveSetPolish {
   /// at its apex becomes unloaded.
   bool flipContradicted(ActiveSetGuess& guess, const PolishPoint& result) const noexcept;
   /// After a solve that did not converge: gives up the guessed constraint
-  /// with the largest residual (a surface force goes to its apex, an unloaded
-  /// force becomes free, an active row is released); false when the largest
-  /// residual is the wrench's or an equality's.
+  /// with the largest residual, or, where the wrench's or an equality's is
+  /// larger, the one with the largest multiplier (a surface force goes to its
+  /// apex, an unloaded force becomes free, an active row is released); false
+  /// when nothing is guessed.
   bool relaxWorst(ActiveSetGuess& guess) const noexcept;
 
  private:
@@ -135,7 +137,7 @@ class ActiveSetPolish {
   bool enabled_ = false, quadratic_ = true;
   int n_ = 0, m_ = 0, max_unknowns_ = 0, unknowns_ = 0;
   PolishScale scale_;
-  double b_norm_ = 1, residual_ = 0;
+  double b_norm_ = 1, residual_ = 0, gradient_scale_ = 1;  ///< gradient_scale_: max |∇φ̃| at the last assembly
   Program::Workspace workspace_;
   VectorXd gradient_, gradient_start_, x_start_, x_original_;  ///< original units
   MatrixXd hessian_;                                            ///< original units
