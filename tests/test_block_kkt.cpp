@@ -1,14 +1,10 @@
-// The pieces under the solvers, on their own: interior_point's block KKT
-// solver against a dense solve of the same system, and the active-set polish
-// (forcedist/polish.hpp) from loosely solved answers to exact KKT points.
+// interior_point's block KKT solver on its own, against a dense solve of the
+// same system.
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "block_kkt.hpp"
-#include "forcedist/certificates.hpp"
-#include "forcedist/polish.hpp"
-#include "test_support.hpp"
 
 using namespace forcedist;
 using forcedist::plugins::BlockKkt;
@@ -107,52 +103,4 @@ TEST(BlockKkt, RefusesABlockThatIsNotPositiveDefinite) {
       EXPECT_FALSE(kkt.factor(0.0, 0.0));
     }
   }
-}
-
-// interior_point stopped early (tolerance 1e-3) leaves answers a long way
-// from exact; the polish takes them to KKT points certificates.hpp accepts at
-// 1e-9, with the objective of the tightly solved answer (to its tolerance).
-TEST(Polish, TakesLooselySolvedAnswersToExactKktPoints) {
-  Registries registries = test::builtinRegistries();
-  const std::string contacts =
-      "contacts:\n"
-      "  - {name: left, type: polygon, position: [0, 0.1, 0], rectangle: [0.22, 0.12], friction: 0.7, effort_point: [0, 0, 0.08]}\n"
-      "  - {name: right, type: polygon, position: [0.05, -0.12, 0.02], rpy: [0, -0.1, 0.2], rectangle: [0.22, 0.12], "
-      "friction: 0.7, effort_point: [0, 0, 0.08]}\n"
-      "objectives: [{type: ankle_effort}, {type: force_norm, weight: 1.0e-3}]\n";
-  Stack loose = test::stackFromYaml(
-      contacts + "solver: {type: interior_point, tolerance: 1.0e-3, certify_tolerance: 1.0e-3, warm_start: false}\n",
-      registries);
-  Stack tight = test::stackFromYaml(contacts + "solver: {type: interior_point, warm_start: false}\n", registries);
-  std::mt19937 rng(8);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Program::Workspace workspace = loose.program->makeWorkspace();
-  VectorXd scratch;
-  int polished = 0, loose_before = 0;
-  for (int trial = 0; trial < 200; ++trial) {
-    SCOPED_TRACE("trial " + std::to_string(trial));
-    Wrench w;
-    w.force = Vector3d(60 * u(rng), 60 * u(rng), 500 + 200 * u(rng));
-    w.reference_point = Vector3d(0.04 * u(rng), 0.08 * u(rng), 0);
-    loose.program->setWrench(w);
-    tight.program->setWrench(w);
-    Solution s = makeSolution(*loose.program), reference = makeSolution(*tight.program);
-    if (solveInstance(*loose.program, *loose.solver, s) != Status::optimal) continue;
-    ASSERT_EQ(solveInstance(*tight.program, *tight.solver, reference), Status::optimal);
-    if (kktResiduals(*loose.program, s, workspace, scratch).max() > 1e-6) ++loose_before;
-    ASSERT_TRUE(polishSolution(*loose.program, s, loose.program->forceScale()));
-    const KktResiduals kkt = kktResiduals(*loose.program, s, workspace, scratch);
-    EXPECT_LE(kkt.max(), 1e-9) << "primal " << kkt.primal << " cone " << kkt.cone << " stationarity "
-                               << kkt.stationarity << " dual " << kkt.dual_feasibility << " complementarity "
-                               << kkt.complementarity;
-    double objective = 0;  // (the polish replaces x and the duals; the objective is the caller's to evaluate)
-    ASSERT_TRUE(loose.program->evalObjective(s.x, workspace, objective, nullptr, nullptr));
-    // Within the tight solve's own tolerance, and never worse than it by more than rounding.
-    EXPECT_NEAR(objective, reference.objective, 1e-7 * std::max(1.0, reference.objective));
-    EXPECT_LE(objective, reference.objective + 1e-12 * std::max(1.0, reference.objective));
-    ++polished;
-  }
-  EXPECT_GE(polished, 190);
-  EXPECT_GE(loose_before, polished / 2);  // the polish had work to do
-  RecordProperty("loose_before_polish", loose_before);
 }

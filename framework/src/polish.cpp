@@ -17,12 +17,6 @@ constexpr int kStepHalvings = 20;
 /// A round whose residual (scaled units: load 1, φ O(1)) ends above this did
 /// not converge: its contradicted guesses, else its worst constraint, are given up.
 constexpr double kWorkingPrecision = 1e-9;
-/// Hysteresis of the corrections: a constraint is added for a violation
-/// above kAddViolation (relative), released for a multiplier of the wrong
-/// sign beyond kReleaseDual × the largest of its kind (well below the KKT
-/// tolerance the caller checks): x alone leaves weakly active constraints
-/// undecided, and this keeps the corrections from cycling.
-constexpr double kAddViolation = 1e-10, kReleaseDual = 1e-7;
 /// The largest dense system the polish builds (unknowns).
 constexpr int kMaxUnknowns = 4000;
 
@@ -47,55 +41,6 @@ double worstViolation(const Program& program, const PolishPoint& p, double scale
     worst = std::max(worst, -p.inequality_dual[k] / row_dual_scale);
   }
   return worst;
-}
-
-/// One primal-dual correction of `guess` at the polished point `trial`: the
-/// first force or row whose guess its multiplier or its value contradicts is
-/// changed (an unloaded force leaving the apex is put on the side its
-/// multiplier points away from, in x). Returns whether anything changed.
-bool correctOne(const Program& program, const PolishPoint& trial, double eps, double force_scale,
-                ActiveSetGuess& guess, VectorXd& x) {
-  const double tiny = kAddViolation * force_scale;
-  const double release = kReleaseDual * std::max(1.0, trial.cone_dual.size() ? trial.cone_dual.cwiseAbs().maxCoeff() : 0.0);
-  for (int j = 0; j < program.numForces(); ++j) {
-    const ForceBlock& force = program.forces()[j];
-    if (!force.cone) continue;
-    const Vector3d f = x.segment<3>(force.offset);
-    const Vector3d sd = trial.cone_dual.segment<3>(3 * j);
-    const double mu = force.friction;
-    switch (guess.force[j]) {
-      case ConeGuess::unloaded:
-        if (mu * sd.head<2>().norm() - sd.z() > release) {
-          const double side = sd.head<2>().norm();
-          if (side > 0) {
-            guess.force[j] = ConeGuess::on_surface;
-            const Vector2d dir = -sd.head<2>() / side;
-            x.segment<3>(force.offset) = eps * Vector3d(mu * dir.x(), mu * dir.y(), 1.0);
-          } else {
-            guess.force[j] = ConeGuess::free;
-            x.segment<3>(force.offset) = eps * Vector3d(0, 0, 1);
-          }
-          return true;
-        }
-        break;
-      case ConeGuess::on_surface:
-        if (f.z() <= tiny) return guess.force[j] = ConeGuess::unloaded, true;
-        if (sd.z() < -release) return guess.force[j] = ConeGuess::free, true;
-        break;
-      case ConeGuess::free:
-        if (f.head<2>().norm() - mu * f.z() > tiny)
-          return guess.force[j] = f.z() > tiny ? ConeGuess::on_surface : ConeGuess::unloaded, true;
-        break;
-    }
-  }
-  const double row_release =
-      kReleaseDual * std::max(1.0, trial.inequality_dual.size() ? trial.inequality_dual.cwiseAbs().maxCoeff() : 0.0);
-  for (size_t k = 0; k < guess.row_active.size(); ++k) {
-    const LinearRow& row = program.inequalities()[k];
-    if (guess.row_active[k] && trial.inequality_dual[k] < -row_release) return guess.row_active[k] = 0, true;
-    if (!guess.row_active[k] && row.valueAt(x) - row.rhs > tiny) return guess.row_active[k] = 1, true;
-  }
-  return false;
 }
 
 }  // namespace
@@ -147,7 +92,7 @@ bool PrimalPolish::polish(Solution& s, double force_scale, double tol) noexcept 
     }
     const PolishPoint& polished = improved ? best_ : trial_;
     start_.x = polished.x;  // the next round starts from this one's answer
-    if (!correctOne(*program_, polished, tol * scale, scale, guess_, start_.x)) break;
+    if (!polish_.flipContradicted(guess_, polished)) break;
   }
   if (!std::isfinite(best_violation)) return false;
   best_.to(s);
