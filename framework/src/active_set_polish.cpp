@@ -259,18 +259,17 @@ void ActiveSetPolish::assemble(const ActiveSetGuess& guess, bool factor) noexcep
   const double gradient_scale = c * Fs, hessian_scale = c * Fs * Fs;
   // Stationarity's φ part.
   if (quadratic_) {
-    for (int i = 0; i < n_; ++i) {
-      double sum = gradient_scale * gradient_start_[i];
-      for (int j = 0; j < n_; ++j) sum += hessian_scale * hessian_(i, j) * (u[j] - x_start_[j] / Fs);
-      F[i] = sum;
+    F.head(n_) = gradient_scale * gradient_start_;
+    for (int j = 0; j < n_; ++j) {
+      const double dx = hessian_scale * (u[j] - x_start_[j] / Fs);
+      if (dx == 0.0) continue;
+      for (int i = 0; i < n_; ++i) F[i] += hessian_(i, j) * dx;
     }
   } else {
     F.head(n_) = gradient_scale * gradient_;
   }
   gradient_scale_ = F.head(n_).cwiseAbs().maxCoeff();
-  if (factor)
-    for (int j = 0; j < n_; ++j)
-      for (int i = 0; i < n_; ++i) jacobian_(i, j) = hessian_scale * hessian_(i, j);
+  if (factor) jacobian_.topLeftCorner(n_, n_) = hessian_scale * hessian_;
   // A x = b: the wrench rows (dense), the terms' equalities.
   const Matrix6Xd& W = program_->wrenchMap();
   for (int i = 0; i < n_; ++i)

@@ -18,10 +18,12 @@
 // measures, or certificates.hpp's).
 //
 // The system is solved in units where the load is 1 and φ is O(1)
-// (PolishScale), by Newton's chord variant: the Jacobian of the start,
-// factored again only where a step gains too little. A quadratic φ is
-// evaluated once (its Hessian is constant); any other smooth φ at every step.
-// Sized by setup(); solve() allocates nothing and throws nothing.
+// (PolishScale), by Newton's chord variant (the Jacobian of the start,
+// factored again only where a step gains too little) or by Newton's method
+// itself, its steps halved where they do not reduce the residual
+// (PolishSettings). A quadratic φ is evaluated once (its Hessian is
+// constant); any other smooth φ at every step. Sized by setup(); solve()
+// allocates nothing and throws nothing.
 #include <vector>
 
 #include "forcedist/program.hpp"
@@ -94,9 +96,8 @@ class ActiveSetPolish {
   /// polish is off (enabled() false): the system is dense, O(unknowns²) bytes.
   void setup(const Program& program, int max_unknowns, PolishSettings settings = {});
   bool enabled() const { return enabled_; }
+  /// PolishSettings::step_halvings for the next solves (a caller's fallback).
   void setStepHalvings(int halvings) { settings_.step_halvings = halvings; }
-  /// The unknowns of the largest system: x, y, one per row, three per cone.
-  int maxUnknowns() const { return max_unknowns_; }
 
   /// The scale setup's program suggests: its force scale, and φ's largest
   /// curvature at x (or its gradient where φ is linear).
@@ -111,9 +112,8 @@ class ActiveSetPolish {
   double residual() const { return residual_; }
   /// Flips every guess the last solve's result contradicts; false when none.
   /// A free force leaving its cone goes to its surface, the second time (or
-  /// when it left below the apex) unloaded;
-  /// a surface force with π < 0 becomes free, the second time unloaded; one
-  /// at its apex becomes unloaded.
+  /// when it left below the apex) unloaded; a surface force with π < 0
+  /// becomes free, the second time unloaded; one at its apex, unloaded.
   bool flipContradicted(ActiveSetGuess& guess, const PolishPoint& result) const noexcept;
   /// After a solve that did not converge: gives up the guessed constraint
   /// with the largest residual, or, where the wrench's or an equality's is
