@@ -110,12 +110,15 @@ void ActiveSetPolish::setup(const Program& program, int max_unknowns, PolishSett
   workspace_ = program.makeWorkspace();
   for (VectorXd* v : {&gradient_, &gradient_start_, &x_start_, &x_original_}) *v = VectorXd::Zero(n_);
   hessian_ = MatrixXd::Zero(enabled_ ? n_ : 0, enabled_ ? n_ : 0);
+  hessian_rows_.assign(static_cast<size_t>(enabled_ ? n_ * n_ : 0), 0);
+  hessian_column_start_.assign(static_cast<size_t>(n_ + 1), 0);
 }
 
 PolishScale ActiveSetPolish::suggestScale(const VectorXd& x) noexcept {
   PolishScale scale;
   scale.force = program_->forceScale();
   double phi = 0;
+  evaluated_instance_ = ~std::uint64_t{0};  // (hessian_ is overwritten here)
   if (!enabled_ || !program_->evalObjective(x, workspace_, phi, &gradient_, &hessian_)) return scale;
   const double curvature = hessian_.diagonal().cwiseAbs().maxCoeff();
   const double slope = gradient_.cwiseAbs().maxCoeff();
@@ -162,6 +165,17 @@ void ActiveSetPolish::startUnknowns(const ActiveSetGuess& guess, const PolishPoi
   }
 }
 
+// The constant Hessian's non-zeros by column, for its products in assemble().
+void ActiveSetPolish::indexHessian() noexcept {
+  int e = 0;
+  for (int j = 0; j < n_; ++j) {
+    hessian_column_start_[j] = e;
+    for (int i = 0; i < n_; ++i)
+      if (hessian_(i, j) != 0.0) hessian_rows_[e++] = i;
+  }
+  hessian_column_start_[n_] = e;
+}
+
 // φ's gradient (and Hessian) at the unknowns' x, original units.
 bool ActiveSetPolish::evalObjective(bool with_hessian) noexcept {
   x_original_ = scale_.force * unknowns_vector_.head(n_);
@@ -178,12 +192,17 @@ bool ActiveSetPolish::solve(const ActiveSetGuess& guess, const PolishPoint& star
   b_norm_ = std::max(1.0, b_max) / scale_.force;
   unknowns_ = layOut(guess);
   startUnknowns(guess, start);
-  x_start_ = start.x;
-  // A quadratic φ: ∇φ(x) = ∇φ(x₀) + H (x − x₀), evaluated once.
-  if (quadratic_) {
+  // A quadratic φ: ∇φ(x) = ∇φ(x₀) + H (x − x₀), evaluated once per start
+  // (a caller's rounds from one start reuse it).
+  if (quadratic_ && !(evaluated_instance_ == program_->instanceCount() && x_start_ == start.x)) {
+    x_start_ = start.x;
+    evaluated_instance_ = ~std::uint64_t{0};
     if (!evalObjective(true)) return false;
     gradient_start_ = gradient_;
+    indexHessian();
+    evaluated_instance_ = program_->instanceCount();
   }
+  x_start_ = start.x;
   const int N = unknowns_;
   VectorXd& F = residual_vector_;
   VectorXd& u = unknowns_vector_;
@@ -262,8 +281,8 @@ void ActiveSetPolish::assemble(const ActiveSetGuess& guess, bool factor) noexcep
     F.head(n_) = gradient_scale * gradient_start_;
     for (int j = 0; j < n_; ++j) {
       const double dx = hessian_scale * (u[j] - x_start_[j] / Fs);
-      if (dx == 0.0) continue;
-      for (int i = 0; i < n_; ++i) F[i] += hessian_(i, j) * dx;
+      for (int e = hessian_column_start_[j]; e < hessian_column_start_[j + 1]; ++e)
+        F[hessian_rows_[e]] += hessian_(hessian_rows_[e], j) * dx;
     }
   } else {
     F.head(n_) = gradient_scale * gradient_;

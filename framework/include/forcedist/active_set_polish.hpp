@@ -24,6 +24,7 @@
 // (PolishSettings). A quadratic φ is evaluated once (its Hessian is
 // constant); any other smooth φ at every step. Sized by setup(); solve()
 // allocates nothing and throws nothing.
+#include <cstdint>
 #include <vector>
 
 #include "forcedist/program.hpp"
@@ -126,6 +127,7 @@ class ActiveSetPolish {
   int layOut(const ActiveSetGuess& guess) noexcept;
   void startUnknowns(const ActiveSetGuess& guess, const PolishPoint& start) noexcept;
   bool evalObjective(bool with_hessian) noexcept;
+  void indexHessian() noexcept;
   void assemble(const ActiveSetGuess& guess, bool factor) noexcept;
   bool dampedStep(const ActiveSetGuess& guess, double residual) noexcept;
   void addCones(const ActiveSetGuess& guess, bool factor) noexcept;
@@ -141,6 +143,8 @@ class ActiveSetPolish {
   Program::Workspace workspace_;
   VectorXd gradient_, gradient_start_, x_start_, x_original_;  ///< original units
   MatrixXd hessian_;                                            ///< original units
+  std::vector<int> hessian_rows_, hessian_column_start_;        ///< a quadratic φ's non-zeros by column
+  std::uint64_t evaluated_instance_ = ~std::uint64_t{0};        ///< the instance φ was evaluated at x_start_ for
   MatrixXd jacobian_;
   VectorXd residual_vector_, unknowns_vector_, step_, backup_;
   std::vector<int> pivots_;
