@@ -38,11 +38,21 @@ Wrench demandingWrench() {
 struct Solved {
   Stack stack;
   Solution tight, loose;
+  ActiveSetGuess guess;  ///< the tight answer's active set
 };
 
-/// The two-foot program at `w`, solved tightly and loosely (tolerance 1e-3) by interior_point.
+/// Newton's method itself, with steps enough from a start 1e-3 away.
+PolishSettings newtonSettings() {
+  PolishSettings settings;
+  settings.newton_steps = 20;
+  settings.chord_refactor = 0;
+  return settings;
+}
+
+/// The two-foot program at `w`, solved tightly and loosely (tolerance 1e-3)
+/// by interior_point, and the tight answer's active set.
 Solved solveBoth(Registries& registries, const Wrench& w) {
-  Solved s{test::stackFromYaml(kTwoFeet + "solver: {type: interior_point, warm_start: false}\n", registries), {}, {}};
+  Solved s{test::stackFromYaml(kTwoFeet + "solver: {type: interior_point, warm_start: false}\n", registries), {}, {}, {}};
   Stack loose = test::stackFromYaml(
       kTwoFeet + "solver: {type: interior_point, tolerance: 1.0e-3, certify_tolerance: 1.0e-3, warm_start: false}\n",
       registries);
@@ -52,6 +62,7 @@ Solved solveBoth(Registries& registries, const Wrench& w) {
   s.loose = makeSolution(*loose.program);
   EXPECT_EQ(solveInstance(*s.stack.program, *s.stack.solver, s.tight), Status::optimal);
   EXPECT_EQ(solveInstance(*loose.program, *loose.solver, s.loose), Status::optimal);
+  guessActiveSet(*s.stack.program, s.tight.x, 1e-6 * s.stack.program->forceScale(), s.guess);
   return s;
 }
 
@@ -65,15 +76,12 @@ TEST(ActiveSetPolish, TheRightGuessGivesAnExactKktPointInBothMultiplierForms) {
   Registries registries = test::builtinRegistries();
   Solved solved = solveBoth(registries, demandingWrench());
   const Program& program = *solved.stack.program;
-  ActiveSetGuess guess;
-  guessActiveSet(program, solved.tight.x, 1e-6 * program.forceScale(), guess);
+  ActiveSetGuess& guess = solved.guess;
   ASSERT_GT(count(guess, ConeGuess::on_surface), 0);  // the case is a real test of the surface rows
   for (SurfaceMultiplier form : {SurfaceMultiplier::per_unit_normal, SurfaceMultiplier::per_force}) {
     SCOPED_TRACE(form == SurfaceMultiplier::per_force ? "per force" : "per unit normal");
-    PolishSettings settings;
+    PolishSettings settings = newtonSettings();
     settings.surface_multiplier = form;
-    settings.newton_steps = 20;  // from a start 1e-3 away: Newton's own steps
-    settings.chord_refactor = 0;
     ActiveSetPolish polish;
     polish.setup(program, 1000, settings);
     ASSERT_TRUE(polish.enabled());
@@ -102,13 +110,9 @@ TEST(ActiveSetPolish, AWrongGuessIsContradictedAndFlipped) {
   Registries registries = test::builtinRegistries();
   Solved solved = solveBoth(registries, demandingWrench());
   const Program& program = *solved.stack.program;
-  ActiveSetGuess right;
-  guessActiveSet(program, solved.tight.x, 1e-6 * program.forceScale(), right);
-  PolishSettings settings;
-  settings.newton_steps = 20;
-  settings.chord_refactor = 0;
+  const ActiveSetGuess& right = solved.guess;
   ActiveSetPolish polish;
-  polish.setup(program, 1000, settings);
+  polish.setup(program, 1000, newtonSettings());
   PolishPoint start, out;
   start.resize(program);
   out.resize(program);
@@ -174,8 +178,7 @@ TEST(ActiveSetPolish, SolvesAndFlipsAllocateNothingAfterSetup) {
   const Program& program = *solved.stack.program;
   ActiveSetPolish polish;
   polish.setup(program, 1000);
-  ActiveSetGuess guess;
-  guessActiveSet(program, solved.tight.x, 1e-6 * program.forceScale(), guess);
+  ActiveSetGuess& guess = solved.guess;
   PolishPoint start, out;
   start.resize(program);
   out.resize(program);
