@@ -17,8 +17,10 @@ constexpr int kStepHalvings = 20;
 /// A round whose residual (scaled units: load 1, φ O(1)) ends above this did
 /// not converge: its contradicted guesses, else its worst constraint, are given up.
 constexpr double kWorkingPrecision = 1e-9;
-/// The largest dense system the polish builds (unknowns).
-constexpr int kMaxUnknowns = 4000;
+/// The largest dense system the polish builds (unknowns): 32 MB, allocated
+/// at setup; beyond it (~150 contacts) the polish is off and the solver's
+/// own multipliers, or recoverMultipliers, are certified instead.
+constexpr int kMaxUnknowns = 2000;
 
 // Largest wrong-sign dual or primal violation, relative (0 at a KKT point of
 // the convex program once stationarity holds, which the Newton solve ensures).

@@ -1,4 +1,5 @@
-// The active-set polish (active_set_polish.hpp, shared with ipopt). The endgame's stall (complementarity 1e-8 … 1e-7
+// interior_point's use of the active-set polish (forcedist/active_set_polish.hpp,
+// which ipopt uses too). The endgame's stall (complementarity 1e-8 … 1e-7
 // left in an active cone whose slack sits a rounding away from its boundary,
 // where the NT-scaled system is too ill-conditioned to reduce it) ends with a
 // Newton solve of the KKT conditions on the active set the interior point has

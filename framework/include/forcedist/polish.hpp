@@ -2,8 +2,9 @@
 // The active-set polish of a primal point alone (an Ipopt iterate, a loosely
 // solved answer): the active set is guessed from x's distances to the
 // constraints, the multipliers start at zero, and the guess is corrected for
-// a few rounds (active_set_polish.hpp's solve and flipContradicted; a round
-// that does not converge gives up its worst constraint). The least-violating
+// a few rounds (active_set_polish.hpp's solve and flipContradicted, by
+// Newton's method, its steps halved where full ones do not converge; a round
+// that still does not converge gives up its worst constraint). The least-violating
 // polished point is kept; the caller still checks kktResiduals(): a wrong
 // active set shows as a dual of the wrong sign. The objective is left for
 // the caller to evaluate at the new x.
@@ -19,7 +20,7 @@ class PrimalPolish {
   void setup(const Program& program);
   /// Replaces x and every dual in `solution` by the polished point; false
   /// when no round solved. `force_scale` (N) sets what counts as active:
-  /// within tol · force_scale.
+  /// within tol · force_scale. Allocates nothing.
   bool polish(Solution& solution, double force_scale, double tol) noexcept;
 
  private:
