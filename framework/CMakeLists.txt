@@ -12,6 +12,7 @@ forcedist_layer_library(forcedist_framework framework
     src/objective_term.cpp
     src/params.cpp
     src/plugin_loader.cpp
+    src/active_set_guess.cpp
     src/active_set_polish.cpp
     src/polish.cpp
     src/polygon.cpp
