@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "forcedist/contact_selection.hpp"
 #include "forcedist/testing/conformance.hpp"
 #include "test_support.hpp"
 
@@ -95,9 +96,7 @@ class BrokenTerm final : public ObjectiveTerm {
 
  protected:
   std::shared_ptr<TermBinding> doBind(TermBinder& binder) const override {
-    std::vector<ContactSlice> slices;
-    for (size_t c = 0; c < binder.contacts().size(); ++c) slices.push_back(binder.bindContact(static_cast<int>(c)));
-    return std::make_shared<BrokenBinding>(defect_, std::move(slices));
+    return std::make_shared<BrokenBinding>(defect_, bindEveryContact(binder));
   }
 
  private:
@@ -153,9 +152,7 @@ class TorqueReadingTerm final : public ObjectiveTerm {
 
  protected:
   std::shared_ptr<TermBinding> doBind(TermBinder& binder) const override {
-    std::vector<ContactSlice> slices;
-    for (size_t c = 0; c < binder.contacts().size(); ++c) slices.push_back(binder.bindContact(static_cast<int>(c)));
-    return std::make_shared<TorqueReadingBinding>(forgets_, std::move(slices));
+    return std::make_shared<TorqueReadingBinding>(forgets_, bindEveryContact(binder));
   }
 
  private:

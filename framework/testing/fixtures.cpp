@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "forcedist/contact_selection.hpp"
 #include "forcedist/error.hpp"
 
 namespace forcedist::conformance {
@@ -81,9 +82,7 @@ class ForceNormBinding final : public TermBinding {
 class ForceNorm final : public ObjectiveTerm {
  protected:
   std::shared_ptr<TermBinding> doBind(TermBinder& binder) const override {
-    std::vector<ContactSlice> slices;
-    for (size_t c = 0; c < binder.contacts().size(); ++c) slices.push_back(binder.bindContact(static_cast<int>(c)));
-    return std::make_shared<ForceNormBinding>(std::move(slices));
+    return std::make_shared<ForceNormBinding>(bindEveryContact(binder));
   }
 };
 

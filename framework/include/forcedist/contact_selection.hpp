@@ -38,6 +38,13 @@ inline std::vector<int> selectContacts(const TermBinder& binder,
   return selected;
 }
 
+/// Binds every contact of the program, in order (a term over all its forces).
+inline std::vector<ContactSlice> bindEveryContact(TermBinder& binder) {
+  std::vector<ContactSlice> slices;
+  for (size_t c = 0; c < binder.contacts().size(); ++c) slices.push_back(binder.bindContact(static_cast<int>(c)));
+  return slices;
+}
+
 /// Binds the named contacts (every contact when `names` is empty) and
 /// returns the local indices of their force components, fx, fy, fz of each
 /// force in order; a contact's extras (a CoP, a normal moment) are not forces.
