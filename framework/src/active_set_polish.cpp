@@ -28,6 +28,10 @@ constexpr double kSufficientDecrease = 1e-4;
 
 /// Below this the tangential force has no direction (the surface's normal is undefined at the apex).
 constexpr double kTiny = 1e-300;
+/// A force guessed on its surface but starting within this (relative to the
+/// load) of its apex, where the surface has no normal, starts this far out on
+/// its surface instead, on the side its multiplier asks for load.
+constexpr double kSurfaceSeed = 1e-6;
 
 /// The gradient of μ f_z − ||f_xy||: the inward normal of the cone's surface at f.
 Vector3d surfaceNormal(const Vector3d& f, double mu) {
@@ -139,9 +143,22 @@ void ActiveSetPolish::startUnknowns(const ActiveSetGuess& guess, const PolishPoi
     }
     // The multiplier's component along s_j's direction on the surface.
     const ForceBlock& force = program_->forces()[j];
+    seedOffApex(u.segment<3>(force.offset), sd, force.friction);
     const Vector3d direction = surfaceMultiplierDirection(u.segment<3>(force.offset), force.friction);
     u[k] = std::max(0.0, sd.dot(direction)) / std::max(direction.squaredNorm(), kTiny);
   }
+}
+
+// A force at its apex guessed on its surface: placed on the surface, its
+// shear against the multiplier's (the direction that multiplier would load).
+void ActiveSetPolish::seedOffApex(Eigen::Ref<Vector3d> f, const Vector3d& multiplier, double mu) const noexcept {
+  const double seed = kSurfaceSeed * b_norm_;
+  if (f.norm() > seed) return;
+  const double shear = multiplier.head<2>().norm();
+  const Eigen::Vector2d direction =
+      shear > kTiny ? Eigen::Vector2d(-multiplier.head<2>() / shear) : Eigen::Vector2d(1.0, 0.0);
+  f.head<2>() = mu * seed * direction;
+  f.z() = seed;
 }
 
 // The constant Hessian's non-zeros by column, for its products in assemble().
@@ -158,8 +175,12 @@ void ActiveSetPolish::indexHessian() noexcept {
 // φ's gradient (and Hessian) at the unknowns' x, original units.
 bool ActiveSetPolish::evalObjective(bool with_hessian) noexcept {
   x_original_ = scale_.force * unknowns_vector_.head(n_);
+  return evalObjectiveAt(x_original_, with_hessian);
+}
+
+bool ActiveSetPolish::evalObjectiveAt(const VectorXd& x, bool with_hessian) noexcept {
   double phi = 0;
-  return program_->evalObjective(x_original_, workspace_, phi, &gradient_, with_hessian ? &hessian_ : nullptr);
+  return program_->evalObjective(x, workspace_, phi, &gradient_, with_hessian ? &hessian_ : nullptr);
 }
 
 bool ActiveSetPolish::solve(const ActiveSetGuess& guess, const PolishPoint& start, PolishScale scale,
@@ -176,18 +197,31 @@ bool ActiveSetPolish::solve(const ActiveSetGuess& guess, const PolishPoint& star
   if (quadratic_ && !(evaluated_instance_ == program_->instanceCount() && x_start_ == start.x)) {
     x_start_ = start.x;
     evaluated_instance_ = ~std::uint64_t{0};
-    if (!evalObjective(true)) return false;
+    if (!evalObjectiveAt(start.x, true)) return false;  // (not at the unknowns: startUnknowns may seed forces)
     gradient_start_ = gradient_;
     indexHessian();
     evaluated_instance_ = program_->instanceCount();
   }
   x_start_ = start.x;
+  bool solved = newton(guess, settings_.newton_steps, settings_.chord_refactor, settings_.step_halvings);
+  if (solved && settings_.fallback_above > 0 && residual_ > settings_.fallback_above) {
+    startUnknowns(guess, start);
+    solved = newton(guess, settings_.fallback_newton_steps, 0.0, settings_.fallback_halvings);
+  }
+  if (solved) exportResult(guess, out);
+  return solved;
+}
+
+// Newton's method (or its chord variant: the Jacobian kept while each step
+// reduces the residual by chord_refactor) from the unknowns as they are;
+// false when φ cannot be evaluated or the system cannot be factored.
+bool ActiveSetPolish::newton(const ActiveSetGuess& guess, int steps, double chord_refactor, int halvings) noexcept {
   const int N = unknowns_;
   VectorXd& F = residual_vector_;
   VectorXd& u = unknowns_vector_;
   double previous = std::numeric_limits<double>::infinity();
   bool factor = true;
-  for (int newton = 0; newton <= settings_.newton_steps; ++newton) {
+  for (int newton = 0; newton <= steps; ++newton) {
     if (!quadratic_ && !evalObjective(factor)) return false;
     assemble(guess, factor);
     if (!F.head(N).allFinite()) return false;
@@ -195,8 +229,8 @@ bool ActiveSetPolish::solve(const ActiveSetGuess& guess, const PolishPoint& star
     residual_ = std::max(F.head(n_).cwiseAbs().maxCoeff() / std::max(1.0, gradient_scale_),
                          F.segment(n_, N - n_).cwiseAbs().maxCoeff());
     if (residual <= settings_.converged * std::max(1.0, u.head(N).cwiseAbs().maxCoeff())) break;
-    if (newton == settings_.newton_steps) break;  // the residual at the last step's result is known now
-    if (!factor && residual > settings_.chord_refactor * previous) {
+    if (newton == steps) break;  // the residual at the last step's result is known now
+    if (!factor && residual > chord_refactor * previous) {
       factor = true;  // the same step again, with the Jacobian taken here
       --newton;
       continue;
@@ -212,13 +246,12 @@ bool ActiveSetPolish::solve(const ActiveSetGuess& guess, const PolishPoint& star
     detail::luSolveInPlace(jacobian_, N, pivots_, F);
     if (!F.head(N).allFinite()) return false;
     factor = false;
-    if (settings_.step_halvings == 0) {
+    if (halvings == 0) {
       u.head(N) += F.head(N);
       continue;
     }
-    if (!dampedStep(guess, residual)) break;  // no step reduces the residual: this is as close as it gets
+    if (!dampedStep(guess, residual, halvings)) break;  // no step reduces the residual: this is as close as it gets
   }
-  exportResult(guess, out);
   return true;
 }
 
@@ -226,12 +259,12 @@ bool ActiveSetPolish::solve(const ActiveSetGuess& guess, const PolishPoint& star
 // ¼, … that reduces the largest residual (the surface constraints curve
 // sharply near the apex, where a full step can overshoot). False, with the
 // unknowns unchanged, when none does.
-bool ActiveSetPolish::dampedStep(const ActiveSetGuess& guess, double residual) noexcept {
+bool ActiveSetPolish::dampedStep(const ActiveSetGuess& guess, double residual, int halvings) noexcept {
   const int N = unknowns_;
   step_.head(N) = residual_vector_.head(N);
   backup_.head(N) = unknowns_vector_.head(N);
   double alpha = 1.0;
-  for (int halving = 0; halving <= settings_.step_halvings; ++halving, alpha *= 0.5) {
+  for (int halving = 0; halving <= halvings; ++halving, alpha *= 0.5) {
     unknowns_vector_.head(N) = backup_.head(N) + alpha * step_.head(N);
     if (!quadratic_ && !evalObjective(false)) continue;
     assemble(guess, false);

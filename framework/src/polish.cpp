@@ -52,6 +52,11 @@ void PrimalPolish::setup(const Program& program) {
   PolishSettings settings;
   settings.newton_steps = kNewtonSteps;
   settings.chord_refactor = 0;  // Newton itself: the multipliers start at zero, far from the answer's
+  // Full steps that did not converge may overshoot where a surface curves
+  // sharply: the same guess again, with damped steps.
+  settings.fallback_above = kWorkingPrecision;
+  settings.fallback_newton_steps = kNewtonSteps;
+  settings.fallback_halvings = kStepHalvings;
   polish_.setup(program, kMaxUnknowns, settings);
   guess_.reset(program);
   for (PolishPoint* p : {&start_, &trial_, &best_}) p->resize(program);
@@ -73,15 +78,7 @@ bool PrimalPolish::polish(Solution& s, double force_scale, double tol) noexcept 
   // least-violating polished point is kept: the caller's certificate decides.
   double best_violation = std::numeric_limits<double>::infinity();
   for (int round = 0; round < kCorrectionRounds; ++round) {
-    bool solved = polish_.solve(guess_, start_, units, trial_);
-    if (solved && polish_.residual() > kWorkingPrecision) {
-      // Full steps that did not converge may overshoot where a surface
-      // curves sharply: the same guess again, with damped steps.
-      polish_.setStepHalvings(kStepHalvings);
-      solved = polish_.solve(guess_, start_, units, trial_);
-      polish_.setStepHalvings(0);
-    }
-    if (!solved) break;
+    if (!polish_.solve(guess_, start_, units, trial_)) break;
     if (polish_.residual() > kWorkingPrecision) {  // (its multipliers say nothing)
       if (!polish_.relaxWorst(guess_)) break;
       continue;
@@ -93,7 +90,11 @@ bool PrimalPolish::polish(Solution& s, double force_scale, double tol) noexcept 
       std::swap(best_, trial_);
     }
     const PolishPoint& polished = improved ? best_ : trial_;
-    start_.x = polished.x;  // the next round starts from this one's answer
+    // The next round starts from this one's answer, with its cone
+    // multipliers: a force released from its apex starts on the side its
+    // multiplier asks for load.
+    start_.x = polished.x;
+    start_.cone_dual = polished.cone_dual;
     if (!polish_.flipContradicted(guess_, polished)) break;
   }
   if (!std::isfinite(best_violation)) return false;

@@ -168,7 +168,7 @@ class InteriorPointSolver final : public Solver {
   bool certifiesInfeasibility(const Program& program, bool thorough);
 
   // --- polish.cpp ---
-  bool polishActiveSet(const Program& program, Clock::time_point start);
+  bool polishActiveSet(const Program& program, Clock::time_point start, double goal);
   bool classifyForPolish(double dual_scale, double flat);
   bool polishFrom(const Program& program, Clock::time_point start);
   void polishStart();

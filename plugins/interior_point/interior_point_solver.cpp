@@ -176,6 +176,9 @@ SolverPlugin interiorPointSolverPlugin() {
       nonNegativeNumber("time_budget_us", defaults.time_budget_us,
                         "stop after this many µs with the last iterate (0: no budget)"),
       boolParam("warm_start", defaults.warm_start, "start from the previous instance's primal and dual solution"),
+      boolParam("polish_all", defaults.polish_all,
+                "polish every answer onto its active set, not only stalled ones: the optimum to rounding where it is "
+                "unique (answers that agree with ipopt's and move continuously), at about twice the median solve time"),
   };
   plugin.build = [](const Params& params) -> std::unique_ptr<Solver> {
     interior_point::Settings s;
@@ -194,6 +197,7 @@ SolverPlugin interiorPointSolverPlugin() {
     s.max_iterations = params.integer("max_iterations");
     s.time_budget_us = params.number("time_budget_us");
     s.warm_start = params.boolean("warm_start");
+    s.polish_all = params.boolean("polish_all");
     return std::make_unique<interior_point::InteriorPointSolver>(s);
   };
   return plugin;

@@ -54,9 +54,14 @@ Outcome InteriorPointSolver::checkTermination(const Program& program, const Meas
   const double tol = settings_.tolerance;
   const double primal = measures.primal;
   const double merit = std::max({primal, measures.dual, measures.gap});
-  if (primal <= kPrimalToleranceFraction * tol && measures.dual <= tol && measures.gap <= tol) return Outcome::optimal;
-  if (model_->relaxedOptimality() && primal <= kPrimalToleranceFraction * tol && merit <= kNonQuadraticToleranceFactor * tol)
+  if ((primal <= kPrimalToleranceFraction * tol && measures.dual <= tol && measures.gap <= tol) ||
+      (model_->relaxedOptimality() && primal <= kPrimalToleranceFraction * tol && merit <= kNonQuadraticToleranceFactor * tol)) {
+    if (settings_.polish_all) {
+      storeBest(merit, primal);
+      polishActiveSet(program, start, tuning::kPolishedMerit);
+    }
     return Outcome::optimal;
+  }
   if ((model_->searchesCertificate() || primal > tol) && k > 0 &&
       certifiesInfeasibility(program, model_->searchesCertificate()))
     return Outcome::infeasible;
@@ -183,7 +188,7 @@ Outcome InteriorPointSolver::finishAttempt(const Program& program, Outcome outco
   const bool feasible = best_primal_ <= kPrimalToleranceFraction * tol;
   if (best_merit_ > tol && best_merit_ <= (failed ? kPolishReachAfterFailure : settings_.certify_tolerance) &&
       (failed || feasible))
-    polishActiveSet(program, start);
+    polishActiveSet(program, start, tol);
   // (best_primal_ may have changed in the polish.)
   const bool certified_feasible = best_primal_ <= kPrimalToleranceFraction * tol;
   if (best_merit_ <= settings_.certify_tolerance && certified_feasible) return Outcome::optimal;

@@ -6,12 +6,16 @@
 // found: an inactive cone's z = 0, an unloaded force's f = 0, a force on its
 // cone's boundary (μ f_z = ||f_xy||) with z = γ J D f, active rows as
 // equalities. The guesses come from the iterate's pairs (classifyForPolish);
-// a guess that the solve contradicts is flipped and the solve repeated: at
-// most kPolishRounds rounds, none started past time_budget_us. Where the
-// iterate leaves a force's side undecided and the first guesses end short of
-// the tolerance, a second set of guesses is tried from the same iterate.
-// Quadratic stacks only (ProblemModel::polishes); a result is kept only if
-// its KKT measures (cone violations counted) beat the best so far.
+// a guess that the solve contradicts is flipped and the solve repeated, one
+// that leaves the system unsolved gives up its worst constraint: at most
+// kPolishRounds rounds, none started past time_budget_us. Where the iterate
+// leaves a force's side undecided and the first guesses end short of the
+// goal, a second set of guesses is tried from the same iterate. Stalls of
+// quadratic stacks (ProblemModel::polishes), and every answer of any stack
+// under polish_all: the tolerance leaves a line of optima (ankle effort's)
+// or a weakly active vertex force undecided by up to ~1e-4 m of CoP, the
+// polished answer is the optimum to rounding. A result is kept only if its
+// KKT measures (cone violations counted) beat the best so far.
 #include <algorithm>
 #include <limits>
 
@@ -20,14 +24,17 @@
 namespace forcedist::plugins::interior_point {
 
 // Returns whether a polished answer was kept (it is then best_ and it_).
-bool InteriorPointSolver::polishActiveSet(const Program& program, Clock::time_point start) {
-  if (!model_->polishes() || !polish_.enabled()) return false;
+// A second set of guesses is tried where the first leave the best merit
+// above `goal` and the iterate left a force's side undecided, or always
+// under polish_all (whose goal is the optimum to rounding).
+bool InteriorPointSolver::polishActiveSet(const Program& program, Clock::time_point start, double goal) {
+  if (!polish_.enabled() || !model_->stack_objective || !(model_->polishes() || settings_.polish_all)) return false;
   base_ = it_;  // the best iterate
   polishStart();
   const double dual_scale = dualScale();
   const bool ambiguous = classifyForPolish(dual_scale, tuning::kBoundaryMargin);
   bool kept = polishFrom(program, start);
-  if (ambiguous && best_merit_ > settings_.tolerance) {
+  if ((ambiguous || settings_.polish_all) && best_merit_ > goal) {
     it_ = base_;
     evaluate(program, false);  // gradient_ at base_ again
     classifyForPolish(dual_scale, tuning::kBoundaryMarginWide);
@@ -40,25 +47,34 @@ bool InteriorPointSolver::polishActiveSet(const Program& program, Clock::time_po
   return kept;
 }
 
-// The rounds from base_ and the guesses in polish_guess_; an improvement
-// becomes best_ (base_ keeps the interior point).
+// The rounds from base_ and the guesses in polish_guess_; every converged
+// round's point that beats the best so far (by its KKT measures, cone
+// violations counted) becomes best_, contradicted or not: near a degenerate
+// optimum the flips can cycle between guesses whose points all satisfy the
+// KKT conditions to rounding. base_ keeps the interior point.
 bool InteriorPointSolver::polishFrom(const Program& program, Clock::time_point start) {
+  bool kept = false;
   for (int round = 0; round < tuning::kPolishRounds; ++round) {
-    if (outOfTime(start)) return false;  // time_budget_us: the certified best iterate stands
-    if (!polish_.solve(polish_guess_, polish_start_, PolishScale{F_, c_}, polish_result_)) return false;
-    if (polish_.flipContradicted(polish_guess_, polish_result_)) continue;
+    if (outOfTime(start)) return kept;  // time_budget_us: the best so far stands
+    if (!polish_.solve(polish_guess_, polish_start_, PolishScale{F_, c_}, polish_result_)) return kept;
+    if (polish_.residual() > tuning::kPolishConverged) {  // (its multipliers say nothing)
+      if (!polish_.relaxWorst(polish_guess_)) return kept;
+      continue;
+    }
     polishResult();
-    if (!evaluate(program, false)) return false;
+    if (!evaluate(program, false)) return kept;
     computeResiduals();
     const Measures m = measure();
     const double merit = std::max({m.primal, m.dual, m.gap, coneViolation()});
-    if (merit >= best_merit_ || m.primal > tuning::kPrimalToleranceFraction * settings_.tolerance) return false;
-    best_merit_ = merit;
-    best_primal_ = m.primal;
-    best_ = it_;
-    return true;
+    if (merit < best_merit_ && m.primal <= tuning::kPrimalToleranceFraction * settings_.tolerance) {
+      best_merit_ = merit;
+      best_primal_ = m.primal;
+      best_ = it_;
+      kept = true;
+    }
+    if (!polish_.flipContradicted(polish_guess_, polish_result_)) return kept;
   }
-  return false;
+  return kept;
 }
 
 // Near the optimum one side of a pair is inside its cone and the other

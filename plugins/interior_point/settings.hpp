@@ -15,6 +15,7 @@ struct Settings {
   double warm_margin = 1e-4;        ///< how far inside the cones a warm start is pushed (scaled units)
   double certify_tolerance = 1e-7;  ///< a stalled best iterate at or below this is optimal
   double step_fraction = 0.99;      ///< of the step to the cone boundary
+  bool polish_all = false;          ///< polish converged answers too, not only stalled ones
 };
 
 /// The tuned constants. The reaching motion's iteration counts and the
@@ -105,6 +106,13 @@ constexpr double kBoundaryMargin = 1e-6, kBoundaryMarginWide = 1e-4;
 constexpr double kVanishing = 1e-6;
 /// Rounds of guesses (the polish's own constants: PolishSettings).
 constexpr int kPolishRounds = 4;
+/// A polish round whose residual (scaled units) ends above this has not
+/// converged: it is solved again by damped Newton steps, and if that fails
+/// too, its worst constraint is given up for the next round.
+constexpr double kPolishConverged = 1e-9;
+/// polish_all's goal: KKT measures at which an answer is the optimum to
+/// rounding (no second set of guesses is tried).
+constexpr double kPolishedMerit = 1e-12;
 
 }  // namespace tuning
 }  // namespace forcedist::plugins::interior_point

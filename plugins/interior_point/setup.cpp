@@ -27,6 +27,7 @@ void InteriorPointSolver::doSetup(const Program& program) {
   // (A dense system: beyond ~40 contacts it would cost megabytes, and the polish is skipped.)
   PolishSettings polish_settings;
   polish_settings.surface_multiplier = SurfaceMultiplier::per_force;  // the start is an interior iterate
+  polish_settings.fallback_above = tuning::kPolishConverged;
   polish_.setup(program, tuning::kMaxPolishSize, polish_settings);
   polish_guess_.reset(program);
   polish_start_.resize(program);

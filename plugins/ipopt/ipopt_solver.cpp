@@ -4,6 +4,7 @@
 #include <IpSolveStatistics.hpp>
 
 #include <cmath>
+#include <optional>
 
 #include "forcedist/certificates.hpp"
 #include "forcedist/polish.hpp"
@@ -11,6 +12,10 @@
 
 namespace forcedist::plugins {
 namespace {
+
+/// KKT residuals (relative) at which a polished point is the optimum to
+/// rounding: no other active-set guess is tried.
+constexpr double kExactKkt = 1e-12;
 
 struct IpoptOptions {
   double tolerance = 1e-10;
@@ -257,16 +262,27 @@ class IpoptSolver final : public Solver {
   bool certifyPoint(const Program& program, double scale, Solution& candidate) {
     // The active set is guessed from distances to the constraints; try a few
     // thresholds before giving up on the polish.
+    // A point certified to rounding ends the search; else the best of them,
+    // where it certifies (near a degenerate optimum a wrong active set can
+    // still pass the tolerance, with its optimum slightly off).
+    std::optional<Solution> best;
+    KktResiduals best_kkt;
     for (double active_tol : {1e-6, 1e-8, 1e-4, 1e-2}) {
       Solution polished = candidate;
       if (!polish_.polish(polished, scale, active_tol) ||
           !program.evalObjective(polished.x, workspace_, polished.objective, nullptr, nullptr))
         continue;
-      last_kkt_ = kktResiduals(program, polished, workspace_, scratch_);
-      if (last_kkt_.max() <= options_.certify_tolerance) {
-        candidate = std::move(polished);
-        return true;
+      const KktResiduals kkt = kktResiduals(program, polished, workspace_, scratch_);
+      if (!best || kkt.max() < best_kkt.max()) {
+        best = std::move(polished);
+        best_kkt = kkt;
       }
+      if (best_kkt.max() <= kExactKkt) break;
+    }
+    if (best && best_kkt.max() <= options_.certify_tolerance) {
+      candidate = std::move(*best);
+      last_kkt_ = best_kkt;
+      return true;
     }
     if (!program.evalObjective(candidate.x, workspace_, candidate.objective, nullptr, nullptr))
       return false;

@@ -89,6 +89,12 @@ struct PolishSettings {
   /// A surface force this small (relative to the load) is at its apex, where
   /// the surface is not smooth: it is unloaded.
   double apex = 1e-9;
+  /// A solve whose residual() ends above this is repeated from its start by
+  /// Newton itself (a Jacobian every step), up to fallback_newton_steps steps
+  /// each halved up to fallback_halvings times: a guess far from the start,
+  /// or a surface that curves sharply, defeats the cheaper steps. 0: no fallback.
+  double fallback_above = 0;
+  int fallback_newton_steps = 30, fallback_halvings = 20;
 };
 
 class ActiveSetPolish {
@@ -97,8 +103,6 @@ class ActiveSetPolish {
   /// polish is off (enabled() false): the system is dense, O(unknowns²) bytes.
   void setup(const Program& program, int max_unknowns, PolishSettings settings = {});
   bool enabled() const { return enabled_; }
-  /// PolishSettings::step_halvings for the next solves (a caller's fallback).
-  void setStepHalvings(int halvings) { settings_.step_halvings = halvings; }
 
   /// The scale setup's program suggests: its force scale, and φ's largest
   /// curvature at x (or its gradient where φ is linear).
@@ -126,10 +130,13 @@ class ActiveSetPolish {
  private:
   int layOut(const ActiveSetGuess& guess) noexcept;
   void startUnknowns(const ActiveSetGuess& guess, const PolishPoint& start) noexcept;
+  void seedOffApex(Eigen::Ref<Vector3d> f, const Vector3d& multiplier, double mu) const noexcept;
+  bool newton(const ActiveSetGuess& guess, int steps, double chord_refactor, int halvings) noexcept;
   bool evalObjective(bool with_hessian) noexcept;
+  bool evalObjectiveAt(const VectorXd& x, bool with_hessian) noexcept;
   void indexHessian() noexcept;
   void assemble(const ActiveSetGuess& guess, bool factor) noexcept;
-  bool dampedStep(const ActiveSetGuess& guess, double residual) noexcept;
+  bool dampedStep(const ActiveSetGuess& guess, double residual, int halvings) noexcept;
   void addCones(const ActiveSetGuess& guess, bool factor) noexcept;
   void exportResult(const ActiveSetGuess& guess, PolishPoint& out) const noexcept;
   Vector3d surfaceMultiplierDirection(const Vector3d& f, double mu) const noexcept;
