@@ -3,6 +3,7 @@
 // given up one at a time where a guess leaves the system no solution.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "forcedist/active_set_polish.hpp"
 
@@ -29,15 +30,22 @@ void guessActiveSet(const Program& program, const VectorXd& x, double eps, Activ
   }
 }
 
-bool ActiveSetPolish::flipContradicted(ActiveSetGuess& guess, const PolishPoint& result) const noexcept {
+// Each guess the result contradicts, with how much (relative) and whether
+// the result breaks a constraint (primal) or a multiplier has the wrong sign
+// (dual); `apply` flips it. flipContradicted applies every one, or, with
+// worst_only, the largest primal one, else the largest dual one: one change
+// at a time, as an active-set method steps, cannot cycle between sets the way
+// simultaneous flips near a degenerate optimum can.
+template <class Visit>
+void ActiveSetPolish::forEachContradiction(const ActiveSetGuess& guess, const PolishPoint& result,
+                                           Visit&& visit) const noexcept {
   const double tiny = settings_.contradiction;
-  bool flipped = false;
   for (size_t j = 0; j < force_unknown_.size(); ++j) {
     const ForceBlock& force = program_->forces()[j];
     if (!force.cone) continue;
     const double mu = force.friction;
     const Vector3d f = result.x.segment<3>(force.offset);
-    ConeGuess& g = guess.force[j];
+    const ConeGuess g = guess.force[j];
     if (g == ConeGuess::free) {
       const double outside = f.head<2>().norm() - mu * f.z();
       const double size = std::hypot(mu * f.z(), f.head<2>().norm());
@@ -46,38 +54,65 @@ bool ActiveSetPolish::flipContradicted(ActiveSetGuess& guess, const PolishPoint&
         // wants no load: the second flip makes it unloaded; so does one that
         // left it below the apex, where no point of the surface is near.)
         const bool below_apex = f.z() <= tiny * size;
-        g = below_apex || guess.flips[j]++ ? ConeGuess::unloaded : ConeGuess::on_surface;
-        flipped = true;
+        visit(true, outside / size, [j, below_apex](ActiveSetGuess& to) {
+          to.force[j] = below_apex || to.flips[j]++ ? ConeGuess::unloaded : ConeGuess::on_surface;
+        });
       }
     } else if (g == ConeGuess::on_surface && unknowns_vector_[force_unknown_[j]] < 0) {  // π < 0
-      g = guess.flips[j]++ ? ConeGuess::unloaded : ConeGuess::free;
-      flipped = true;
+      visit(false, -unknowns_vector_[force_unknown_[j]], [j](ActiveSetGuess& to) {
+        to.force[j] = to.flips[j]++ ? ConeGuess::unloaded : ConeGuess::free;
+      });
     } else if (g == ConeGuess::on_surface && f.norm() <= settings_.apex * b_norm_ * scale_.force) {
-      g = ConeGuess::unloaded;
-      flipped = true;
+      visit(false, std::numeric_limits<double>::infinity(),
+            [j](ActiveSetGuess& to) { to.force[j] = ConeGuess::unloaded; });
     } else if (g == ConeGuess::unloaded) {
       // In the Lorentz cone's coordinates z = (s_z / μ, s_x, s_y): outside means the force wants load.
       const Vector3d sd = result.cone_dual.segment<3>(3 * j);
       const Vector3d z(sd.z() / mu, sd.x(), sd.y());
-      if (z.tail<2>().norm() - z[0] > tiny * z.norm()) {
-        g = ConeGuess::on_surface;
-        flipped = true;
-      }
+      const double outside = z.tail<2>().norm() - z[0];
+      if (outside > tiny * z.norm())
+        visit(false, outside / z.norm(), [j](ActiveSetGuess& to) { to.force[j] = ConeGuess::on_surface; });
     }
   }
-  const double row_tiny = tiny * b_norm_ * scale_.force;
+  const double row_scale = b_norm_ * scale_.force;
   for (size_t l = 0; l < row_unknown_.size(); ++l) {
     const LinearRow& row = program_->inequalities()[l];
-    unsigned char& active = guess.row_active[l];
-    if (!active && row.valueAt(result.x) - row.rhs > row_tiny) {
-      active = 1;
-      flipped = true;
-    } else if (active && result.inequality_dual[l] < 0) {
-      active = 0;
-      flipped = true;
-    }
+    const double beyond = row.valueAt(result.x) - row.rhs;
+    if (!guess.row_active[l] && beyond > tiny * row_scale)
+      visit(true, beyond / row_scale, [l](ActiveSetGuess& to) { to.row_active[l] = 1; });
+    else if (guess.row_active[l] && result.inequality_dual[l] < 0)
+      visit(false, -result.inequality_dual[l], [l](ActiveSetGuess& to) { to.row_active[l] = 0; });
   }
-  return flipped;
+}
+
+bool ActiveSetPolish::flipContradicted(ActiveSetGuess& guess, const PolishPoint& result,
+                                       bool worst_only) const noexcept {
+  if (!worst_only) {
+    bool flipped = false;
+    forEachContradiction(guess, result, [&](bool, double, auto flip) {
+      flip(guess);  // (each force and row is visited once, before its flip)
+      flipped = true;
+    });
+    return flipped;
+  }
+  // The worst one: primal before dual, then by size (recorded as which visit it was).
+  int visits = 0, chosen = -1;
+  bool chosen_primal = false;
+  double chosen_size = 0;
+  forEachContradiction(guess, result, [&](bool primal, double size, auto) {
+    if (chosen < 0 || (primal && !chosen_primal) || (primal == chosen_primal && size > chosen_size)) {
+      chosen = visits;
+      chosen_primal = primal;
+      chosen_size = size;
+    }
+    ++visits;
+  });
+  if (chosen < 0) return false;
+  visits = 0;
+  forEachContradiction(guess, result, [&](bool, double, auto flip) {
+    if (visits++ == chosen) flip(guess);
+  });
+  return true;
 }
 
 bool ActiveSetPolish::relaxWorst(ActiveSetGuess& guess) const noexcept {

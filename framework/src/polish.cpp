@@ -9,6 +9,9 @@ namespace {
 
 /// Rounds of guesses before the least-violating polished point is kept.
 constexpr int kCorrectionRounds = 20;
+/// Rounds whose contradicted guesses are all flipped at once; later rounds
+/// flip one at a time (simultaneous flips can cycle near a degenerate optimum).
+constexpr int kSimultaneousFlipRounds = 4;
 /// Newton steps per round: the start is a primal point only, further from
 /// the answer than an interior point's iterate with its multipliers.
 constexpr int kNewtonSteps = 30;
@@ -95,7 +98,7 @@ bool PrimalPolish::polish(Solution& s, double force_scale, double tol) noexcept 
     // multiplier asks for load.
     start_.x = polished.x;
     start_.cone_dual = polished.cone_dual;
-    if (!polish_.flipContradicted(guess_, polished)) break;
+    if (!polish_.flipContradicted(guess_, polished, round >= kSimultaneousFlipRounds)) break;
   }
   if (!std::isfinite(best_violation)) return false;
   best_.to(s);

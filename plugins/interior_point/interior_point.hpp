@@ -32,6 +32,7 @@
 
 #include "block_kkt.hpp"
 #include "forcedist/active_set_polish.hpp"
+#include "forcedist/polish.hpp"
 #include "forcedist/program.hpp"
 #include "forcedist/solver.hpp"
 #include "problem_data.hpp"
@@ -171,6 +172,7 @@ class InteriorPointSolver final : public Solver {
   bool polishActiveSet(const Program& program, Clock::time_point start, double goal);
   bool classifyForPolish(double dual_scale, double flat);
   bool polishFrom(const Program& program, Clock::time_point start);
+  bool polishPrimal(const Program& program, double active);
   void polishStart();
   void polishResult();
 
@@ -235,6 +237,9 @@ class InteriorPointSolver final : public Solver {
   ActiveSetGuess polish_guess_;
   PolishPoint polish_start_, polish_result_;  ///< base_, and a polished point, in the program's units
   bool polished_ = false;  ///< this solve's answer was polished; base_ holds the interior point
+  /// polish_all's last resort: the primal-only polish ipopt uses, from base_'s forces.
+  PrimalPolish primal_polish_;
+  Solution primal_polished_;
 
   // Warm start: the previous answer in original units.
   bool has_previous_ = false;

@@ -40,6 +40,11 @@ bool InteriorPointSolver::polishActiveSet(const Program& program, Clock::time_po
     classifyForPolish(dual_scale, tuning::kBoundaryMarginWide);
     kept = polishFrom(program, start) || kept;
   }
+  if (settings_.polish_all)
+    for (double active : tuning::kPrimalPolishActive) {
+      if (best_merit_ <= goal || outOfTime(start)) break;
+      kept = polishPrimal(program, active) || kept;
+    }
   it_ = kept ? best_ : base_;
   polished_ = kept;
   evaluate(program, false);
@@ -54,7 +59,8 @@ bool InteriorPointSolver::polishActiveSet(const Program& program, Clock::time_po
 // KKT conditions to rounding. base_ keeps the interior point.
 bool InteriorPointSolver::polishFrom(const Program& program, Clock::time_point start) {
   bool kept = false;
-  for (int round = 0; round < tuning::kPolishRounds; ++round) {
+  const int rounds = settings_.polish_all ? tuning::kPolishRoundsAll : tuning::kPolishRounds;
+  for (int round = 0; round < rounds; ++round) {
     if (outOfTime(start)) return kept;  // time_budget_us: the best so far stands
     if (!polish_.solve(polish_guess_, polish_start_, PolishScale{F_, c_}, polish_result_)) return kept;
     if (polish_.residual() > tuning::kPolishConverged) {  // (its multipliers say nothing)
@@ -72,9 +78,27 @@ bool InteriorPointSolver::polishFrom(const Program& program, Clock::time_point s
       best_ = it_;
       kept = true;
     }
-    if (!polish_.flipContradicted(polish_guess_, polish_result_)) return kept;
+    if (!polish_.flipContradicted(polish_guess_, polish_result_, round >= tuning::kSimultaneousFlipRounds)) return kept;
   }
   return kept;
+}
+
+// The primal-only polish from base_'s forces (guesses from their distances,
+// multipliers from zero, more rounds): where the iterate's pairs mislead.
+bool InteriorPointSolver::polishPrimal(const Program& program, double active) {
+  primal_polished_.x = F_ * base_.x;
+  if (!primal_polish_.polish(primal_polished_, F_ * b_norm_, active)) return false;
+  polish_result_.from(primal_polished_);
+  polishResult();
+  if (!evaluate(program, false)) return false;
+  computeResiduals();
+  const Measures m = measure();
+  const double merit = std::max({m.primal, m.dual, m.gap, coneViolation()});
+  if (!(merit < best_merit_) || m.primal > tuning::kPrimalToleranceFraction * settings_.tolerance) return false;
+  best_merit_ = merit;
+  best_primal_ = m.primal;
+  best_ = it_;
+  return true;
 }
 
 // Near the optimum one side of a pair is inside its cone and the other

@@ -32,6 +32,10 @@ void InteriorPointSolver::doSetup(const Program& program) {
   polish_guess_.reset(program);
   polish_start_.resize(program);
   polish_result_.resize(program);
+  if (settings_.polish_all) {
+    primal_polish_.setup(program);
+    primal_polished_ = makeSolution(program);
+  }
 
   // The Hessian at a generic point: the cache for quadratic stacks, and the
   // reference that makes the scaled objective O(1).

@@ -46,6 +46,7 @@ class IpoptSolver final : public Solver {
     if (convex_) polish_.setup(program);
     optimize_ = new IpoptProgram(program, IpoptProgram::Mode::optimize);
     certified_ = makeSolution(program);
+    trial_ = makeSolution(program);
     optimize_->on_iterate = [this, &program](const double* x_scaled, double barrier, double inf_pr,
                                              double inf_du) {
       // Far from the end the active set is still a guess: not worth a polish.
@@ -120,18 +121,17 @@ class IpoptSolver final : public Solver {
       current_scale_ = scale;
       last = runOnce(scale, attempt);
       solution.iterations += iterationCount();
-      if (has_certified_) {  // stopped by certifyIterate()
-        std::swap(solution.x, certified_.x);
-        copyDuals(certified_, solution);
-        solution.objective = certified_.objective;
-        solution.status = Status::optimal;
-        remember(*optimize_, solution.x);
-        return;
-      }
+      const bool stopped = has_certified_ && certified_kkt_ <= kExactKkt;  // by certifyIterate()
       const bool converged = last == Ipopt::Solve_Succeeded || last == Ipopt::Solved_To_Acceptable_Level;
       any_converged = any_converged || converged;
       // A run that stopped early can still have reached the optimum: certify it either way.
-      last_status = certify(program, scale, solution);
+      if (!stopped) last_status = certify(program, scale, solution);
+      if (has_certified_ && (stopped || last_status != Status::optimal || certified_kkt_ < last_kkt_.max())) {
+        std::swap(solution.x, certified_.x);
+        copyDuals(certified_, solution);
+        solution.objective = certified_.objective;
+        last_status = Status::optimal;
+      }
       if (last_status == Status::optimal) {
         solution.status = Status::optimal;
         remember(*optimize_, solution.x);
@@ -247,14 +247,21 @@ class IpoptSolver final : public Solver {
   }
 
   /// Ipopt's tolerances on the scaled problem are not the certificate: stop
-  /// at the first iterate whose KKT conditions certify, before Ipopt's own
-  /// endgame drives fz → 0 where its multipliers become ill-conditioned.
+  /// at the first iterate whose polished point is the optimum to rounding,
+  /// before Ipopt's own endgame drives fz → 0 where its multipliers become
+  /// ill-conditioned. An iterate certified only to certify_tolerance (a wrong
+  /// active set near a degenerate optimum can be) is kept as the fallback
+  /// answer while Ipopt goes on.
   bool certifyIterate(const Program& program, const double* x_scaled) {
     const double scale = current_scale_;
-    certified_.x = scale * Eigen::Map<const VectorXd>(x_scaled, program.numVariables());
-    if (!certifyPoint(program, scale, certified_)) return false;
-    has_certified_ = true;
-    return true;
+    trial_.x = scale * Eigen::Map<const VectorXd>(x_scaled, program.numVariables());
+    if (!certifyPoint(program, scale, trial_)) return false;
+    if (!has_certified_ || last_kkt_.max() < certified_kkt_) {
+      std::swap(certified_, trial_);
+      certified_kkt_ = last_kkt_.max();
+      has_certified_ = true;
+    }
+    return certified_kkt_ <= kExactKkt;
   }
 
   /// Polishes solution.x on its active set and checks the KKT conditions of
@@ -306,10 +313,19 @@ class IpoptSolver final : public Solver {
     solution.x = scale * p.x;
     program.evalObjective(solution.x, workspace_, solution.objective, nullptr, nullptr);
     fillDuals(program, p, scale, solution);
-    last_kkt_ = kktResiduals(program, solution, workspace_, scratch_);
-    if (last_kkt_.max() <= options_.certify_tolerance || certifyPoint(program, scale, solution))
+    const KktResiduals own = kktResiduals(program, solution, workspace_, scratch_);
+    last_kkt_ = own;
+    if (own.max() <= kExactKkt) return Status::optimal;
+    // Polished where that certifies better than Ipopt's own multipliers do.
+    Solution polished = solution;
+    if (certifyPoint(program, scale, polished) &&
+        (own.max() > options_.certify_tolerance || last_kkt_.max() < own.max())) {
+      solution = std::move(polished);
       return Status::optimal;
-    if (std::max(last_kkt_.primal, last_kkt_.cone) <= options_.certify_tolerance) return Status::suboptimal;
+    }
+    last_kkt_ = own;
+    if (own.max() <= options_.certify_tolerance) return Status::optimal;
+    if (std::max(own.primal, own.cone) <= options_.certify_tolerance) return Status::suboptimal;
     return Status::numerical_error;
   }
 
@@ -383,8 +399,9 @@ class IpoptSolver final : public Solver {
   PrimalPolish polish_;  // convex programs only
   VectorXd scratch_;
   KktResiduals last_kkt_;
-  Solution certified_;
+  Solution certified_, trial_;
   bool has_certified_ = false;
+  double certified_kkt_ = 0;  // certified_'s largest KKT residual
   bool convex_ = true;
   double previous_objective_ = 1;
   int polish_wait_ = 0, polish_backoff_ = 0;  // iterates to skip before the next polish, and the next skip

@@ -118,8 +118,13 @@ class ActiveSetPolish {
   /// Flips every guess the last solve's result contradicts; false when none.
   /// A free force leaving its cone goes to its surface, the second time (or
   /// when it left below the apex) unloaded; a surface force with π < 0
-  /// becomes free, the second time unloaded; one at its apex, unloaded.
-  bool flipContradicted(ActiveSetGuess& guess, const PolishPoint& result) const noexcept;
+  /// becomes free, the second time unloaded; one at its apex, unloaded; an
+  /// unloaded force whose multiplier leaves the dual cone goes to its
+  /// surface; a free row beyond its bound becomes active, an active one with
+  /// a negative multiplier free. `worst_only`: only the largest violated
+  /// constraint, else the largest wrong-signed multiplier (a caller's
+  /// rounds that cycle take one change at a time).
+  bool flipContradicted(ActiveSetGuess& guess, const PolishPoint& result, bool worst_only = false) const noexcept;
   /// After a solve that did not converge: gives up the guessed constraint
   /// with the largest residual, or, where the wrench's or an equality's is
   /// larger, the one with the largest multiplier (a surface force goes to its
@@ -130,6 +135,8 @@ class ActiveSetPolish {
  private:
   int layOut(const ActiveSetGuess& guess) noexcept;
   void startUnknowns(const ActiveSetGuess& guess, const PolishPoint& start) noexcept;
+  template <class Visit>
+  void forEachContradiction(const ActiveSetGuess& guess, const PolishPoint& result, Visit&& visit) const noexcept;
   void seedOffApex(Eigen::Ref<Vector3d> f, const Vector3d& multiplier, double mu) const noexcept;
   bool newton(const ActiveSetGuess& guess, int steps, double chord_refactor, int halvings) noexcept;
   bool evalObjective(bool with_hessian) noexcept;
