@@ -204,7 +204,7 @@ bool ActiveSetPolish::solve(const ActiveSetGuess& guess, const PolishPoint& star
   }
   x_start_ = start.x;
   bool solved = newton(guess, settings_.newton_steps, settings_.chord_refactor, settings_.step_halvings);
-  if (solved && settings_.fallback_above > 0 && residual_ > settings_.fallback_above) {
+  if (settings_.fallback_above > 0 && (!solved || residual_ > settings_.fallback_above)) {
     startUnknowns(guess, start);
     solved = newton(guess, settings_.fallback_newton_steps, 0.0, settings_.fallback_halvings);
   }

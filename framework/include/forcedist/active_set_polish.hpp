@@ -89,7 +89,8 @@ struct PolishSettings {
   /// A surface force this small (relative to the load) is at its apex, where
   /// the surface is not smooth: it is unloaded.
   double apex = 1e-9;
-  /// A solve whose residual() ends above this is repeated from its start by
+  /// A solve whose residual() ends above this, or that fails (a full step
+  /// where φ cannot be evaluated), is repeated from its start by
   /// Newton itself (a Jacobian every step), up to fallback_newton_steps steps
   /// each halved up to fallback_halvings times: a guess far from the start,
   /// or a surface that curves sharply, defeats the cheaper steps. 0: no fallback.
