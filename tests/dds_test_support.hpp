@@ -5,7 +5,16 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "forcedist/transports/dds_settings.hpp"
@@ -43,6 +52,45 @@ class Node {
 
  private:
   pid_t pid_ = -1;
+};
+
+/// Fast DDS 2.9 can deadlock deleting a writer while other participants of the
+/// same process run their timers (eProsima/Fast-DDS#6193, #6502: seen here once
+/// in removeRTPSWriter, the suite then hanging). A test that keeps several
+/// participants in its process holds its DDS entities in `keep`, makes its
+/// assertions, then lets the watchdog destroy them: if that takes longer than
+/// `limit`, the process says so and exits with the test's own result, which
+/// the entities' destruction cannot change.
+class DdsTeardown {
+ public:
+  explicit DdsTeardown(std::chrono::seconds limit = std::chrono::seconds(60)) : limit_(limit) {}
+  ~DdsTeardown() {
+    std::thread watchdog([this] {
+      std::unique_lock<std::mutex> lock(mutex_);
+      if (done_cv_.wait_for(lock, limit_, [this] { return done_; })) return;
+      const bool failed = ::testing::Test::HasFailure();
+      std::fprintf(stderr,
+                   "Fast DDS did not delete this test's entities within %lld s (its known teardown deadlock with "
+                   "several participants in one process); exiting with the test's result: %s\n",
+                   static_cast<long long>(limit_.count()), failed ? "failed" : "passed");
+      std::fflush(stderr);
+      std::_Exit(failed ? 1 : 0);
+    });
+    while (!keep.empty()) keep.pop_back();  // newest first, as scopes unwind
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    done_cv_.notify_one();
+    watchdog.join();
+  }
+  std::vector<std::shared_ptr<void>> keep;
+
+ private:
+  std::chrono::seconds limit_;
+  std::mutex mutex_;
+  std::condition_variable done_cv_;
+  bool done_ = false;
 };
 
 /// Settings no other test (or parallel test process) shares.

@@ -13,6 +13,7 @@
 
 #include "forcedist/transports/dds_client.hpp"
 #include "forcedist/transports/distribution_node.hpp"
+#include "dds_test_support.hpp"
 #include "test_support.hpp"
 // After every header that declares the allocation functions.
 #include "allocation_counter.hpp"
@@ -50,11 +51,14 @@ constexpr std::uint64_t kWarmup = 200, kCounted = 2000;
 /// Allocations per sample of Fast DDS's own reliable write on this machine:
 /// a SolutionPublisher (conversion, then DataWriter::write) to a matched
 /// reader, counted on the writing thread.
-double allocationsPerRawWrite(Stack& stack, const transports::DdsSettings& base) {
+double allocationsPerRawWrite(Stack& stack, const transports::DdsSettings& base, test::DdsTeardown& teardown) {
   transports::DdsSettings s = base;
   s.partition += "_raw";
-  transports::SolutionPublisher publisher(s, *stack.program);
-  transports::DistributionClient consumer(s);
+  auto publisher_ptr = std::make_shared<transports::SolutionPublisher>(s, *stack.program);
+  auto consumer_ptr = std::make_shared<transports::DistributionClient>(s);
+  teardown.keep = {publisher_ptr, consumer_ptr};
+  transports::SolutionPublisher& publisher = *publisher_ptr;
+  transports::DistributionClient& consumer = *consumer_ptr;
   EXPECT_TRUE(publisher.waitForSubscriber(20s));
   Solution solution = makeSolution(*stack.program);
   solveInstance(*stack.program, *stack.solver, solution);
@@ -82,14 +86,17 @@ double allocationsPerRawWrite(Stack& stack, const transports::DdsSettings& base)
 
 /// Serves `stack` on a thread of this process; returns that thread's
 /// allocations per request between the warm-up and the last request.
-double allocationsPerServedRequest(Stack& stack, const transports::DdsSettings& s) {
-  transports::DistributionNode node(stack, s);
+double allocationsPerServedRequest(Stack& stack, const transports::DdsSettings& s, test::DdsTeardown& teardown) {
+  auto node_ptr = std::make_shared<transports::DistributionNode>(stack, s);
+  transports::DistributionNode& node = *node_ptr;
   std::atomic<bool> stop{false};
   std::thread serving([&] {
     countOnlyThisThread();
     node.run(stop, 10);
   });
-  transports::DistributionClient client(s);
+  auto client_ptr = std::make_shared<transports::DistributionClient>(s);
+  transports::DistributionClient& client = *client_ptr;
+  teardown.keep.insert(teardown.keep.end(), {node_ptr, client_ptr});
   EXPECT_TRUE(client.waitForNode(20s));
   forcedist::msg::Solution solution;
   std::uint64_t optimal = 0;
@@ -119,8 +126,9 @@ void expectNothingBeyondFastDdsWrite(const std::string& stack_file, transports::
   const transports::DdsSettings s = isolatedSettings(transport == transports::DdsTransport::udp ? "realtime_udp" : "realtime_shm", transport);
   Registries registries = test::builtinRegistries();
   Stack stack = loadStack(test::sourcePath(stack_file), registries);
-  const double raw = allocationsPerRawWrite(stack, s);
-  const double served = allocationsPerServedRequest(stack, s);
+  test::DdsTeardown teardown;  // destroys the DDS entities after the assertions below
+  const double raw = allocationsPerRawWrite(stack, s, teardown);
+  const double served = allocationsPerServedRequest(stack, s, teardown);
   ::testing::Test::RecordProperty("fastdds_write_allocations_per_sample", std::to_string(raw));
   ::testing::Test::RecordProperty("node_allocations_per_request", std::to_string(served));
   // An allocation of ours per request would add at least 1; the write's own count
