@@ -140,6 +140,47 @@ TEST(ActiveSetPolish, AWrongGuessIsContradictedAndFlipped) {
   EXPECT_GE(tried, program.numForces() / 2);  // most wrong guesses still have a KKT point to contradict
 }
 
+TEST(ActiveSetPolish, OneFlipAtATimeReachesTheRightGuess) {
+  // flipContradicted(worst_only): each round changes exactly one guess, the
+  // violated ones first, and the rounds end at the optimum's active set.
+  Registries registries = test::builtinRegistries();
+  Solved solved = solveBoth(registries, demandingWrench());
+  const Program& program = *solved.stack.program;
+  ActiveSetGuess guess = solved.guess;
+  int wrong = 0;
+  for (int j = 0; j < program.numForces() && wrong < 2; ++j)
+    if (guess.force[j] != ConeGuess::free) {
+      guess.force[j] = ConeGuess::free;  // its polished force leaves the cone (above or below the apex)
+      ++wrong;
+    }
+  ASSERT_EQ(wrong, 2);
+  ActiveSetPolish polish;
+  polish.setup(program, 1000, newtonSettings());
+  PolishPoint start, out;
+  start.resize(program);
+  out.resize(program);
+  start.from(solved.loose);
+  const PolishScale units = polish.suggestScale(start.x);
+  int rounds = 0;
+  for (; rounds < 10; ++rounds) {
+    ASSERT_TRUE(polish.solve(guess, start, units, out));
+    ASSERT_LE(polish.residual(), 1e-9);
+    const ActiveSetGuess before = guess;
+    if (!polish.flipContradicted(guess, out, true)) break;
+    int changed = 0;
+    for (int j = 0; j < program.numForces(); ++j) changed += guess.force[j] != before.force[j] ? 1 : 0;
+    EXPECT_EQ(changed, 1) << "round " << rounds;
+  }
+  EXPECT_GE(rounds, 2);  // at least one flip per wrong guess
+  EXPECT_EQ(guess.force, solved.guess.force);
+  Solution s = solved.tight;
+  out.to(s);
+  Program::Workspace ws = program.makeWorkspace();
+  double objective = 0;
+  ASSERT_TRUE(program.evalObjective(s.x, ws, objective, nullptr, nullptr));
+  EXPECT_NEAR(objective, solved.tight.objective, 1e-9 * solved.tight.objective);
+}
+
 TEST(ActiveSetPolish, AGuessThatLeavesTheWrenchNoSolutionIsGivenUp) {
   // One point contact carries the whole wrench: guessed unloaded (as from
   // x = 0), the wrench rows cannot hold; relaxWorst frees the force and the

@@ -32,7 +32,7 @@ void guessActiveSet(const Program& program, const VectorXd& x, double eps, Activ
 
 // Each guess the result contradicts, with how much (relative) and whether
 // the result breaks a constraint (primal) or a multiplier has the wrong sign
-// (dual); `apply` flips it. flipContradicted applies every one, or, with
+// (dual), and a function that flips it. flipContradicted applies every one, or, with
 // worst_only, the largest primal one, else the largest dual one: one change
 // at a time, as an active-set method steps, cannot cycle between sets the way
 // simultaneous flips near a degenerate optimum can.

@@ -267,11 +267,10 @@ class IpoptSolver final : public Solver {
   /// Polishes solution.x on its active set and checks the KKT conditions of
   /// the result; falls back to multipliers recovered by least squares.
   bool certifyPoint(const Program& program, double scale, Solution& candidate) {
-    // The active set is guessed from distances to the constraints; try a few
-    // thresholds before giving up on the polish.
-    // A point certified to rounding ends the search; else the best of them,
-    // where it certifies (near a degenerate optimum a wrong active set can
-    // still pass the tolerance, with its optimum slightly off).
+    // The active set is guessed from distances to the constraints, at a few
+    // thresholds: a point certified to rounding ends the search; else the
+    // best of them, where it certifies (near a degenerate optimum a wrong
+    // active set can still pass the tolerance, with its optimum slightly off).
     std::optional<Solution> best;
     KktResiduals best_kkt;
     for (double active_tol : {1e-6, 1e-8, 1e-4, 1e-2}) {
