@@ -59,8 +59,7 @@ bool InteriorPointSolver::polishActiveSet(const Program& program, Clock::time_po
 // KKT conditions to rounding. base_ keeps the interior point.
 bool InteriorPointSolver::polishFrom(const Program& program, Clock::time_point start) {
   bool kept = false;
-  const int rounds = settings_.polish_all ? tuning::kPolishRoundsAll : tuning::kPolishRounds;
-  for (int round = 0; round < rounds; ++round) {
+  for (int round = 0; round < tuning::kPolishRounds; ++round) {
     if (outOfTime(start)) return kept;  // time_budget_us: the best so far stands
     if (!polish_.solve(polish_guess_, polish_start_, PolishScale{F_, c_}, polish_result_)) return kept;
     if (polish_.residual() > tuning::kPolishConverged) {  // (its multipliers say nothing)
@@ -78,7 +77,7 @@ bool InteriorPointSolver::polishFrom(const Program& program, Clock::time_point s
       best_ = it_;
       kept = true;
     }
-    if (!polish_.flipContradicted(polish_guess_, polish_result_, round >= tuning::kSimultaneousFlipRounds)) return kept;
+    if (!polish_.flipContradicted(polish_guess_, polish_result_)) return kept;
   }
   return kept;
 }

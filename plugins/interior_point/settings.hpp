@@ -106,12 +106,6 @@ constexpr double kBoundaryMargin = 1e-6, kBoundaryMarginWide = 1e-4;
 constexpr double kVanishing = 1e-6;
 /// Rounds of guesses (the polish's own constants: PolishSettings).
 constexpr int kPolishRounds = 4;
-/// Rounds under polish_all, whose guesses a non-quadratic φ's iterate (its
-/// pairs less separated at the looser tolerance it stops at) gets wrong more often.
-constexpr int kPolishRoundsAll = 12;
-/// Rounds whose contradicted guesses are all flipped at once (polish_all's
-/// later rounds flip one at a time: simultaneous flips can cycle).
-constexpr int kSimultaneousFlipRounds = kPolishRounds;
 /// polish_all's last resort guesses a force active within these of its apex
 /// or surface, relative to the load, in turn: an iterate stopped at a looser
 /// tolerance (a non-quadratic φ's) sits further from its active set.
