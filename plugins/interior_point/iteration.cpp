@@ -58,7 +58,8 @@ Outcome InteriorPointSolver::checkTermination(const Program& program, const Meas
       (model_->relaxedOptimality() && primal <= kPrimalToleranceFraction * tol && merit <= kNonQuadraticToleranceFactor * tol)) {
     if (settings_.polish_all) {
       storeBest(merit, primal);
-      polishActiveSet(program, start, tuning::kPolishedMerit);
+      polishActiveSet(program, start,
+                      model_->quadratic ? tuning::kPolishedMerit : tuning::kPolishedMeritNonQuadratic);
     }
     return Outcome::optimal;
   }

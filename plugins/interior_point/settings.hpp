@@ -115,8 +115,10 @@ constexpr double kPrimalPolishActive[] = {1e-6, 1e-4, 1e-3};
 /// too, its worst constraint is given up for the next round.
 constexpr double kPolishConverged = 1e-9;
 /// polish_all's goal: KKT measures at which an answer is the optimum to
-/// rounding (no second set of guesses is tried).
-constexpr double kPolishedMerit = 1e-12;
+/// rounding (no further guesses are tried); a non-quadratic φ's measures
+/// carry its own rounding (the margins' exponentials: 1e-11 … 1e-10 where
+/// the polish has converged, which 1e-12 would send to the slow last resort).
+constexpr double kPolishedMerit = 1e-12, kPolishedMeritNonQuadratic = 1e-10;
 
 }  // namespace tuning
 }  // namespace forcedist::plugins::interior_point
