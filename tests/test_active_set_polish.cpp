@@ -66,6 +66,21 @@ Solved solveBoth(Registries& registries, const Wrench& w) {
   return s;
 }
 
+/// Newton's polish set up for `solved`'s program, started from its loose answer.
+struct FromLoose {
+  explicit FromLoose(const Solved& solved) {
+    const Program& program = *solved.stack.program;
+    polish.setup(program, 1000, newtonSettings());
+    start.resize(program);
+    out.resize(program);
+    start.from(solved.loose);
+    units = polish.suggestScale(start.x);
+  }
+  ActiveSetPolish polish;
+  PolishPoint start, out;
+  PolishScale units;
+};
+
 int count(const ActiveSetGuess& guess, ConeGuess kind) {
   return static_cast<int>(std::count(guess.force.begin(), guess.force.end(), kind));
 }
@@ -111,13 +126,11 @@ TEST(ActiveSetPolish, AWrongGuessIsContradictedAndFlipped) {
   Solved solved = solveBoth(registries, demandingWrench());
   const Program& program = *solved.stack.program;
   const ActiveSetGuess& right = solved.guess;
-  ActiveSetPolish polish;
-  polish.setup(program, 1000, newtonSettings());
-  PolishPoint start, out;
-  start.resize(program);
-  out.resize(program);
-  start.from(solved.loose);
-  const PolishScale units = polish.suggestScale(start.x);
+  FromLoose from(solved);
+  ActiveSetPolish& polish = from.polish;
+  const PolishPoint& start = from.start;
+  PolishPoint& out = from.out;
+  const PolishScale units = from.units;
   // Each kind of wrong guess for one force: the result contradicts it, and
   // flipContradicted changes that force's guess.
   int tried = 0;
@@ -154,13 +167,11 @@ TEST(ActiveSetPolish, OneFlipAtATimeReachesTheRightGuess) {
       ++wrong;
     }
   ASSERT_EQ(wrong, 2);
-  ActiveSetPolish polish;
-  polish.setup(program, 1000, newtonSettings());
-  PolishPoint start, out;
-  start.resize(program);
-  out.resize(program);
-  start.from(solved.loose);
-  const PolishScale units = polish.suggestScale(start.x);
+  FromLoose from(solved);
+  ActiveSetPolish& polish = from.polish;
+  const PolishPoint& start = from.start;
+  PolishPoint& out = from.out;
+  const PolishScale units = from.units;
   int rounds = 0;
   for (; rounds < 10; ++rounds) {
     ASSERT_TRUE(polish.solve(guess, start, units, out));

@@ -173,6 +173,7 @@ class InteriorPointSolver final : public Solver {
   bool classifyForPolish(double dual_scale, double flat);
   bool polishFrom(const Program& program, Clock::time_point start);
   bool polishPrimal(const Program& program, double active);
+  bool keepIfBetter(const Program& program, bool& better);
   void polishStart();
   void polishResult();
 

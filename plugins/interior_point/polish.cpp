@@ -67,16 +67,9 @@ bool InteriorPointSolver::polishFrom(const Program& program, Clock::time_point s
       continue;
     }
     polishResult();
-    if (!evaluate(program, false)) return kept;
-    computeResiduals();
-    const Measures m = measure();
-    const double merit = std::max({m.primal, m.dual, m.gap, coneViolation()});
-    if (merit < best_merit_ && m.primal <= tuning::kPrimalToleranceFraction * settings_.tolerance) {
-      best_merit_ = merit;
-      best_primal_ = m.primal;
-      best_ = it_;
-      kept = true;
-    }
+    bool better = false;
+    if (!keepIfBetter(program, better)) return kept;
+    kept = kept || better;
     if (!polish_.flipContradicted(polish_guess_, polish_result_)) return kept;
   }
   return kept;
@@ -89,14 +82,20 @@ bool InteriorPointSolver::polishPrimal(const Program& program, double active) {
   if (!primal_polish_.polish(primal_polished_, F_ * b_norm_, active)) return false;
   polish_result_.from(primal_polished_);
   polishResult();
+  bool better = false;
+  return keepIfBetter(program, better) && better;
+}
+
+// The polished point in it_ becomes best_ where its KKT measures (cone
+// violations counted) beat the best so far and it balances the wrench;
+// false when φ cannot be evaluated there.
+bool InteriorPointSolver::keepIfBetter(const Program& program, bool& better) {
   if (!evaluate(program, false)) return false;
   computeResiduals();
   const Measures m = measure();
   const double merit = std::max({m.primal, m.dual, m.gap, coneViolation()});
-  if (!(merit < best_merit_) || m.primal > tuning::kPrimalToleranceFraction * settings_.tolerance) return false;
-  best_merit_ = merit;
-  best_primal_ = m.primal;
-  best_ = it_;
+  better = merit < best_merit_ && m.primal <= tuning::kPrimalToleranceFraction * settings_.tolerance;
+  if (better) storeBest(merit, m.primal);
   return true;
 }
 
