@@ -54,9 +54,9 @@ class Node {
   pid_t pid_ = -1;
 };
 
-/// Fast DDS 2.9 can deadlock deleting a writer while other participants of the
-/// same process run their timers (eProsima/Fast-DDS#6193, #6502: seen here once
-/// in removeRTPSWriter, the suite then hanging). A test that keeps several
+/// Fast DDS 2.9 can deadlock deleting a writer (in removeRTPSWriter) while
+/// other participants of the same process run their timers
+/// (eProsima/Fast-DDS#6193, #6502), which would hang the suite. A test that keeps several
 /// participants in its process holds its DDS entities in `keep`, makes its
 /// assertions, then lets the watchdog destroy them: if that takes longer than
 /// `limit`, the process says so and exits with the test's own result, which
