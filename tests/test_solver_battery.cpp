@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <random>
+#include <sstream>
 
 #include "forcedist/certificates.hpp"
 #include "test_support.hpp"
@@ -506,6 +507,88 @@ TEST_P(SolverBattery, NanWrenchIsInvalidInputAndTheNextSolveWorks) {
   bad.moment.x() = std::numeric_limits<double>::quiet_NaN();
   stack.program->setWrench(bad);
   EXPECT_EQ(solveInstance(*stack.program, *stack.solver, s), Status::invalid_input);
+  stack.program->setWrench(zmpWrench(600, Vector2d(0.03, 0)));
+  EXPECT_EQ(solveInstance(*stack.program, *stack.solver, s), Status::optimal);
+}
+
+/// Two feet `offset` from the origin, ankle effort and a force norm: strictly
+/// convex (one optimum) and quadratic with no linear part (it scales with the load).
+Stack twoFeetAt(Registries& registries, const std::string& solver, const Vector3d& offset) {
+  auto at = [&](double y) {
+    std::ostringstream p;
+    p.precision(17);
+    p << "[" << offset.x() << ", " << offset.y() + y << ", " << offset.z() << "]";
+    return p.str();
+  };
+  return test::stackFromYaml(R"(
+contacts:
+  - {name: left, type: polygon, position: )" + at(0.1) + R"(, rectangle: [0.22, 0.12], rectangle_center: [0.03, 0], friction: 0.7, effort_point: [0, 0, 0.08]}
+  - {name: right, type: polygon, position: )" + at(-0.1) + R"(, rpy: [0.1, -0.15, 0.3], rectangle: [0.22, 0.12], friction: 0.7, effort_point: [0, 0, 0.08]}
+objectives: [{type: ankle_effort}, {type: force_norm, weight: 1.0e-3}]
+solver: {type: )" + solver + "}\n", registries);
+}
+
+// The same problem at every load: the answer to λ w is λ times the answer to
+// w, to the same relative accuracy, from a nanonewton to a meganewton (the
+// tolerances' floors count in the load's units, not in newtons).
+TEST_P(SolverBattery, TheAnswerScalesWithTheLoadFromMicronewtonsToMeganewtons) {
+  Registries registries = test::builtinRegistries();
+  Stack stack = twoFeetAt(registries, GetParam(), Vector3d::Zero());
+  Solution reference = makeSolution(*stack.program), s = makeSolution(*stack.program);
+  Wrench w = zmpWrench(600, Vector2d(0.06, 0.03), Vector2d(60, -40));
+  stack.program->setWrench(w);
+  ASSERT_EQ(solveInstance(*stack.program, *stack.solver, reference), Status::optimal) << reference.reason;
+  for (double lambda : {1e-9, 1e-6, 1e-3, 1e3, 1e6}) {
+    Wrench scaled = w;
+    scaled.force *= lambda;
+    scaled.moment *= lambda;
+    stack.program->setWrench(scaled);
+    ASSERT_EQ(solveInstance(*stack.program, *stack.solver, s), Status::optimal) << "load x " << lambda << ": " << s.reason;
+    // The objective to the tolerance; the forces to what a flat optimum (the
+    // force norm's weight is 1e-3) lets the tolerance fix (4e-5 measured).
+    EXPECT_NEAR(s.objective / (lambda * lambda), reference.objective, 1e-6 * reference.objective) << "load x " << lambda;
+    EXPECT_LT((s.x - lambda * reference.x).cwiseAbs().maxCoeff(), 1e-3 * lambda * 600) << "load x " << lambda;
+  }
+}
+
+// Contacts 10⁷ m from the origin (a robot on a large map): the same answer as
+// at the origin, and every force within its cone relative to the load.
+TEST_P(SolverBattery, ContactsFarFromTheOriginGetTheAnswerTheyGetAtTheOrigin) {
+  Registries registries = test::builtinRegistries();
+  const Vector3d far(1e7, -3e6, 200);
+  Stack here = twoFeetAt(registries, GetParam(), Vector3d::Zero());
+  Stack there = twoFeetAt(registries, GetParam(), far);
+  Solution a = makeSolution(*here.program), b = makeSolution(*there.program);
+  Wrench w = zmpWrench(600, Vector2d(0.06, 0.03), Vector2d(60, -40));
+  here.program->setWrench(w);
+  w.reference_point += far;  // the same wrench about the same point of the robot
+  there.program->setWrench(w);
+  ASSERT_EQ(solveInstance(*here.program, *here.solver, a), Status::optimal) << a.reason;
+  ASSERT_EQ(solveInstance(*there.program, *there.solver, b), Status::optimal) << b.reason;
+  // Doubles hold positions 1e7 m away to ~2e-9 m: the moments carry that.
+  EXPECT_LT((a.x - b.x).cwiseAbs().maxCoeff(), 1e-4 * 600);
+  for (const ForceBlock& f : there.program->forces()) {
+    const Vector3d local = b.x.segment<3>(f.offset);
+    EXPECT_LE(local.head<2>().norm() - f.friction * local.z(), 1e-7 * 600);
+  }
+}
+
+// A wrench whose squares would overflow is refused, not answered with NaN; the
+// next instance is solved as usual.
+TEST_P(SolverBattery, AWrenchBeyondDoublePrecisionIsInvalidInputAndTheNextSolveWorks) {
+  Registries registries = test::builtinRegistries();
+  Stack stack = singleFoot(registries, GetParam());
+  Solution s = makeSolution(*stack.program);
+  for (double fz : {1e31, 1e155, 1e300}) {
+    stack.program->setWrench(zmpWrench(fz, Vector2d(0.03, 0)));
+    EXPECT_EQ(solveInstance(*stack.program, *stack.solver, s), Status::invalid_input) << fz;
+    EXPECT_NE(std::string(s.reason).find("1e30"), std::string::npos) << s.reason;
+  }
+  stack.program->setWrench(zmpWrench(1e29, Vector2d(0.03, 0)));
+  const Status status = solveInstance(*stack.program, *stack.solver, s);
+  if (isFeasible(status)) {
+    EXPECT_TRUE(s.x.allFinite());
+  }
   stack.program->setWrench(zmpWrench(600, Vector2d(0.03, 0)));
   EXPECT_EQ(solveInstance(*stack.program, *stack.solver, s), Status::optimal);
 }

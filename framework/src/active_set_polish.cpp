@@ -189,7 +189,7 @@ bool ActiveSetPolish::solve(const ActiveSetGuess& guess, const PolishPoint& star
   scale_ = scale;
   double b_max = program_->wrenchTarget().cwiseAbs().maxCoeff();
   for (const LinearRow& row : program_->equalities()) b_max = std::max(b_max, std::abs(row.rhs));
-  b_norm_ = std::max(1.0, b_max) / scale_.force;
+  b_norm_ = std::max(program_->unitForce(), b_max) / scale_.force;
   unknowns_ = layOut(guess);
   startUnknowns(guess, start);
   // A quadratic φ: ∇φ(x) = ∇φ(x₀) + H (x − x₀), evaluated once per start

@@ -25,7 +25,11 @@ KktResiduals kktResiduals(const Program& program, const Solution& s, Program::Wo
   KktResiduals out;
   const VectorXd& x = s.x;
   const Vector6d& w = program.wrenchTarget();
-  const double primal_scale = std::max(1.0, w.cwiseAbs().maxCoeff());
+  // Forces (wrench rows, constraint rows, cones) in units of the instance's
+  // force scale F, moments in units of F × lever: a violation counts the same
+  // whatever the load, the moment arms or the distance from the origin.
+  const double force_scale = program.forceScale();
+  const double moment_scale = force_scale * program.lever();
 
   double phi = 0;
   r.resize(program.numVariables());
@@ -35,7 +39,9 @@ KktResiduals kktResiduals(const Program& program, const Solution& s, Program::Wo
   }
   const double gradient_norm = r.cwiseAbs().maxCoeff();
 
-  double primal = (program.wrenchOf(x) - w).cwiseAbs().maxCoeff();
+  const Vector6d wrench_error = program.wrenchOf(x) - w;
+  double primal = std::max(wrench_error.head<3>().cwiseAbs().maxCoeff() / force_scale,
+                           wrench_error.tail<3>().cwiseAbs().maxCoeff() / moment_scale);
   double complementarity = 0;
   double dual = 0;
   double dual_norm = std::max(s.cone_dual.size() ? s.cone_dual.cwiseAbs().maxCoeff() : 0.0,
@@ -44,7 +50,7 @@ KktResiduals kktResiduals(const Program& program, const Solution& s, Program::Wo
   program.addWrenchJacobianTransposed(x, s.wrench_dual, r);
   const auto& eqs = program.equalities();
   for (size_t k = 0; k < eqs.size(); ++k) {
-    primal = std::max(primal, std::abs(eqs[k].valueAt(x) - eqs[k].rhs));
+    primal = std::max(primal, std::abs(eqs[k].valueAt(x) - eqs[k].rhs) / force_scale);
     addRowTransposed(eqs[k], s.equality_dual[k], r);
     dual_norm = std::max(dual_norm, std::abs(s.equality_dual[k]));
   }
@@ -52,7 +58,7 @@ KktResiduals kktResiduals(const Program& program, const Solution& s, Program::Wo
   for (size_t k = 0; k < ineqs.size(); ++k) {
     const double slack = ineqs[k].rhs - ineqs[k].valueAt(x);
     const double z = s.inequality_dual[k];
-    primal = std::max(primal, -slack);
+    primal = std::max(primal, -slack / force_scale);
     dual = std::max(dual, -z);
     complementarity = std::max(complementarity, std::abs(z * slack));
     addRowTransposed(ineqs[k], z, r);
@@ -70,13 +76,16 @@ KktResiduals kktResiduals(const Program& program, const Solution& s, Program::Wo
     r.segment<3>(force.offset) -= sd;
   }
 
-  out.primal = primal / primal_scale;
-  out.cone = std::max(0.0, cone) / primal_scale;
+  // The floors are one newton's worth (the load's, below a newton): a small
+  // load is held to the accuracy a 1 N load is, not excused by the floor.
+  const double unit = program.unitForce();
+  out.primal = primal;
+  out.cone = std::max(0.0, cone) / force_scale;
   out.stationarity = r.cwiseAbs().maxCoeff() /
-                     std::max({1.0, gradient_norm, program.wrenchMap().cwiseAbs().maxCoeff() *
-                                                       s.wrench_dual.cwiseAbs().maxCoeff()});
-  out.dual_feasibility = std::max(0.0, dual) / std::max(1.0, dual_norm);
-  out.complementarity = complementarity / std::max(1.0, std::abs(phi));
+                     std::max({unit, gradient_norm, program.wrenchMap().cwiseAbs().maxCoeff() *
+                                                        s.wrench_dual.cwiseAbs().maxCoeff()});
+  out.dual_feasibility = std::max(0.0, dual) / std::max(unit, dual_norm);
+  out.complementarity = complementarity / std::max(unit * unit, std::abs(phi));
   return out;
 }
 
@@ -200,7 +209,7 @@ namespace forcedist {
 void recoverMultipliers(const Program& program, Solution& s, double force_scale, double tol) {
   const VectorXd& x = s.x;
   const int n = program.numVariables();
-  const double eps = tol * std::max(1.0, force_scale);
+  const double eps = tol * std::max(program.unitForce(), force_scale);
   Program::Workspace ws = program.makeWorkspace();
   VectorXd gradient(n);
   double phi = 0;

@@ -67,7 +67,7 @@ void PrimalPolish::setup(const Program& program) {
 
 bool PrimalPolish::polish(Solution& s, double force_scale, double tol) noexcept {
   if (!polish_.enabled()) return false;
-  const double scale = std::max(1.0, force_scale);
+  const double scale = std::max(program_->unitForce(), force_scale);
   guessActiveSet(*program_, s.x, tol * scale, guess_);
   start_.x = s.x;  // and the multipliers from zero
   start_.wrench_dual.setZero();

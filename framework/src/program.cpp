@@ -249,11 +249,15 @@ void Program::mapPreviousToTerms() noexcept {
   ++instance_;
 }
 
-double Program::forceScale() const {
-  double lever = 0.1;
+double Program::lever() const {
+  double lever = kShortestLever;
   for (const ForceBlock& force : forces_)
     lever = std::max(lever, (poses_[force.contact].toWorld(force.point) - moment_point_).norm());
-  double scale = std::max({1.0, wrench_target_.head<3>().norm(), wrench_target_.tail<3>().norm() / lever});
+  return lever;
+}
+
+double Program::forceScale() const {
+  double scale = std::max({kSmallestForceScale, wrench_target_.head<3>().norm(), wrench_target_.tail<3>().norm() / lever()});
   for (const ContactModel& contact : contacts_) scale = std::max(scale, contact.minNormalForce());
   return scale;
 }

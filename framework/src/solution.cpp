@@ -5,6 +5,12 @@
 
 namespace forcedist {
 
+namespace {
+/// A contact carrying less than this share of the instance's force scale has
+/// no centre of pressure (its CoP would be rounding divided by rounding).
+constexpr double kUnloadedShare = 1e-6;
+}  // namespace
+
 const char* toString(Status status) {
   switch (status) {
     case Status::optimal: return "optimal";
@@ -58,7 +64,7 @@ Vector6d unmetWrench(const Program& program, const VectorXd& x) {
 
 void computeContactResults(const Program& program, Solution& s) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const double load_floor = 1e-6 * std::max(1.0, program.wrench().force.norm());
+  const double load_floor = kUnloadedShare * program.forceScale();
   for (size_t c = 0; c < program.contacts().size(); ++c) {
     const ContactModel& contact = program.contacts()[c];
     ContactResult& r = s.contacts[c];
@@ -78,8 +84,9 @@ void computeContactResults(const Program& program, Solution& s) {
   }
   const Vector6d& w = program.wrenchTarget();
   const Vector6d total = program.wrenchOf(s.x);
-  const double residual = (total - w).cwiseAbs().maxCoeff();
-  s.wrench_residual = residual / std::max(1.0, w.cwiseAbs().maxCoeff());
+  const double force_scale = program.forceScale();
+  s.wrench_residual = std::max((total - w).head<3>().cwiseAbs().maxCoeff() / force_scale,
+                               (total - w).tail<3>().cwiseAbs().maxCoeff() / (force_scale * program.lever()));
   s.unmet_wrench = unmetWrench(program, s.x);
 }
 

@@ -4,6 +4,7 @@
 #include "forcedist/robot_binding.hpp"
 
 #include <chrono>
+#include <cmath>
 
 namespace forcedist {
 
@@ -11,10 +12,14 @@ Status solveInstance(const Program& program, Solver& solver, Solution& solution)
   solution.has_certificate = false;
   solution.reason = "";
   const bool bound = solver.program() == &program;
-  if (!bound || !program.instanceIsValid()) {
+  const bool valid = bound && program.instanceIsValid();
+  const bool in_range = valid && program.wrenchTarget().cwiseAbs().maxCoeff() <= kLargestWrench;
+  if (!in_range) {
     solution.status = Status::invalid_input;
-    solution.reason = bound ? "NaN or Inf in the wrench or a pose, or a rotation that is not orthonormal"
-                            : "the solver is set up for another program (or none)";
+    solution.reason = !bound   ? "the solver is set up for another program (or none)"
+                      : !valid ? "NaN or Inf in the wrench or a pose, or a rotation that is not orthonormal"
+                               : "a wrench component beyond 1e30 N (N·m about the contacts' centroid): objectives "
+                                 "square it, past what double precision holds";
     solution.x.setZero();
     solution.objective = 0;
     solution.iterations = 0;
@@ -28,6 +33,11 @@ Status solveInstance(const Program& program, Solver& solver, Solution& solution)
   solver.solve(solution);
   const auto stop = std::chrono::steady_clock::now();
   solution.solve_us = std::chrono::duration<double, std::micro>(stop - start).count();
+  if (isFeasible(solution.status) && !(solution.x.allFinite() && std::isfinite(solution.objective))) {
+    // A solved status promises forces: whatever a solver did, it never carries NaN.
+    solution.status = Status::numerical_error;
+    solution.reason = "the solver's answer is not finite";
+  }
   computeContactResults(program, solution);
   computeJointTorques(program, solution);
   if (solution.status == Status::infeasible && solution.has_certificate)

@@ -198,7 +198,7 @@ class InteriorPointSolver final : public Solver {
   // Instance scaling: x = F x̃, φ̃ = c φ.
   double F_ = 1, c_ = 1;
   VectorXd b_, h_;
-  double b_norm_ = 1;  ///< Solution::wrench_residual's normalisation, max(1, ||w||∞), scaled units
+  double b_norm_ = 1;  ///< the wrench rows' normalisation, max(Program::unitForce(), ||w||∞), scaled units
 
   // The objective at the iterate.
   const ProblemModel* model_ = &kQuadraticObjective;  ///< the attempt's: the stack's, or phase 1's

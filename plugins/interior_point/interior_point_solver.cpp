@@ -35,6 +35,9 @@ void InteriorPointSolver::doSolve(const Program& program, Solution& solution) no
     remember();
   else
     has_previous_ = false;
+  // A quadratic φ was advanced along the steps from its value at the start
+  // (a warm start's: the previous instance's scale); the answer's is evaluated.
+  if (model_->followsQuadraticModel() && model_->hasObjective()) evaluate(program, false);
   writeSolution(solution, outcome, iterations);
   // A failed answer may still be an infeasible wrench: phase 1 looks for the
   // certificate that would replace it (not when it has run already: it starts

@@ -13,8 +13,8 @@ namespace forcedist::plugins::interior_point {
 Outcome InteriorPointSolver::iterate(const Program& program, int& iterations, Clock::time_point start,
                                      AttemptRules rules) {
   polished_ = false;  // set by this attempt's polish only: an earlier attempt's is not the answer's
-  // Solution::wrench_residual's normalisation, max(1, ||w||∞), in scaled units.
-  b_norm_ = std::max(1.0 / F_, b_.cwiseAbs().maxCoeff());
+  // The wrench rows' normalisation, max(Program::unitForce(), ||w||∞), in scaled units.
+  b_norm_ = std::max(program.unitForce() / F_, b_.cwiseAbs().maxCoeff());
   best_merit_ = std::numeric_limits<double>::infinity();
   best_iteration_ = 0;
   bool evaluated = false;  // the step has left the iterate evaluated (line search, quadratic model)

@@ -53,19 +53,22 @@ void InteriorPointSolver::computeResiduals() {
   barrier_ = gap / std::max(1, num_lin_ + num_cones_);
 }
 
-// The stationarity residual's normalisation (scaled units): the gradient, at least
-// the objective's unit (phase 1 minimises ½||A x − b||², whose scale is 1).
+// The stationarity residual's normalisation (scaled units): the gradient, at
+// least the smaller of a unit gradient in original units and the load's own
+// (kSmallestObjectiveScale); phase 1 minimises ½||A x − b||², whose scale is 1.
 double InteriorPointSolver::dualScale() const {
-  return std::max(model_->hasObjective() ? c_ * F_ : 1.0, gradient_.cwiseAbs().maxCoeff());
+  return std::max(model_->hasObjective() ? std::min(c_ * F_, tuning::kSmallestObjectiveScale) : 1.0,
+                  gradient_.cwiseAbs().maxCoeff());
 }
 
-// Relative to the wrench, to the gradient, and to max(1, |φ|) in original units.
+// Relative to the wrench, to the gradient, and to |φ| (see kSmallestObjectiveScale).
 InteriorPointSolver::Measures InteriorPointSolver::measure() const {
   Measures m;
   m.primal = std::max({res_.y.cwiseAbs().maxCoeff(), num_lin_ ? res_.lin.cwiseAbs().maxCoeff() : 0.0,
                        num_cones_ ? res_.cone.cwiseAbs().maxCoeff() : 0.0}) / b_norm_;
   m.dual = res_.x.cwiseAbs().maxCoeff() / dualScale();
-  const double objective_scale = std::max(model_->hasObjective() ? c_ : 1.0, std::abs(c_ * objective_));
+  const double floor = model_->hasObjective() ? std::min(c_, tuning::kSmallestObjectiveScale) : 1.0;
+  const double objective_scale = std::max(floor, std::abs(c_ * objective_));
   m.gap = largest_pair_ / objective_scale;
   m.objective_scale = objective_scale;
   m.descent = m.primal + res_.x.cwiseAbs().maxCoeff() + barrier_;

@@ -119,6 +119,12 @@ constexpr double kPolishConverged = 1e-9;
 /// carry its own rounding (the margins' exponentials: 1e-11 … 1e-10 where
 /// the polish has converged, which 1e-12 would send to the slow last resort).
 constexpr double kPolishedMerit = 1e-12, kPolishedMeritNonQuadratic = 1e-10;
+/// The duality gap is measured relative to |φ̃| and stationarity relative to
+/// |∇φ̃|, but never to less than the smaller of φ = 1 (∇φ = 1) in original
+/// units and this (scaled units, where the load's own objective — the
+/// stiffest term's Hessian times F² — and gradient are 1): under a light load
+/// an optimum is found to its load's accuracy, not to one newton's.
+constexpr double kSmallestObjectiveScale = 1.0;
 
 }  // namespace tuning
 }  // namespace forcedist::plugins::interior_point

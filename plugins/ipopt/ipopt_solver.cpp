@@ -344,7 +344,7 @@ class IpoptSolver final : public Solver {
           program.wrenchMap().leftCols(nf) * feasibility_->x - program.wrenchTarget() / scale;
       if (!residual.allFinite() || residual.norm() <= 1e-7) continue;  // feasible, or no answer
       const Vector6d y = residual.normalized();
-      if (infeasibilityMargin(program, y) <= 1e-9 * std::max(1.0, program.wrenchTarget().norm()))
+      if (infeasibilityMargin(program, y) <= 1e-9 * std::max(program.unitForce(), program.wrenchTarget().norm()))
         continue;
       solution.status = Status::infeasible;
       solution.certificate = y;

@@ -25,6 +25,13 @@
 
 namespace forcedist {
 
+/// Below this load (N) an instance counts as unloaded: tolerances relative to
+/// the load become absolute at this many newtons.
+constexpr double kSmallestForceScale = 1e-9;
+/// Lever arms shorter than this (m) count as this long when moments are
+/// compared with forces (a single point contact has none).
+constexpr double kShortestLever = 0.1;
+
 /// A term of the stack: {name, type, weight, term}; the program binds the
 /// term at assembly (`binding`, what solvers evaluate).
 struct TermItem {
@@ -165,10 +172,17 @@ class Program {
   const VectorXd& previousAnswer() const { return previous_x_; }
   /// True when the wrench and every pose are finite and every rotation is valid.
   bool instanceIsValid() const;
-  /// A force scale F (N) of the current instance: max(1, |force|, |moment| /
-  /// lever, largest min_normal_force). Solvers work in units of F so that their
-  /// tolerances mean the same from 1 N to 10 kN.
+  /// A force scale F (N) of the current instance: max(kSmallestForceScale,
+  /// |force|, |moment| / lever(), largest min_normal_force). Solvers work in
+  /// units of F and certificates measure in them, so that tolerances mean the
+  /// same from a micronewton to meganewtons.
   double forceScale() const;
+  /// The largest distance from momentPoint() to a force point, at least
+  /// kShortestLever (m): moments are measured in units of F × lever().
+  double lever() const;
+  /// min(1 N, forceScale()): what absolute floors of tolerances count in, so
+  /// that below a newton an instance is held to the accuracy a 1 N one is.
+  double unitForce() const { return std::min(1.0, forceScale()); }
 
   /// The 6 × n wrench map: rows 0–2 net force (world, N), rows 3–5 net moment
   /// (world, N·m) about momentPoint(). Auxiliary columns are zero except a

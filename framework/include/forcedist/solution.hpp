@@ -49,7 +49,9 @@ struct Solution {
   double objective = 0;
   int iterations = 0;
   double solve_us = 0;          ///< wall time of the solver call, µs
-  double wrench_residual = 0;   ///< ||A x − w||∞ / max(1, ||w||∞)
+  /// ||A x − w||∞ relative: force rows in units of Program::forceScale() F,
+  /// moment rows in units of F × Program::lever().
+  double wrench_residual = 0;
   /// The desired wrench minus the contacts' (force, world, N; moment about the
   /// desired wrench's reference point, N·m): zero but for rounding unless a
   /// term made the wrench soft (wrench_tracking).

@@ -67,6 +67,11 @@ class Solver {
   const Program* program_ = nullptr;
 };
 
+/// The largest wrench component solveInstance takes (N, or N·m about
+/// Program::momentPoint()); beyond it, invalid_input. Objectives square forces,
+/// and 1e30² times any weight stays well inside double precision.
+constexpr double kLargestWrench = 1e30;
+
 /// The one entry point for an instance: checks the input, times the solver,
 /// post-processes the contacts, and words a certified infeasibility's reason
 /// (infeasibilityCause). `solver` must have been set up for `program`
