@@ -213,8 +213,8 @@ TEST(InteriorPoint, BudgetsStopTheSolveWithAStatusAndTheNextSolveRecovers) {
 // forces all sit on their cones, the optimum is degenerate and the end game's
 // factorisation can break down. Every feasible answer must keep the wrench and
 // the cones, stalls are polished from where they stop (certified or reported
-// suboptimal with their feasible forces), and a breakdown with a feasible best
-// iterate is not a numerical_error.
+// suboptimal with their feasible forces), and no feasible row ends in a
+// numerical_error.
 TEST(InteriorPoint, ColdRowsAtTheFrictionLimitEndCertifiedOrFeasible) {
   Registries registries = test::builtinRegistries();
   Stack stack = reachingStack(registries, "solver: {type: interior_point, warm_start: false}", "hands_and_feet");
@@ -242,8 +242,8 @@ TEST(InteriorPoint, ColdRowsAtTheFrictionLimitEndCertifiedOrFeasible) {
       EXPECT_LT(f.head<2>().norm() - force.friction * f.z(), 1e-6) << "row " << k;
     }
   }
-  // Measured: 1850 optimal, 147 suboptimal (within 7e-6 of Ipopt's objective
-  // on a sample), 3 numerical_error (docs/formulation.md, "Degenerate optima").
-  EXPECT_GE(statuses[Status::optimal], 1800);
-  EXPECT_LE(statuses[Status::numerical_error], 8);
+  // Measured: 1903 optimal, 97 suboptimal (docs/formulation.md, "Degenerate
+  // optima"); a cold attempt that breaks down starts again centred.
+  EXPECT_GE(statuses[Status::optimal], 1850);
+  EXPECT_EQ(statuses[Status::numerical_error], 0);
 }

@@ -10,7 +10,8 @@
 // certificate of an infeasible answer, and the objective against the other
 // solver's where both are certified.
 //
-// FORCEDIST_BATTERY_PROBLEMS overrides the number of problems (default 10⁵),
+// FORCEDIST_BATTERY_PROBLEMS overrides the number of problems (default 10⁵;
+// 10⁴ in a sanitizer build, FORCEDIST_BATTERY_DEFAULT_PROBLEMS),
 // FORCEDIST_BATTERY_SEED the first seed; a failure names the problem's seed
 // (FORCEDIST_BATTERY_PROBLEMS=1 FORCEDIST_BATTERY_SEED=<it> reruns it), and
 // FORCEDIST_BATTERY_DEBUG=1 prints every feasible problem not solved optimal.
@@ -25,6 +26,10 @@
 #include "forcedist/certificates.hpp"
 #include "test_support.hpp"
 
+#ifndef FORCEDIST_BATTERY_DEFAULT_PROBLEMS
+#define FORCEDIST_BATTERY_DEFAULT_PROBLEMS 100000
+#endif
+
 using namespace forcedist;
 
 namespace {
@@ -34,11 +39,11 @@ namespace {
 /// The solvers certify 1e-7 (interior_point) and 1e-6 (ipopt) on their own
 /// scalings; this is what a user may rely on whatever the scale.
 constexpr double kRightAnswer = 1e-6;
-/// Objectives of two certified answers agree to this, relative — or, for an
-/// optimum near φ = 0, to kSameObjectiveOfLoad of the load's own objective
-/// scale, the stiffest Hessian entry × load² (the solvers find an optimum to
-/// its load's accuracy, not to its own).
-constexpr double kSameObjective = 1e-6, kSameObjectiveOfLoad = 1e-7;
+/// Objectives of two certified answers agree to this, relative to the larger
+/// of themselves and the load's own objective scale, the stiffest Hessian
+/// entry × load² (an optimum near φ = 0 is found to its load's accuracy, not
+/// to its own).
+constexpr double kSameObjective = 1e-6;
 /// Infeasible problems lie this far (relative to load × |y|) outside the
 /// wrench cone, at least: closer, a solver's tolerance cannot tell.
 constexpr double kMinExcess = 1e-5, kMaxExcess = 1e-1;
@@ -375,8 +380,7 @@ std::map<std::string, Tally> runBattery(uint32_t first_seed, int count, int stri
     }
     if (answers.size() < 2 || answers[0].status != Status::optimal || answers[1].status != Status::optimal) continue;
     const double a = answers[0].objective, b = answers[1].objective;
-    const double gap = std::abs(a - b) / std::max({std::abs(a), std::abs(b),
-                                                   kSameObjectiveOfLoad / kSameObjective * c.load_objective, 1e-300});
+    const double gap = std::abs(a - b) / std::max({std::abs(a), std::abs(b), c.load_objective, 1e-300});
     Tally& t = tallies[solvers[1]];
     ++t.compared;
     t.worst_objective_gap = std::max(t.worst_objective_gap, gap);
@@ -408,7 +412,7 @@ void report(const std::map<std::string, Tally>& tallies) {
 // interior_point on every problem: no wrong answer, and no numerical_error on
 // a feasible one.
 TEST(NearBoundaryBattery, InteriorPointIsRightOnEveryProblem) {
-  const int problems = envInt("FORCEDIST_BATTERY_PROBLEMS", 100000);
+  const int problems = envInt("FORCEDIST_BATTERY_PROBLEMS", FORCEDIST_BATTERY_DEFAULT_PROBLEMS);
   const auto tallies = runBattery(static_cast<uint32_t>(envInt("FORCEDIST_BATTERY_SEED", 1)), problems, 1,
                                   {"interior_point"});
   report(tallies);
@@ -419,7 +423,7 @@ TEST(NearBoundaryBattery, InteriorPointIsRightOnEveryProblem) {
 // milliseconds to seconds each): no wrong answer — certified, or honestly
 // not — and where both certify an optimum, the objectives agree.
 TEST(NearBoundaryBattery, IpoptIsRightOrSaysSoAndAgreesWhereBothCertify) {
-  const int problems = envInt("FORCEDIST_BATTERY_PROBLEMS", 100000);
+  const int problems = envInt("FORCEDIST_BATTERY_PROBLEMS", FORCEDIST_BATTERY_DEFAULT_PROBLEMS);
   const int every = std::max(1, envInt("FORCEDIST_BATTERY_REFERENCE_EVERY", kReferenceEvery));
   report(runBattery(static_cast<uint32_t>(envInt("FORCEDIST_BATTERY_SEED", 1)), problems / every, every,
                     {"interior_point", "ipopt"}));

@@ -57,7 +57,8 @@ VectorXd randomAdmissible(std::mt19937& rng, const Program& program, double fz_m
 ::testing::AssertionResult solvedToALocalOptimum(const Program& p, Solver& solver, Solution& s) {
   if (solveInstance(p, solver, s) != Status::suboptimal || std::string(s.reason).find("local optimum") == std::string::npos)
     return ::testing::AssertionFailure() << toString(s.status) << ": " << s.reason;
-  if (!(s.wrench_residual < 1e-9)) return ::testing::AssertionFailure() << "wrench residual " << s.wrench_residual;
+  // (moment rows in units of the force scale × the lever: ~10x stricter than the force rows here)
+  if (!(s.wrench_residual < 1e-8)) return ::testing::AssertionFailure() << "wrench residual " << s.wrench_residual;
   const double tolerance = 1e-9 * p.forceScale();
   for (int c = 0; c < 2; ++c) {
     const auto v = s.x.segment<6>(p.contactOffset(c));

@@ -20,6 +20,11 @@ ConvexPolygon::ConvexPolygon(std::vector<Vector2d> vertices) : vertices_(std::mo
   const int n = size();
   if (n < 3)
     throw std::invalid_argument("a polygon needs at least 3 vertices, got " + std::to_string(n));
+  if (n > kMaxPolygonVertices)
+    throw std::invalid_argument("a polygon may have at most " + std::to_string(kMaxPolygonVertices) + " vertices, got " +
+                                std::to_string(n) +
+                                " (each carries a force, coupled densely within the contact: memory grows with the "
+                                "square of the count); approximate the outline with fewer");
   double scale = 0;
   for (int i = 0; i < n; ++i) {
     if (!vertices_[i].allFinite()) throw std::invalid_argument(vertexText(i, vertices_[i]) + " is not finite");

@@ -64,6 +64,7 @@ enum class Attempt {
   cold,     ///< from CVXOPT's starting point
   phase1,   ///< the least-violation problem: certifies infeasibility, else gives balanced forces
   restart,  ///< cold again, from phase 1's forces where φ is not quadratic
+  centred,  ///< after a cold attempt broke down: cold again, every force pushed inside its cone
 };
 
 /// What an attempt may do (iterate).
@@ -145,7 +146,7 @@ class InteriorPointSolver final : public Solver {
   double lineSearch(const Program& program, double alpha, double descent);
 
   // --- starting_points.cpp ---
-  void coldStart(const Program& program, const VectorXd* forces = nullptr);
+  void coldStart(const Program& program, const VectorXd* forces = nullptr, bool inside_cones = false);
   void warmStart();
   void forcesFromSlacks();
   void pushInsidePyramids(const Program& program);

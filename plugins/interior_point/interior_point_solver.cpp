@@ -54,7 +54,9 @@ void InteriorPointSolver::doSolve(const Program& program, Solution& solution) no
 // against a boundary can stall where a cold one does not); phase 1 when the
 // cold attempt looks infeasible, or stalls on a non-quadratic φ (where
 // complementarity can run ahead of the multipliers); and, when phase 1
-// certifies nothing, a restart that may not bail out again.
+// certifies nothing, a restart that may not bail out again. A cold attempt
+// whose Newton system broke down (a degenerate optimum, every force of a
+// contact on its cone) starts once more from forces inside their cones.
 Attempt InteriorPointSolver::nextAttempt(Attempt finished, Outcome outcome) const {
   switch (finished) {
     case Attempt::none:
@@ -64,10 +66,13 @@ Attempt InteriorPointSolver::nextAttempt(Attempt finished, Outcome outcome) cons
                  ? Attempt::none
                  : Attempt::cold;
     case Attempt::cold:
+      if (outcome == Outcome::numerical_error) return Attempt::centred;
       return outcome == Outcome::looks_infeasible ||
                      (objective_model_->stallGoesToPhaseOne() && outcome == Outcome::stalled)
                  ? Attempt::phase1
                  : Attempt::none;
+    case Attempt::centred:
+      return Attempt::none;
     case Attempt::phase1:
       return outcome == Outcome::infeasible ? Attempt::none : Attempt::restart;
     case Attempt::restart:
@@ -99,6 +104,9 @@ Outcome InteriorPointSolver::runAttempt(Attempt attempt, const Program& program,
       phase1_x_ = it_.x;
       coldStart(program, phase1_x_.allFinite() ? &phase1_x_ : nullptr);
       rules.may_bail = false;
+      return iterate(program, iterations, start, rules);
+    case Attempt::centred:
+      coldStart(program, nullptr, true);
       return iterate(program, iterations, start, rules);
     case Attempt::cold:
     case Attempt::none:

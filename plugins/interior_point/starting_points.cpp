@@ -9,8 +9,10 @@ namespace forcedist::plugins::interior_point {
 
 // CVXOPT's start: with W = I, x minimises φ's model plus ½||G x − h||² on A x = b;
 // s and z are then shifted into the cones by a common multiple of e. A
-// non-quadratic φ starts from `forces` instead when given (scaled units).
-void InteriorPointSolver::coldStart(const Program& program, const VectorXd* forces) {
+// non-quadratic φ starts from `forces` instead when given (scaled units), and
+// pushes the forces inside their cones, as any φ does with `inside_cones`.
+void InteriorPointSolver::coldStart(const Program& program, const VectorXd* forces, bool inside_cones) {
+  const bool inside = inside_cones || model_->startsInsideCones();
   it_.x.setZero();
   it_.y.setZero();
   it_.s_lin.setZero();
@@ -21,7 +23,7 @@ void InteriorPointSolver::coldStart(const Program& program, const VectorXd* forc
   computeResiduals();  // r_lin = −h, r_cone = 0, r_y = −b
   // A non-quadratic φ's gradient at 0 says little about φ near the answer
   // (cop_margin's is all penalty): start from its curvature alone.
-  if (model_->startsInsideCones()) res_.x.setZero();
+  if (inside) res_.x.setZero();
   res_.c_lin.setZero();
   res_.c_cone.setZero();
   if (!assembleAndFactor(true)) return;
@@ -40,7 +42,7 @@ void InteriorPointSolver::coldStart(const Program& program, const VectorXd* forc
     it_.s_cone[3 * j] += shift_s;
     it_.z_cone[3 * j] += shift_z;
   }
-  if (model_->startsInsideCones()) {
+  if (inside) {
     // Start a non-quadratic φ where it is well behaved: forces inside their
     // cones, the terms' auxiliaries set from them (cop_margin's f_min, F_max
     // otherwise start deep in an exponential, where Newton crawls at 1/r per

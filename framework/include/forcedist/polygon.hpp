@@ -7,10 +7,18 @@
 namespace forcedist {
 
 /// A strictly convex polygon in a contact's local x, y plane (m), vertices CCW.
+/// The most vertices a polygon may have. Each vertex carries a force, and a
+/// contact's forces are coupled in dense blocks (its ankle effort, margins,
+/// the solvers' factorisations): memory grows with the square of the count
+/// and time with its cube. A foot needs 4–16; an outline taken from a mesh
+/// is its convex hull, simplified.
+constexpr int kMaxPolygonVertices = 256;
+
 class ConvexPolygon {
  public:
   /// Throws std::invalid_argument naming the offending vertex when the list has
-  /// fewer than 3 vertices, repeats one, is clockwise, or is not convex.
+  /// fewer than 3 vertices or more than kMaxPolygonVertices, repeats one, is
+  /// clockwise, or is not convex.
   explicit ConvexPolygon(std::vector<Vector2d> vertices);
 
   /// An axis-aligned rectangle of `size` (length along x, width along y) centred at `center`.
