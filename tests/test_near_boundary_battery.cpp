@@ -163,19 +163,7 @@ Case makeCase(uint32_t seed, Registries& registries) {
       d.common.friction_model.inner = unit(rng) < 0.5;
     }
     d.common.effort_point = Vector3d(0.02 * u(rng), 0.02 * u(rng), 0.05 + 0.05 * unit(rng));
-    if (unit(rng) < 0.7) {
-      const int m = 3 + static_cast<int>(6 * unit(rng)) % 6;
-      const double a = 0.04 + 0.1 * unit(rng), b = 0.03 + 0.06 * unit(rng);
-      std::vector<Vector2d> vertices;
-      for (int k = 0; k < m; ++k) {
-        const double t = 2 * M_PI * (k + 0.4 * unit(rng)) / m;
-        vertices.emplace_back(a * std::cos(t), b * std::sin(t));
-      }
-      d.polygon = ConvexPolygon(vertices);
-      for (const Vector2d& v : vertices) d.points.emplace_back(v.x(), v.y(), 0);
-    } else {
-      d.points = {Vector3d::Zero()};
-    }
+    d.points = test::randomContactPoints(rng, 0.7, 6, 0.04, d.polygon);
     // Some contacts must carry nothing (when there is another to carry the load).
     weights.push_back(n > 1 && unit(rng) < 0.15 ? 0.0 : unit(rng));
     drafts.push_back(std::move(d));
@@ -201,13 +189,9 @@ Case makeCase(uint32_t seed, Registries& registries) {
   std::vector<ContactModel> contacts;
   for (Draft& d : drafts)
     contacts.emplace_back(d.polygon ? "polygon" : "point", d.common, d.points, d.polygon);
-  auto term = [&](const std::string& type, double weight) {
-    const TermPlugin& plugin = registries.objectives.get(type);
-    return TermItem{type, type, weight, plugin.build(test::defaultParams(plugin.params))};
-  };
-  std::vector<TermItem> terms;
-  terms.push_back(term("ankle_effort", 0.1 + unit(rng)));
-  terms.push_back(term("force_norm", 1e-4 + 1e-2 * unit(rng)));
+  std::vector<TermItem> terms;  // ankle effort, and a force norm that makes the optimum unique
+  terms.push_back(test::defaultTerm(registries, "ankle_effort", 0.1 + unit(rng)));
+  terms.push_back(test::defaultTerm(registries, "force_norm", 1e-4 + 1e-2 * unit(rng)));
   c.program = std::make_unique<Program>(contacts, terms);
   Program& program = *c.program;
 

@@ -55,20 +55,7 @@ Problem randomProblem(std::mt19937& rng, Registries& registries, const std::stri
                                   Vector3d(0.5 * u(rng), 0.5 * u(rng), 0.3 * u(rng)));
     d.common.friction = 0.2 + unit(rng);
     d.common.effort_point = Vector3d(0.02 * u(rng), 0.02 * u(rng), 0.05 + 0.05 * unit(rng));
-    if (unit(rng) < 0.6) {
-      // A random convex polygon: points on an ellipse at increasing angles.
-      const int m = 3 + static_cast<int>(4 * unit(rng)) % 4;
-      const double a = 0.05 + 0.1 * unit(rng), b = 0.03 + 0.06 * unit(rng);
-      std::vector<Vector2d> vertices;
-      for (int k = 0; k < m; ++k) {
-        const double t = 2 * M_PI * (k + 0.4 * unit(rng)) / m;
-        vertices.emplace_back(a * std::cos(t), b * std::sin(t));
-      }
-      d.polygon = ConvexPolygon(vertices);
-      for (const Vector2d& v : vertices) d.points.emplace_back(v.x(), v.y(), 0);
-    } else {
-      d.points = {Vector3d::Zero()};
-    }
+    d.points = test::randomContactPoints(rng, 0.6, 4, 0.05, d.polygon);
     num_forces += static_cast<int>(d.points.size());
     drafts.push_back(std::move(d));
   }
@@ -86,10 +73,7 @@ Problem randomProblem(std::mt19937& rng, Registries& registries, const std::stri
   std::vector<ContactModel> contacts;
   for (Draft& d : drafts)
     contacts.emplace_back(d.polygon ? "polygon" : "point", d.common, d.points, d.polygon);
-  auto term = [&](const std::string& type, double weight) {
-    const TermPlugin& plugin = registries.objectives.get(type);
-    return TermItem{type, type, weight, plugin.build(test::defaultParams(plugin.params))};
-  };
+  auto term = [&](const std::string& type, double weight) { return test::defaultTerm(registries, type, weight); };
   std::vector<TermItem> terms;
   terms.push_back(term("ankle_effort", 0.1 + unit(rng)));
   // force_norm makes the optimum unique; sometimes it is (almost) absent.

@@ -67,6 +67,41 @@ inline RobotState randomRobotState(const Robot& robot, std::mt19937& rng) {
 }
 
 /// A random admissible force in the cone ||(fx, fy)|| ≤ μ fz, strictly inside by `margin`.
+/// A stack term of `type` with its declared default parameters and `weight`.
+inline TermItem defaultTerm(Registries& registries, const std::string& type, double weight) {
+  const TermPlugin& plugin = registries.objectives.get(type);
+  return TermItem{type, type, weight, plugin.build(forcedist::defaultParams(plugin.params))};
+}
+
+/// A random convex polygon, counter-clockwise: 3 to 2 + `vertex_choices`
+/// vertices on an ellipse of semi-axes a_min … a_min + 0.1 and 0.03 … 0.09 m,
+/// at increasing angles.
+inline std::vector<Vector2d> randomEllipsePolygon(std::mt19937& rng, int vertex_choices, double a_min) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int m = 3 + static_cast<int>(vertex_choices * unit(rng)) % vertex_choices;
+  const double a = a_min + 0.1 * unit(rng), b = 0.03 + 0.06 * unit(rng);
+  std::vector<Vector2d> vertices;
+  for (int k = 0; k < m; ++k) {
+    const double t = 2 * M_PI * (k + 0.4 * unit(rng)) / m;
+    vertices.emplace_back(a * std::cos(t), b * std::sin(t));
+  }
+  return vertices;
+}
+
+/// The force points of a random contact: with probability `polygon_share` a
+/// randomEllipsePolygon's vertices (and `polygon` set to it), else one point
+/// at the contact's origin.
+inline std::vector<Vector3d> randomContactPoints(std::mt19937& rng, double polygon_share, int vertex_choices,
+                                                 double a_min, std::optional<ConvexPolygon>& polygon) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  if (!(unit(rng) < polygon_share)) return {Vector3d::Zero()};
+  const std::vector<Vector2d> vertices = randomEllipsePolygon(rng, vertex_choices, a_min);
+  polygon = ConvexPolygon(vertices);
+  std::vector<Vector3d> points;
+  for (const Vector2d& v : vertices) points.emplace_back(v.x(), v.y(), 0);
+  return points;
+}
+
 inline Vector3d randomConeForce(std::mt19937& rng, double mu, double fz_max, double margin = 0.9) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double fz = fz_max * u(rng);
