@@ -16,6 +16,7 @@ forcedist_layer_library(forcedist_framework framework
     src/active_set_polish.cpp
     src/polish.cpp
     src/polygon.cpp
+    src/term_hessian.cpp
     src/pose.cpp
     src/program.cpp
     src/registry.cpp

@@ -121,7 +121,7 @@ class CopMarginBinding final : public TermBinding {
 
  protected:
   // ρ1 ℓ Σ_e e(t_e), t_e = (r1 / w_e)(n_e · c − n_e · v_e), ℓ = fz + ε.
-  bool evalSurface(const Surface& b, const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian) const {
+  bool evalSurface(const Surface& b, const VectorXd& x, double& value, VectorXd* gradient, TermHessian* hessian) const {
     const double load = x[b.fz] + k_.load_epsilon;
     if (!(load > 0)) return false;
     const Vector2d c(x[b.cop_x], x[b.cop_y]);
@@ -146,7 +146,7 @@ class CopMarginBinding final : public TermBinding {
     return true;
   }
 
-  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian, TermWorkspace*) const override {
+  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, TermHessian* hessian, TermWorkspace*) const override {
     value = 0;
     if (gradient) gradient->setZero();
     if (hessian) hessian->setZero();

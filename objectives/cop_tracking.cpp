@@ -36,7 +36,7 @@ class CopTrackingBinding final : public TermBinding {
   void hessianPattern(HessianPattern& entries) const override { blocks_.addPattern(entries); }
 
  protected:
-  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian, TermWorkspace*) const override {
+  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, TermHessian* hessian, TermWorkspace*) const override {
     value = 0;
     if (gradient) gradient->setZero();
     if (hessian) hessian->setZero();

@@ -30,7 +30,7 @@ class ForceRateBinding final : public TermBinding {
   }
 
  protected:
-  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian,
+  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, TermHessian* hessian,
               TermWorkspace* workspace) const override {
     if (!workspace) return false;
     const VectorXd& previous = static_cast<const PreviousForces*>(workspace)->previous;

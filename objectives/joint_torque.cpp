@@ -66,7 +66,7 @@ class JointTorqueBinding final : public TermBinding {
   }
 
  protected:
-  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian,
+  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, TermHessian* hessian,
               TermWorkspace* workspace) const override {
     if (!workspace) return false;
     TorqueMap& w = *static_cast<TorqueMap*>(workspace);
@@ -74,7 +74,7 @@ class JointTorqueBinding final : public TermBinding {
     w.residual.noalias() += w.map * x;
     value = w.residual.squaredNorm();
     if (gradient) gradient->noalias() = 2.0 * w.map.transpose() * w.residual;
-    if (hessian) *hessian = w.hessian;
+    if (hessian) hessian->block(0, 0, local_size_, local_size_) = w.hessian;
     return std::isfinite(value);
   }
 

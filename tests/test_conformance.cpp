@@ -58,7 +58,7 @@ class BrokenBinding final : public TermBinding {
   }
 
  protected:
-  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian, TermWorkspace*) const override {
+  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, TermHessian* hessian, TermWorkspace*) const override {
     value = 0;
     if (gradient) gradient->setZero();
     if (hessian) hessian->setZero();
@@ -123,7 +123,7 @@ class TorqueReadingBinding final : public TermBinding {
   }
 
  protected:
-  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian,
+  bool doEval(const VectorXd& x, double& value, VectorXd* gradient, TermHessian* hessian,
               TermWorkspace* workspace) const override {
     if (!workspace) return false;
     const double tau0 = static_cast<const FirstTorque*>(workspace)->tau0;

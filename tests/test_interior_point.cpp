@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -140,6 +142,76 @@ TEST_P(AllocationFree, InfeasibleAndInvalidRowsAllocateNothingEither) {
   EXPECT_EQ(a, Status::infeasible);
   EXPECT_EQ(b, Status::invalid_input);
   EXPECT_EQ(allocations.load(), 0);
+}
+
+namespace {
+
+// N polygon contacts of `vertices` vertices each on a 1 m circle, the
+// per-contact terms ankle effort and force norm: the bytes asked of the heap
+// to load the stack, set up interior_point and solve one row, and that row.
+struct SetupMemory {
+  long bytes = 0;
+  Status status = Status::numerical_error;
+  double wrench_residual = 0;
+  size_t ankle_effort_blocks = 0;
+};
+
+SetupMemory setupMemory(int contacts, int vertices) {
+  std::ostringstream yaml;
+  yaml << "reference_point: [0, 0, 0]\ncontacts:\n";
+  for (int c = 0; c < contacts; ++c) {
+    const double at = 2 * M_PI * c / contacts;
+    yaml << "  - {name: c" << c << ", type: polygon, position: [" << std::cos(at) << ", " << std::sin(at)
+         << ", 0], friction: 0.7, effort_point: [0, 0, 0.08], vertices: [";
+    for (int v = 0; v < vertices; ++v) {
+      const double a = 2 * M_PI * v / vertices;
+      yaml << (v ? ", " : "") << "[" << 0.1 * std::cos(a) << ", " << 0.05 * std::sin(a) << "]";
+    }
+    yaml << "]}\n";
+  }
+  yaml << "objectives:\n  - {type: ankle_effort, weight: 1}\n  - {type: force_norm, weight: 1e-3}\n"
+       << "solver: {type: interior_point}\n";
+  Registries registries = test::builtinRegistries();
+  SetupMemory m;
+  allocated_bytes = 0;
+  counting = true;
+  {
+    Stack stack = test::stackFromYaml(yaml.str(), registries);
+    Solution s = makeSolution(*stack.program);
+    Wrench w;
+    w.force = Vector3d(20, -10, 700);
+    w.moment = Vector3d(5, -3, 1);
+    stack.program->setWrench(w);
+    m.status = solveInstance(*stack.program, *stack.solver, s);
+    counting = false;
+    m.wrench_residual = s.wrench_residual;
+    m.ankle_effort_blocks = stack.program->makeWorkspace().local_hessian[0].ranges().size();
+  }
+  counting = false;
+  m.bytes = allocated_bytes.load();
+  return m;
+}
+
+}  // namespace
+
+// A term over many contacts keeps one Hessian block per contact, and so does
+// the solver: setup memory grows linearly with the number of contacts, not
+// with the square of the variable count (32 contacts of 32 vertices: 3072
+// force variables, whose dense Hessian alone would be 75 MB per copy).
+TEST(InteriorPoint, SetupMemoryGrowsLinearlyWithTheNumberOfContacts) {
+  constexpr int kFew = 2, kMany = 32, kVertices = 32;
+  constexpr double kLinearAllowance = 1.5;  // fixed costs and vector growth
+  const SetupMemory few = setupMemory(kFew, kVertices), many = setupMemory(kMany, kVertices);
+  for (const SetupMemory* m : {&few, &many}) {
+    EXPECT_EQ(m->status, Status::optimal);
+    EXPECT_LT(m->wrench_residual, 1e-6);
+  }
+  EXPECT_EQ(few.ankle_effort_blocks, static_cast<size_t>(kFew));
+  EXPECT_EQ(many.ankle_effort_blocks, static_cast<size_t>(kMany));
+  const double ratio = static_cast<double>(many.bytes) / static_cast<double>(few.bytes);
+  std::printf("setup bytes: %d contacts %.2f MB, %d contacts %.2f MB (× %.1f for × %d contacts)\n", kFew,
+              static_cast<double>(few.bytes) / 1e6, kMany, static_cast<double>(many.bytes) / 1e6, ratio, kMany / kFew);
+  EXPECT_LT(ratio, kLinearAllowance * kMany / kFew);
 }
 
 TEST(InteriorPoint, WarmStartTakesFewerIterationsOnTheReachingMotion) {

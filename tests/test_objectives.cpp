@@ -350,7 +350,7 @@ TEST(CopMargin, DerivativesHoldDownToAnUnloadedContact) {
     EXPECT_GT(r.min_eigenvalue, -1e-12);
     double value = 0;
     VectorXd gradient(x.size());
-    MatrixXd hessian(x.size(), x.size());
+    TermHessian hessian = f.term().makeHessian();
     ASSERT_TRUE(f.term().eval(x, value, &gradient, &hessian));
     EXPECT_TRUE(std::isfinite(value) && gradient.allFinite() && hessian.allFinite());
   }
@@ -360,7 +360,7 @@ TEST(CopMargin, StaysFiniteFarFromTheOptimumAndFailsOnlyOnPulling) {
   MarginFixture f = marginProgram(marginParams());
   double value = 0;
   VectorXd gradient(28);
-  MatrixXd hessian(28, 28);
+  TermHessian hessian = f.term().makeHessian();
   // f_min = −10 kN and F_max = 1000 × L: the exponentials' continuation keeps it finite.
   VectorXd x = marginPoint({10, 10, 10, 10}, -1e4, 4e4);
   ASSERT_TRUE(f.term().eval(x, value, &gradient, &hessian));

@@ -72,13 +72,13 @@ solver: {type: ipopt}
   x << 3, -4, 100, 0.05, -0.02, 0.7, 1, 2, 30;
   double value = 0;
   VectorXd gradient(9);
-  MatrixXd hessian(9, 9);
+  TermHessian hessian = term.makeHessian();
   ASSERT_TRUE(term.eval(x, value, &gradient, &hessian));
   EXPECT_DOUBLE_EQ(value, 3 * 3 + 4 * 4 + 1 * 1 + 2 * 2);
   VectorXd expected_gradient(9);
   expected_gradient << 6, -8, 0, 0, 0, 0, 2, 4, 0;
   EXPECT_TRUE(gradient.isApprox(expected_gradient)) << gradient.transpose();
-  EXPECT_EQ(hessian.diagonal().transpose(), (VectorXd(9) << 2, 2, 0, 0, 0, 0, 2, 2, 0).finished().transpose());
+  EXPECT_EQ(hessian.toDense().diagonal().transpose(), (VectorXd(9) << 2, 2, 0, 0, 0, 0, 2, 2, 0).finished().transpose());
 }
 
 // The plugin picks contacts with the public helper the built-in terms use:

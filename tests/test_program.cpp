@@ -20,7 +20,7 @@ class PeakLoadBinding final : public TermBinding {
   }
 
  protected:
-  bool doEval(const VectorXd& x, double& value, VectorXd* g, MatrixXd* H, TermWorkspace*) const override {
+  bool doEval(const VectorXd& x, double& value, VectorXd* g, TermHessian* H, TermWorkspace*) const override {
     const double eps = 1e-6;
     value = x[peak_] * x[peak_] + eps * x.head(3 * forces_).squaredNorm();
     if (g) {
@@ -30,7 +30,7 @@ class PeakLoadBinding final : public TermBinding {
     }
     if (H) {
       H->setZero();
-      H->diagonal().head(3 * forces_).setConstant(2 * eps);
+      for (int i = 0; i < 3 * forces_; ++i) (*H)(i, i) = 2 * eps;
       (*H)(peak_, peak_) = 2;
     }
     return true;

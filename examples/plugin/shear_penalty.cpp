@@ -27,7 +27,7 @@ class ShearPenaltyBinding final : public forcedist::TermBinding {
   }
 
  protected:
-  bool doEval(const Eigen::VectorXd& x, double& value, Eigen::VectorXd* gradient, Eigen::MatrixXd* hessian,
+  bool doEval(const Eigen::VectorXd& x, double& value, Eigen::VectorXd* gradient, forcedist::TermHessian* hessian,
               forcedist::TermWorkspace* /*workspace*/) const override {
     value = 0;
     if (gradient) gradient->setZero();

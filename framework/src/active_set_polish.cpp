@@ -90,7 +90,7 @@ void ActiveSetPolish::setup(const Program& program, int max_unknowns, PolishSett
   pivots_.assign(static_cast<size_t>(storage), 0);
   row_unknown_.assign(program.inequalities().size(), -1);
   force_unknown_.assign(static_cast<size_t>(program.numForces()), -1);
-  workspace_ = program.makeWorkspace();
+  if (enabled_) workspace_ = program.makeWorkspace();  // (a disabled polish evaluates nothing)
   for (VectorXd* v : {&gradient_, &gradient_start_, &x_start_, &x_original_}) *v = VectorXd::Zero(n_);
   hessian_ = MatrixXd::Zero(enabled_ ? n_ : 0, enabled_ ? n_ : 0);
   hessian_rows_.assign(static_cast<size_t>(enabled_ ? n_ * n_ : 0), 0);

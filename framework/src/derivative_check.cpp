@@ -22,14 +22,17 @@ DerivativeReport checkDerivatives(const TermBinding& term, const VectorXd& x, co
   const Eigen::Index n = x.size();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   VectorXd g = VectorXd::Constant(n, nan);
-  MatrixXd H = MatrixXd::Constant(n, n, nan);
+  TermHessian blocks = term.makeHessian();
+  blocks.setConstant(nan);
   double value = nan;
-  if (!term.eval(x, value, &g, &H, workspace)) return report;
-  report.outputs_written = std::isfinite(value) && g.allFinite() && H.allFinite();
+  if (!term.eval(x, value, &g, &blocks, workspace)) return report;
+  report.outputs_written = std::isfinite(value) && g.allFinite() && blocks.allFinite();
   if (!report.outputs_written) return report;
+  const MatrixXd H = blocks.toDense();
 
   VectorXd g_fd(n), gp(n), gm(n);
-  MatrixXd H_fd(n, n), scratch(n, n);
+  MatrixXd H_fd(n, n);
+  TermHessian scratch = term.makeHessian();
   for (Eigen::Index i = 0; i < n; ++i) {
     const double h = steps[i];
     VectorXd xp = x, xm = x;

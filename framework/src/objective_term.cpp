@@ -63,12 +63,20 @@ std::shared_ptr<const TermBinding> ObjectiveTerm::bind(TermBinder& binder) const
   return binding;
 }
 
-bool TermBinding::eval(const VectorXd& x_local, double& value, VectorXd* gradient, MatrixXd* hessian,
+bool TermBinding::eval(const VectorXd& x_local, double& value, VectorXd* gradient, TermHessian* hessian,
                        TermWorkspace* workspace) const {
   if (local_size_ < 0 || x_local.size() != local_size_) return false;
   if (gradient && gradient->size() != local_size_) return false;
-  if (hessian && (hessian->rows() != local_size_ || hessian->cols() != local_size_)) return false;
-  return doEval(x_local, value, gradient, hessian, workspace);
+  if (hessian && hessian->localSize() != local_size_) return false;
+  if (hessian) hessian->wrote_outside_ = false;
+  if (!doEval(x_local, value, gradient, hessian, workspace)) return false;
+  return !(hessian && hessian->wroteOutside());
+}
+
+TermHessian TermBinding::makeHessian() const {
+  HessianPattern pattern;
+  hessianPattern(pattern);
+  return TermHessian(local_size_, pattern);
 }
 
 }  // namespace forcedist

@@ -348,11 +348,15 @@ void Program::updateTarget() {
 
 Program::Workspace Program::makeWorkspace() const {
   Workspace ws;
-  for (const auto& indices : term_indices_) {
-    const auto n = static_cast<Eigen::Index>(indices.size());
+  for (size_t k = 0; k < term_indices_.size(); ++k) {
+    const auto n = static_cast<Eigen::Index>(term_indices_[k].size());
     ws.local_x.emplace_back(VectorXd::Zero(n));
     ws.local_gradient.emplace_back(VectorXd::Zero(n));
-    ws.local_hessian.emplace_back(MatrixXd::Zero(n, n));
+    try {
+      ws.local_hessian.push_back(terms_[k].binding->makeHessian());
+    } catch (const std::out_of_range& e) {
+      throw std::invalid_argument("objective term '" + terms_[k].name + "': " + e.what());
+    }
   }
   for (const TermItem& item : terms_) ws.terms.push_back(item.binding->makeWorkspace());
   return ws;
@@ -366,7 +370,7 @@ void Program::refreshWorkspace(Workspace& ws) const noexcept {
 }
 
 bool Program::evalObjective(const VectorXd& x, Workspace& ws, double& value, VectorXd* gradient,
-                            MatrixXd* hessian) const {
+                            MatrixXd* hessian, bool term_hessians) const {
   value = 0;
   if (gradient) gradient->setZero();
   if (hessian) hessian->setZero();
@@ -377,17 +381,20 @@ bool Program::evalObjective(const VectorXd& x, Workspace& ws, double& value, Vec
     for (size_t i = 0; i < idx.size(); ++i) xl[i] = x[idx[i]];
     double term_value = 0;
     if (!terms_[k].binding->eval(xl, term_value, gradient ? &ws.local_gradient[k] : nullptr,
-                                 hessian ? &ws.local_hessian[k] : nullptr,
+                                 hessian || term_hessians ? &ws.local_hessian[k] : nullptr,
                                  k < ws.terms.size() ? ws.terms[k].get() : nullptr))
       return false;
     const double w = terms_[k].weight;
     value += w * term_value;
     if (gradient)
       for (size_t i = 0; i < idx.size(); ++i) (*gradient)[idx[i]] += w * ws.local_gradient[k][i];
-    if (hessian)
-      for (size_t i = 0; i < idx.size(); ++i)
-        for (size_t j = 0; j < idx.size(); ++j)
-          (*hessian)(idx[i], idx[j]) += w * ws.local_hessian[k](i, j);
+    if (hessian) {
+      const TermHessian& local = ws.local_hessian[k];
+      for (const TermHessian::Range& r : local.ranges())
+        for (int j = 0; j < r.size; ++j)
+          for (int i = 0; i < r.size; ++i)
+            (*hessian)(idx[r.offset + i], idx[r.offset + j]) += w * local.data()[r.storage + j * r.size + i];
+    }
   }
   return std::isfinite(value);
 }

@@ -51,6 +51,26 @@ void checkOn(const Program& program, const std::string& fixture, const Conforman
       x[i] = global[indices[i]];
       steps[i] = program.isLengthVariable(indices[i]) ? kLengthStep : kRelativeStep * std::max(1.0, std::abs(x[i]));
     }
+    {
+      // Every entry written must be declared: a write outside the pattern's
+      // blocks makes eval fail, an undeclared entry inside one is seen here.
+      double value = 0;
+      VectorXd gradient(x.size());
+      TermHessian hessian = term.makeHessian();
+      const bool evaluated = term.eval(x, value, &gradient, &hessian, term_workspace);
+      ++report.checks;
+      if (hessian.wroteOutside()) {
+        fail("has a Hessian entry outside its declared pattern", point, 0);
+        continue;
+      }
+      const MatrixXd dense = evaluated ? hessian.toDense() : MatrixXd();
+      for (int a = 0; a < dense.rows(); ++a)
+        for (int b = 0; b < dense.cols(); ++b)
+          if (dense(a, b) != 0.0 && !allowed[static_cast<size_t>(a) * static_cast<size_t>(x.size()) + static_cast<size_t>(b)]) {
+            fail("has a Hessian entry outside its declared pattern", point, static_cast<double>(a * x.size() + b));
+            a = b = static_cast<int>(x.size());  // one report per point
+          }
+    }
     const DerivativeReport r = checkDerivatives(term, x, steps, term_workspace);
     report.checks += 5;
     if (!r.evaluated) {
@@ -63,24 +83,12 @@ void checkOn(const Program& program, const std::string& fixture, const Conforman
     if (!(r.asymmetry < kAsymmetry)) fail("Hessian not symmetric", point, r.asymmetry);
     if (term.isConvex() && !(r.min_eigenvalue > -kNegativeCurvature))
       fail("says it is convex, but its Hessian has a negative eigenvalue", point, r.min_eigenvalue);
-    {
-      double value = 0;
-      VectorXd gradient(x.size());
-      MatrixXd hessian(x.size(), x.size());
-      term.eval(x, value, &gradient, &hessian, term_workspace);
-      ++report.checks;
-      for (int a = 0; a < x.size(); ++a)
-        for (int b = 0; b < x.size(); ++b)
-          if (hessian(a, b) != 0.0 && !allowed[static_cast<size_t>(a) * static_cast<size_t>(x.size()) + static_cast<size_t>(b)]) {
-            fail("has a Hessian entry outside its declared pattern", point, static_cast<double>(a * x.size() + b));
-            a = b = static_cast<int>(x.size());  // one report per point
-          }
-    }
     if (term.isQuadratic()) {
       double value = 0;
       VectorXd gradient(x.size());
-      MatrixXd hessian(x.size(), x.size());
-      term.eval(x, value, &gradient, &hessian, term_workspace);
+      TermHessian blocks = term.makeHessian();
+      term.eval(x, value, &gradient, &blocks, term_workspace);
+      const MatrixXd hessian = blocks.toDense();
       if (point == 0) first_hessian = hessian;
       const double change = (hessian - first_hessian).cwiseAbs().maxCoeff() /
                             std::max(1.0, first_hessian.cwiseAbs().maxCoeff());

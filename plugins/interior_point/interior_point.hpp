@@ -105,7 +105,7 @@ class InteriorPointSolver final : public Solver {
 
   // --- setup.cpp ---
   void buildBlocks(const Program& program);
-  void termPattern(const Program& program, int k, std::vector<bool>& pattern);
+  void termPattern(const Program& program, int k, TermBinding::HessianPattern& pattern);
   void buildConesAndRows(const Program& program);
   void sizeWorkspace();
   void setScaling(const Program& program);
@@ -191,7 +191,7 @@ class InteriorPointSolver final : public Solver {
   std::vector<ConeSlot> cones_;
   std::vector<InequalityRow> lin_;
   std::vector<LinearRow> eq_;                         ///< the terms' equality rows (global indices)
-  std::vector<std::vector<HessianEntry>> term_hessian_;  ///< per term
+  std::vector<TermHessianMap> term_hessian_;  ///< per term
   std::vector<MatrixXd> hessian_fixed_;               ///< the quadratic terms' part of hessian_ (constant)
   double hessian_reference_ = 1.0;  ///< max |∂²φ/∂x_i²|, original units, sets the objective scale
   Program::Workspace workspace_;

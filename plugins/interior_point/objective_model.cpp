@@ -37,10 +37,14 @@ bool InteriorPointSolver::evaluate(const Program& program, bool with_hessian) {
   return std::isfinite(objective_) && gradient_.allFinite();
 }
 
-// target_b += w × term k's local Hessian (in the workspace), over its structural non-zeros.
+// target_b += w × term k's local Hessian (in the workspace): its squares, then its other structural non-zeros.
 void InteriorPointSolver::addTermHessian(int k, double w, std::vector<MatrixXd>& target) const {
   const double* local = workspace_.local_hessian[k].data();
-  for (const HessianEntry& e : term_hessian_[k]) target[e.block](e.row, e.col) += w * local[e.local];
+  const TermHessianMap& map = term_hessian_[k];
+  for (const HessianSquare& q : map.squares)
+    target[q.block].block(q.position, q.position, q.size, q.size).noalias() +=
+        w * Eigen::Map<const MatrixXd>(local + q.storage, q.size, q.size);
+  for (const HessianEntry& e : map.entries) target[e.block](e.row, e.col) += w * local[e.local];
 }
 
 // A quadratic φ along a step α d_ (call before takeStep): its gradient and

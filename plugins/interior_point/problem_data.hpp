@@ -28,7 +28,19 @@ struct ConeSlot {
 
 /// One structural non-zero of a term's Hessian: where it goes in the blocks.
 struct HessianEntry {
-  int block, row, col, local;  ///< local: index into the term's column-major local Hessian
+  int block, row, col, local;  ///< local: index of the entry in the term's TermHessian::data()
+};
+
+/// A whole block of a term's Hessian (TermHessian::Range) whose variables are
+/// consecutive in one block of the Newton system: added as one square.
+struct HessianSquare {
+  int block, position, size, storage;  ///< storage: the range's TermHessian::Range::storage
+};
+
+/// Where a term's Hessian goes: its squares, and entry by entry whatever is not in one.
+struct TermHessianMap {
+  std::vector<HessianSquare> squares;
+  std::vector<HessianEntry> entries;
 };
 
 /// g_l · v for row l of G, with v indexed globally (vars: the row's block's variables).

@@ -62,43 +62,56 @@ void InteriorPointSolver::buildBlocks(const Program& program) {
   for (const LinearRow& row : program.inequalities())
     for (size_t k = 1; k < row.indices.size(); ++k) partition.join(row.indices[0], row.indices[k]);
   const auto& terms = program.terms();
-  std::vector<std::vector<bool>> pattern(terms.size());  // per term, L × L column-major
+  std::vector<TermBinding::HessianPattern> pattern(terms.size());
   for (size_t k = 0; k < terms.size(); ++k) {
     termPattern(program, static_cast<int>(k), pattern[k]);
     const std::vector<int>& indices = program.termIndices(static_cast<int>(k));
-    const int L = static_cast<int>(indices.size());
-    for (int b = 0; b < L; ++b)
-      for (int a = 0; a < L; ++a)
-        if (a != b && pattern[k][static_cast<size_t>(b) * L + a]) partition.join(indices[a], indices[b]);
+    for (const auto& [a, b] : pattern[k])
+      if (a != b) partition.join(indices[a], indices[b]);
   }
   kkt_.setup(partition.groups(), n_, m_);
 
   term_hessian_.assign(terms.size(), {});
   for (size_t k = 0; k < terms.size(); ++k) {
     const std::vector<int>& indices = program.termIndices(static_cast<int>(k));
-    const int L = static_cast<int>(indices.size());
-    for (int b = 0; b < L; ++b)
-      for (int a = 0; a < L; ++a)
-        if (pattern[k][static_cast<size_t>(b) * L + a] && kkt_.blockOf(indices[a]) == kkt_.blockOf(indices[b]))
-          term_hessian_[k].push_back({kkt_.blockOf(indices[a]), kkt_.positionOf(indices[a]),
-                                      kkt_.positionOf(indices[b]), b * L + a});
+    const TermHessian& local = workspace_.local_hessian[k];
+    std::vector<bool> square(local.ranges().size(), false);
+    for (size_t r = 0; r < local.ranges().size(); ++r) {
+      const TermHessian::Range& range = local.ranges()[r];
+      const int first = indices[static_cast<size_t>(range.offset)];
+      bool consecutive = true;
+      for (int i = 1; i < range.size && consecutive; ++i)
+        consecutive = indices[static_cast<size_t>(range.offset + i)] == first + i &&
+                      kkt_.blockOf(first + i) == kkt_.blockOf(first);
+      if (!consecutive) continue;
+      square[r] = true;
+      term_hessian_[k].squares.push_back({kkt_.blockOf(first), kkt_.positionOf(first), range.size, range.storage});
+    }
+    for (const auto& [a, b] : pattern[k]) {
+      const int ga = indices[a], gb = indices[b];
+      if (square[static_cast<size_t>(local.blockOf(a))] || kkt_.blockOf(ga) != kkt_.blockOf(gb)) continue;
+      term_hessian_[k].entries.push_back(
+          {kkt_.blockOf(ga), kkt_.positionOf(ga), kkt_.positionOf(gb), local.storageIndex(a, b)});
+    }
   }
 }
 
-// Term k's Hessian structure, L × L column-major and symmetric, as its
-// binding declares it.
-void InteriorPointSolver::termPattern(const Program& program, int k, std::vector<bool>& pattern) {
+// Term k's Hessian structure as its binding declares it: every (a, b) and
+// (b, a), once each, sorted.
+void InteriorPointSolver::termPattern(const Program& program, int k, TermBinding::HessianPattern& pattern) {
   const TermItem& term = program.terms()[static_cast<size_t>(k)];
   const int L = static_cast<int>(program.termIndices(k).size());
-  pattern.assign(static_cast<size_t>(L) * L, false);
   TermBinding::HessianPattern declared;
   term.binding->hessianPattern(declared);
+  pattern.clear();
   for (const auto& [a, b] : declared) {
     if (a < 0 || b < 0 || a >= L || b >= L)
       throw std::runtime_error("objective term '" + term.name + "' declares a Hessian entry outside its variables");
-    pattern[static_cast<size_t>(b) * L + a] = true;
-    pattern[static_cast<size_t>(a) * L + b] = true;
+    pattern.emplace_back(a, b);
+    pattern.emplace_back(b, a);
   }
+  std::sort(pattern.begin(), pattern.end());
+  pattern.erase(std::unique(pattern.begin(), pattern.end()), pattern.end());
 }
 
 // The cones, the inequality rows in block positions, the terms' equality

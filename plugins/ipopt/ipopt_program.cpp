@@ -4,6 +4,7 @@
 #include <IpIpoptData.hpp>
 #include <IpIteratesVector.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace forcedist::plugins {
@@ -47,18 +48,32 @@ IpoptProgram::IpoptProgram(const Program& program, Mode mode)
   for (const LinearRow* row : eq_rows_) nnz_jac_ += static_cast<int>(row->indices.size());
   for (const LinearRow* row : ineq_rows_) nnz_jac_ += static_cast<int>(row->indices.size());
 
-  hess_lookup_.assign(n_, std::vector<int>(n_, -1));
+  hess_by_row_.assign(static_cast<size_t>(n_), {});
   auto addEntry = [&](int r, int c) {
     if (r < c) std::swap(r, c);
-    if (hess_lookup_[r][c] >= 0) return;
-    hess_lookup_[r][c] = static_cast<int>(hess_rows_.size());
+    if (hessianIndex(r, c) >= 0) return;
+    std::vector<std::pair<int, int>>& row = hess_by_row_[static_cast<size_t>(r)];
+    row.insert(std::lower_bound(row.begin(), row.end(), std::make_pair(c, -1)),
+               {c, static_cast<int>(hess_rows_.size())});
     hess_rows_.push_back(r);
     hess_cols_.push_back(c);
   };
   if (optimize) {
-    for (size_t k = 0; k < program.terms().size(); ++k)
-      for (int r : program.termIndices(static_cast<int>(k)))
-        for (int c : program.termIndices(static_cast<int>(k))) addEntry(r, c);
+    // Each term's blocks (TermHessian): where each stored entry of the lower triangle goes.
+    term_targets_.resize(program.terms().size());
+    for (size_t k = 0; k < program.terms().size(); ++k) {
+      const std::vector<int>& idx = program.termIndices(static_cast<int>(k));
+      const TermHessian& local = workspace_.local_hessian[k];
+      term_targets_[k].assign(static_cast<size_t>(local.storageSize()), -1);
+      for (const TermHessian::Range& range : local.ranges())
+        for (int j = 0; j < range.size; ++j)
+          for (int i = 0; i < range.size; ++i) {
+            const int r = idx[static_cast<size_t>(range.offset + i)], c = idx[static_cast<size_t>(range.offset + j)];
+            if (r < c) continue;  // its mirror (j, i) is the lower-triangle entry
+            addEntry(r, c);
+            term_targets_[k][static_cast<size_t>(range.storage + j * range.size + i)] = hessianIndex(r, c);
+          }
+    }
   } else {
     for (int r = 0; r < n_; ++r)
       for (int c = 0; c <= r; ++c) addEntry(r, c);
@@ -76,7 +91,7 @@ IpoptProgram::IpoptProgram(const Program& program, Mode mode)
   z_lower = VectorXd::Zero(n_);
   x_full_ = VectorXd::Zero(program.numVariables());
   gradient_full_ = VectorXd::Zero(program.numVariables());
-  hessian_full_ = MatrixXd::Zero(program.numVariables(), program.numVariables());
+  if (!optimize) feasibility_hessian_ = MatrixXd::Zero(n_, n_);  // as dense as its structure
 }
 
 void IpoptProgram::prepare(double scale, const VectorXd* warm_x, const VectorXd* warm_lambda,
@@ -104,7 +119,7 @@ void IpoptProgram::prepare(double scale, const VectorXd* warm_x, const VectorXd*
 
 double IpoptProgram::startObjective() {
   double value = 0;
-  if (!evalObjective(start_x_.data(), &value, nullptr, nullptr)) return std::nan("");
+  if (!evalObjective(start_x_.data(), &value, nullptr, false)) return std::nan("");
   return value * scale_ * scale_;
 }
 
@@ -159,22 +174,20 @@ bool IpoptProgram::get_starting_point(Index n, bool init_x, Number* x0, bool ini
   return true;
 }
 
-bool IpoptProgram::evalObjective(const Number* xs, double* value, double* gradient,
-                                 MatrixXd* hessian) {
-  if (mode_ == Mode::feasibility) {
+bool IpoptProgram::evalObjective(const Number* xs, double* value, double* gradient, bool hessian) {
+  if (mode_ == Mode::feasibility) {  // (its Hessian AᵀA is constant: eval_h writes it)
     const Eigen::Map<const VectorXd> xf(xs, n_);
     const auto A = program_.wrenchMap().leftCols(n_);
     const Vector6d r = A * xf - program_.wrenchTarget() / scale_;
     if (value) *value = 0.5 * r.squaredNorm();
     if (gradient) Eigen::Map<VectorXd>(gradient, n_) = A.transpose() * r;
-    if (hessian) *hessian = A.transpose() * A;
     return true;
   }
   // φ̃(x̃) = φ(S x̃) / F² with S = diag(variableScale): ∇φ̃ = S ∇φ / F² and
   // ∇²φ̃ = S ∇²φ S / F² (= ∇φ / F and ∇²φ when every variable is a force).
   unscale(xs);
   double phi = 0;
-  if (!program_.evalObjective(x_full_, workspace_, phi, gradient ? &gradient_full_ : nullptr, hessian))
+  if (!program_.evalObjective(x_full_, workspace_, phi, gradient ? &gradient_full_ : nullptr, nullptr, hessian))
     return false;
   if (value) *value = phi / (scale_ * scale_);
   if (gradient)
@@ -187,11 +200,11 @@ void IpoptProgram::unscale(const Number* xs) {
 }
 
 bool IpoptProgram::eval_f(Index, const Number* xs, bool, Number& f) {
-  return evalObjective(xs, &f, nullptr, nullptr);
+  return evalObjective(xs, &f, nullptr, false);
 }
 
 bool IpoptProgram::eval_grad_f(Index, const Number* xs, bool, Number* grad) {
-  return evalObjective(xs, nullptr, grad, nullptr);
+  return evalObjective(xs, nullptr, grad, false);
 }
 
 bool IpoptProgram::eval_g(Index, const Number* xs, bool, Index, Number* g) {
@@ -270,12 +283,21 @@ bool IpoptProgram::eval_h(Index, const Number* xs, bool, Number obj_factor, Inde
     return true;
   }
   for (Index k = 0; k < nele; ++k) values[k] = 0.0;
-  MatrixXd& H = hessian_full_;
-  if (!evalObjective(xs, nullptr, nullptr, &H)) return false;
-  for (Index k = 0; k < nele; ++k) {
-    const int r = hess_rows_[k], c = hess_cols_[k];
-    values[k] = obj_factor * H(r, c) * ((variableScale(r) / scale_) * (variableScale(c) / scale_));
+  if (!evalObjective(xs, nullptr, nullptr, true)) return false;
+  if (mode_ == Mode::feasibility) {
+    const auto A = program_.wrenchMap().leftCols(n_);
+    feasibility_hessian_.noalias() = A.transpose() * A;
+    for (Index k = 0; k < nele; ++k) values[k] = obj_factor * feasibility_hessian_(hess_rows_[k], hess_cols_[k]);
+  } else {
+    for (size_t t = 0; t < term_targets_.size(); ++t) {
+      const double w = obj_factor * program_.terms()[t].weight;
+      const double* local = workspace_.local_hessian[t].data();
+      for (size_t e = 0; e < term_targets_[t].size(); ++e)
+        if (term_targets_[t][e] >= 0) values[term_targets_[t][e]] += w * local[e];
+    }
   }
+  for (Index k = 0; k < nele; ++k)
+    values[k] *= (variableScale(hess_rows_[k]) / scale_) * (variableScale(hess_cols_[k]) / scale_);
   if (num_wrench_)  // λ_r ∂²(w_r / F)/∂x̃_i∂x̃_j for w_r ∋ coefficient · x_i x_j
     for (const BilinearEntry& e : program_.bilinearWrench())
       values[hessianIndex(e.i, e.j)] += lambda_in[wrenchRow() + e.row] * e.coefficient * (e.i == e.j ? 2.0 : 1.0) *
@@ -338,7 +360,10 @@ Matrix3d IpoptProgram::coneHessian(const ForceBlock& force, const Vector3d& f) c
 }
 
 int IpoptProgram::hessianIndex(int row, int col) const {
-  return row >= col ? hess_lookup_[row][col] : hess_lookup_[col][row];
+  if (row < col) std::swap(row, col);
+  const std::vector<std::pair<int, int>>& entries = hess_by_row_[static_cast<size_t>(row)];
+  const auto at = std::lower_bound(entries.begin(), entries.end(), std::make_pair(col, -1));
+  return at != entries.end() && at->first == col ? at->second : -1;
 }
 
 bool IpoptProgram::intermediate_callback(Ipopt::AlgorithmMode mode, Index, Number, Number inf_pr,

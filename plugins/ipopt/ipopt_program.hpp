@@ -110,7 +110,8 @@ class IpoptProgram final : public Ipopt::TNLP {
  private:
   bool coneValue(const ForceBlock& force, const double* f, double& value) const;
   Matrix3d coneHessian(const ForceBlock& force, const Vector3d& f) const;
-  bool evalObjective(const Ipopt::Number* x, double* value, double* gradient, MatrixXd* hessian);
+  /// `hessian`: leave each term's Hessian blocks in workspace_ (eval_h scatters them).
+  bool evalObjective(const Ipopt::Number* x, double* value, double* gradient, bool hessian);
   int hessianIndex(int row, int col) const;
 
   const Program& program_;
@@ -129,11 +130,12 @@ class IpoptProgram final : public Ipopt::TNLP {
   int nnz_jac_ = 0;
   // Hessian: lower triangle, union of the terms' blocks and the cones' 3 × 3 blocks.
   std::vector<int> hess_rows_, hess_cols_;
-  std::vector<std::vector<int>> hess_lookup_;  // [row][col] → index or -1 (n is small)
+  std::vector<std::vector<std::pair<int, int>>> hess_by_row_;  // per row, (col, index) sorted by col
+  std::vector<std::vector<int>> term_targets_;  // per term, per TermHessian entry: its index, or -1 (upper triangle)
   Program::Workspace workspace_;
   void unscale(const Ipopt::Number* xs);  // x_full_ = physical x
   VectorXd x_full_, gradient_full_, x_ratio_;
-  MatrixXd hessian_full_;
+  MatrixXd feasibility_hessian_;  // AᵀA over the forces (the least-violation problem's Hessian)
   Matrix6Xd wrench_jacobian_;
 };
 

@@ -7,6 +7,7 @@
 
 #include "forcedist/contact_model.hpp"
 #include "forcedist/robot.hpp"
+#include "forcedist/term_hessian.hpp"
 #include "forcedist/types.hpp"
 
 namespace forcedist {
@@ -102,12 +103,13 @@ class TermBinding {
 
   int localSize() const { return local_size_; }
 
-  /// Value, gradient and Hessian (dense, localSize()²) at x_local, with the
-  /// workspace from makeWorkspace() (nullptr for a binding that has none).
-  /// Sizes are checked here once so terms stay short. Real-time path: no
-  /// allocation, no throw; returns false on a numerical failure (NaN, domain
-  /// error) or a missing workspace.
-  bool eval(const VectorXd& x_local, double& value, VectorXd* gradient, MatrixXd* hessian,
+  /// Value, gradient and Hessian at x_local, with the workspace from
+  /// makeWorkspace() (nullptr for a binding that has none). The Hessian is
+  /// stored in the blocks its pattern declares (makeHessian()). Sizes are
+  /// checked here once so terms stay short. Real-time path: no allocation, no
+  /// throw; returns false on a numerical failure (NaN, domain error), a
+  /// missing workspace, or a Hessian entry written outside the pattern's blocks.
+  bool eval(const VectorXd& x_local, double& value, VectorXd* gradient, TermHessian* hessian,
             TermWorkspace* workspace = nullptr) const;
 
   /// The Hessian's structural non-zeros, as (row, column) pairs of local
@@ -115,6 +117,8 @@ class TermBinding {
   /// non-zero. Solvers build their block structure from it; the conformance
   /// kit checks it against the Hessians it sees.
   virtual void hessianPattern(HessianPattern& entries) const = 0;
+  /// A Hessian laid out for hessianPattern(): what eval() writes (setup only).
+  TermHessian makeHessian() const;
   /// True when the Hessian does not depend on x or the instance (lets solvers cache it).
   virtual bool isQuadratic() const { return false; }
   /// False when the Hessian can be indefinite (only NLP solvers take it),
@@ -146,7 +150,9 @@ class TermBinding {
   virtual void updateWorkspace(const TermInstance& /*instance*/, TermWorkspace& /*workspace*/) const noexcept {}
 
  protected:
-  virtual bool doEval(const VectorXd& x_local, double& value, VectorXd* gradient, MatrixXd* hessian,
+  /// Writes value, gradient (when non-null, every entry) and Hessian (when
+  /// non-null: setZero() it, then write its declared entries in local indices).
+  virtual bool doEval(const VectorXd& x_local, double& value, VectorXd* gradient, TermHessian* hessian,
                       TermWorkspace* workspace) const = 0;
 
  private:

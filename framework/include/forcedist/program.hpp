@@ -206,7 +206,7 @@ class Program {
   /// local vectors and its binding's workspace. Each solver keeps its own.
   struct Workspace {
     std::vector<VectorXd> local_x, local_gradient;
-    std::vector<MatrixXd> local_hessian;
+    std::vector<TermHessian> local_hessian;  ///< per term, in its pattern's blocks (TermBinding::makeHessian)
     std::vector<std::unique_ptr<TermWorkspace>> terms;  ///< TermBinding::makeWorkspace, per term (may be null)
     std::uint64_t instance = ~std::uint64_t{0};           ///< instanceCount() the term workspaces were refreshed at
   };
@@ -215,9 +215,13 @@ class Program {
   /// since (TermBinding::updateWorkspace); evalObjective does it itself.
   void refreshWorkspace(Workspace& workspace) const noexcept;
   /// Weighted objective; gradient (n) and Hessian (n × n, full symmetric) when
-  /// non-null. Returns false when a term reports a numerical failure.
+  /// non-null. Returns false when a term reports a numerical failure. The
+  /// dense Hessian suits small programs (the polish, exports, tests); a
+  /// solver that keeps a sparse or blocked Hessian passes `term_hessians`
+  /// instead and reads each term's blocks from workspace.local_hessian
+  /// (weights not applied), through termIndices().
   bool evalObjective(const VectorXd& x, Workspace& workspace, double& value, VectorXd* gradient,
-                     MatrixXd* hessian) const;
+                     MatrixXd* hessian, bool term_hessians = false) const;
   /// Lets every term set its auxiliary variables in x for the forces in x
   /// (TermBinding::startAuxiliaries); forces are left as they are.
   void startAuxiliaries(VectorXd& x, Workspace& workspace) const;

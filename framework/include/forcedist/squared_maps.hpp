@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "forcedist/term_hessian.hpp"
 #include "forcedist/types.hpp"
 
 namespace forcedist {
@@ -32,9 +33,9 @@ class SquaredMaps {
 
   /// Adds the blocks' value; writes their parts of the gradient and Hessian
   /// (zeroed by the caller). Real-time path: no allocation.
-  void eval(const VectorXd& x, double& value, VectorXd* gradient, MatrixXd* hessian) const {
+  void eval(const VectorXd& x, double& value, VectorXd* gradient, TermHessian* hessian) const {
     for (const Block& b : blocks_) {
-      const auto n = b.G.cols();
+      const int n = static_cast<int>(b.G.cols());
       const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1> y = b.G * x.segment(b.offset, n);
       value += y.squaredNorm();
       if (gradient) gradient->segment(b.offset, n).noalias() = 2.0 * b.G.transpose() * y;
