@@ -9,6 +9,7 @@ forcedist_layer_library(forcedist_framework framework
     src/contact_switching.cpp
     src/derivative_check.cpp
     src/certificates.cpp
+    src/certificate_search.cpp
     src/objective_term.cpp
     src/params.cpp
     src/plugin_loader.cpp

@@ -18,11 +18,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <map>
 #include <random>
 #include <sstream>
 
+#include "forcedist/certificate_search.hpp"
 #include "forcedist/certificates.hpp"
 #include "test_support.hpp"
 
@@ -53,6 +55,9 @@ constexpr double kFarthestOriginReference = 1e4;
 /// seconds each: its certificate polishes every iterate);
 /// FORCEDIST_BATTERY_REFERENCE_EVERY overrides it.
 constexpr int kReferenceEvery = 1000;
+/// The shared certificate search alone on one problem in kSearchEvery
+/// (FORCEDIST_BATTERY_SEARCH_EVERY overrides it).
+constexpr int kSearchEvery = 10;
 
 int envInt(const char* name, int fallback) {
   const char* value = std::getenv(name);
@@ -412,3 +417,44 @@ TEST(NearBoundaryBattery, IpoptIsRightOrSaysSoAndAgreesWhereBothCertify) {
   report(runBattery(static_cast<uint32_t>(envInt("FORCEDIST_BATTERY_SEED", 1)), problems / every, every,
                     {"interior_point", "ipopt"}));
 }
+
+// The certificate search solveInstance shares among solvers, alone, on every
+// problem in kSearchEvery: it proves every infeasible one and never "proves"
+// a feasible one.
+TEST(NearBoundaryBattery, TheSharedCertificateSearchProvesEveryInfeasibleProblemAndNoFeasibleOne) {
+  const int problems = envInt("FORCEDIST_BATTERY_PROBLEMS", FORCEDIST_BATTERY_DEFAULT_PROBLEMS);
+  const int every = std::max(1, envInt("FORCEDIST_BATTERY_SEARCH_EVERY", kSearchEvery));
+  const uint32_t first = static_cast<uint32_t>(envInt("FORCEDIST_BATTERY_SEED", 1));
+  Registries registries = test::builtinRegistries();
+  int infeasible = 0, proven = 0, most_steps = 0;
+  std::vector<int> steps, fruitless_steps;
+  std::vector<double> fruitless_us;  // what a search costs a row it cannot prove
+  for (int i = 0; i < problems / every; ++i) {
+    const uint32_t seed = first + static_cast<uint32_t>(i) * static_cast<uint32_t>(every);
+    Case c = makeCase(seed, registries);
+    const auto start = std::chrono::steady_clock::now();
+    const CertificateSearchResult r = searchCertificate(*c.program);
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    if (c.feasible) {
+      fruitless_steps.push_back(r.steps);
+      fruitless_us.push_back(us);
+      EXPECT_FALSE(r.found) << "seed " << seed << " (" << c.construction << "): a feasible problem 'proven' infeasible";
+      continue;
+    }
+    ++infeasible;
+    steps.push_back(r.steps);
+    most_steps = std::max(most_steps, r.steps);
+    if (r.found && infeasibilityMargin(*c.program, r.certificate) > 0) ++proven;
+    else ADD_FAILURE() << "seed " << seed << " (" << c.construction << ", " << c.program->contacts().size()
+                       << " contacts, load " << c.load << " N, lever " << c.lever << " m): no certificate in "
+                       << r.steps << " steps";
+  }
+  auto median = [](auto v) { std::sort(v.begin(), v.end()); return v.empty() ? 0 : v[v.size() / 2]; };
+  auto largest = [](const auto& v) { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); };
+  std::cout << "shared certificate search: " << proven << " of " << infeasible << " infeasible proven, steps median "
+            << median(steps) << ", max " << most_steps << "; on " << fruitless_steps.size()
+            << " feasible: steps median " << median(fruitless_steps) << ", max " << largest(fruitless_steps)
+            << ", time median " << median(fruitless_us) << " us, max " << largest(fruitless_us) << " us\n";
+  EXPECT_EQ(proven, infeasible);
+}
+

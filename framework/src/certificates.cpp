@@ -92,9 +92,15 @@ KktResiduals kktResiduals(const Program& program, const Solution& s, Program::Wo
 namespace {
 
 /// infeasibilityMargin, with the contacts' normal-force bounds or without them
-/// (every contact then 0 ≤ Σ fz < ∞).
-double marginOf(const Program& program, const Vector6d& y, bool with_bounds) {
+/// (every contact then 0 ≤ Σ fz < ∞). With `supergradient`, also one of the
+/// margin at y; when the margin is −∞, one of the offending contact's
+/// cheapest cost instead (what the certificate search cuts with).
+double marginOf(const Program& program, const Vector6d& y, bool with_bounds, Vector6d* supergradient = nullptr) {
   double total = 0;
+  if (supergradient) {
+    supergradient->head<3>().setZero();
+    supergradient->tail<3>().setZero();
+  }
   for (size_t ci = 0; ci < program.contacts().size(); ++ci) {
     const ContactModel& contact = program.contacts()[ci];
     const Pose& pose = program.pose(static_cast<int>(ci));
@@ -102,18 +108,40 @@ double marginOf(const Program& program, const Vector6d& y, bool with_bounds) {
     // c_z − μ ||c_xy|| (a pyramid: c_z + min over its edges of c_xy · e), with
     // c = A_jᵀy = R_jᵀ (y_f + y_m × r_j); a contact's forces share one bound on Σ fz.
     double cheapest = std::numeric_limits<double>::infinity();
+    Vector3d cheapest_c = Vector3d::Zero(), cheapest_r = Vector3d::Zero();
     for (const Vector3d& point : contact.forcePoints()) {
       const Vector3d r = pose.toWorld(point) - program.momentPoint();
       const Vector3d c = pose.rotation.transpose() * (y.head<3>() + y.tail<3>().cross(r));
-      cheapest = std::min(cheapest, contact.frictionModel().cheapestPerUnitNormal(c, contact.friction()));
+      const double cost = contact.frictionModel().cheapestPerUnitNormal(c, contact.friction());
+      if (cost < cheapest) {
+        cheapest = cost;
+        cheapest_c = c;
+        cheapest_r = r;
+      }
     }
+    double load = 0;  // the normal force the infimum puts on this contact
+    bool bounded = true;
     if (cheapest >= 0)
-      total += with_bounds ? cheapest * contact.minNormalForce() : 0.0;
+      load = with_bounds ? contact.minNormalForce() : 0.0;
     else if (with_bounds && std::isfinite(contact.maxNormalForce()))
-      total += cheapest * contact.maxNormalForce();
+      load = contact.maxNormalForce();
     else
-      return -std::numeric_limits<double>::infinity();
+      bounded = false;
+    if (supergradient && (load > 0 || !bounded)) {
+      // d(c · g)/dy for c = Rᵀ(y_f + y_m × r): (R g, r × R g).
+      const Vector3d g = pose.rotation * contact.frictionModel().cheapestUnitForce(cheapest_c, contact.friction());
+      if (!bounded) {
+        supergradient->head<3>() = g;
+        supergradient->tail<3>() = cheapest_r.cross(g);
+        return -std::numeric_limits<double>::infinity();
+      }
+      supergradient->head<3>() += load * g;
+      supergradient->tail<3>() += load * cheapest_r.cross(g);
+    }
+    if (!bounded) return -std::numeric_limits<double>::infinity();
+    total += cheapest * load;
   }
+  if (supergradient) *supergradient -= program.wrenchTarget();
   return total - y.dot(program.wrenchTarget());
 }
 
@@ -155,6 +183,12 @@ double infeasibilityMargin(const Program& program, const Vector6d& y) {
   // y ≠ 0, so such a program has no certificate (every wrench is reachable).
   if (program.hasWrenchSlack()) return -std::numeric_limits<double>::infinity();
   return marginOf(program, y, true);
+}
+
+double infeasibilityMargin(const Program& program, const Vector6d& y, Vector6d& supergradient) {
+  supergradient.setZero();
+  if (program.hasWrenchSlack()) return -std::numeric_limits<double>::infinity();
+  return marginOf(program, y, true, &supergradient);
 }
 
 const char* infeasibilityCause(const Program& program, const Vector6d& y) {

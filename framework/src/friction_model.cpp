@@ -34,6 +34,27 @@ double FrictionModel::cheapestPerUnitNormal(const Vector3d& c, double mu) const 
   return c.z() + cheapest;
 }
 
+Vector3d FrictionModel::cheapestUnitForce(const Vector3d& c, double mu) const {
+  if (isCone()) {
+    const double r = c.head<2>().norm();
+    if (!(r > 0)) return Vector3d(-mu, 0, 1);
+    return Vector3d(-mu * c.x() / r, -mu * c.y() / r, 1);
+  }
+  const double radius = edgeReach() * mu;
+  double cheapest = std::numeric_limits<double>::infinity();
+  Vector3d edge(0, 0, 1);
+  for (int i = 0; i < facets; ++i) {
+    const double angle = 2 * M_PI * (i + 0.5) / facets;
+    const Vector3d e(radius * std::cos(angle), radius * std::sin(angle), 1);
+    const double cost = c.head<2>().dot(e.head<2>());
+    if (cost < cheapest) {
+      cheapest = cost;
+      edge = e;
+    }
+  }
+  return edge;
+}
+
 double FrictionModel::violation(const Vector3d& f, double mu) const {
   if (isCone()) return f.head<2>().norm() - mu * f.z();
   double worst = -std::numeric_limits<double>::infinity();

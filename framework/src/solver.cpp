@@ -1,5 +1,6 @@
 #include "forcedist/solver.hpp"
 
+#include "forcedist/certificate_search.hpp"
 #include "forcedist/certificates.hpp"
 #include "forcedist/robot_binding.hpp"
 
@@ -7,6 +8,22 @@
 #include <cmath>
 
 namespace forcedist {
+
+namespace {
+
+/// The shared certificate search runs where a solver ended without an answer
+/// and without a certificate (a time budget spent included: the search is
+/// bounded) — on Contact Vertices programs, whose admissible wrenches the
+/// closed-form margin describes exactly (a surface contact's moments come
+/// from its CoP variables, which the margin does not model).
+bool searchesCertificate(const Program& program, const Solution& solution) {
+  const Status s = solution.status;
+  const bool unanswered = s == Status::numerical_error || s == Status::max_iterations ||
+                          (s == Status::infeasible && !solution.has_certificate);
+  return unanswered && !program.hasContactExtras() && !program.hasWrenchSlack();
+}
+
+}  // namespace
 
 Status solveInstance(const Program& program, Solver& solver, Solution& solution) noexcept {
   solution.has_certificate = false;
@@ -37,6 +54,15 @@ Status solveInstance(const Program& program, Solver& solver, Solution& solution)
     // A solved status promises forces: whatever a solver did, it never carries NaN.
     solution.status = Status::numerical_error;
     solution.reason = "the solver's answer is not finite";
+  }
+  if (searchesCertificate(program, solution)) {
+    const CertificateSearchResult found = searchCertificate(program);
+    if (found.found) {
+      solution.status = Status::infeasible;
+      solution.certificate = found.certificate;
+      solution.has_certificate = true;
+      if (!solution.x.allFinite()) solution.x.setZero();
+    }
   }
   computeContactResults(program, solution);
   computeJointTorques(program, solution);

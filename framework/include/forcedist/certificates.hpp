@@ -40,6 +40,12 @@ void recoverMultipliers(const Program& program, Solution& solution, double force
 /// Term constraints are ignored (they only tie auxiliaries, always satisfiable).
 /// Allocates nothing.
 double infeasibilityMargin(const Program& program, const Vector6d& y);
+/// The same, and a supergradient of the margin at y (it is concave in y).
+/// Where the margin is −∞ (y asks a contact without an upper normal-force
+/// bound to pull), the supergradient of that contact's cheapest cost per
+/// unit normal force instead, which must rise for the margin to be finite.
+/// Zero for a program with a wrench slack. Allocates nothing.
+double infeasibilityMargin(const Program& program, const Vector6d& y, Vector6d& supergradient);
 
 /// A certificate y (force rows, then moment rows about Program::momentPoint(),
 /// as solvers give it and infeasibilityMargin takes it) re-expressed for

@@ -33,6 +33,10 @@ struct FrictionModel {
   /// for the cone, c_z + min over the pyramid's edges of c_xy · e for a
   /// pyramid. Negative: the direction c can be made as cheap as wanted.
   double cheapestPerUnitNormal(const Vector3d& c, double mu) const;
+  /// The admissible force with fz = 1 that attains it (c · g = the cheapest
+  /// cost): a supergradient of cheapestPerUnitNormal in c, which the shared
+  /// certificate search follows. For c_xy = 0 on the cone, any edge.
+  Vector3d cheapestUnitForce(const Vector3d& c, double mu) const;
   /// How far f lies outside the model (N; ≤ 0 inside): ||f_xy|| − μ fz for
   /// the cone, max_i n_i · f_xy − c μ fz for a pyramid.
   double violation(const Vector3d& f, double mu) const;
