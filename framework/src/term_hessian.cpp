@@ -29,7 +29,7 @@ TermHessian::TermHessian(int local_size, const Pattern& pattern) : local_size_(l
     ranges_.push_back(range);
   }
   scratch_size_ = kLargestFixedView;  // (a dynamic view outside the blocks is clipped to it)
-  data_.assign(static_cast<size_t>(storage_size_) + static_cast<size_t>(scratch_size_) * scratch_size_, 0.0);
+  data_.assign(static_cast<size_t>(storage_size_) + static_cast<size_t>(scratch_size_ * scratch_size_), 0.0);
 }
 
 int TermHessian::storageIndex(int i, int j) const {
