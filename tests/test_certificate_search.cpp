@@ -18,8 +18,12 @@ namespace {
 /// A solver that never answers: what a solver's failure looks like to solveInstance.
 class FailingSolver final : public Solver {
  public:
-  explicit FailingSolver(Status status) : status_(status) {}
-  SolverCapabilities capabilities() const override { return {}; }
+  explicit FailingSolver(Status status, bool real_time = false) : status_(status), real_time_(real_time) {}
+  SolverCapabilities capabilities() const override {
+    SolverCapabilities c;
+    c.real_time = real_time_;
+    return c;
+  }
 
  protected:
   void doSetup(const Program&) override {}
@@ -31,6 +35,7 @@ class FailingSolver final : public Solver {
 
  private:
   Status status_;
+  bool real_time_;
 };
 
 Stack twoFeet(Registries& registries, const std::string& extra_objective = "") {
@@ -76,6 +81,24 @@ TEST(CertificateSearch, ARowNoSolverAnsweredIsProvenInfeasibleWhenItIs) {
       EXPECT_TRUE(s.x.allFinite());
     }
   }
+}
+
+// A real-time solver's max_iterations is its budget running out (a
+// controller's time slice): the search does not extend it. Its failures are
+// still searched.
+TEST(CertificateSearch, ARealTimeSolversSpentBudgetIsNotExtended) {
+  Registries registries = test::builtinRegistries();
+  Stack stack = twoFeet(registries);
+  Program& program = *stack.program;
+  program.setWrench(standing(Vector3d(0, 0, -100)));
+  FailingSolver budgeted(Status::max_iterations, true), failing(Status::numerical_error, true);
+  budgeted.setup(program);
+  failing.setup(program);
+  Solution s = makeSolution(program);
+  EXPECT_EQ(solveInstance(program, budgeted, s), Status::max_iterations);
+  EXPECT_FALSE(s.has_certificate);
+  EXPECT_EQ(solveInstance(program, failing, s), Status::infeasible);
+  EXPECT_TRUE(s.has_certificate);
 }
 
 TEST(CertificateSearch, AFeasibleRowKeepsTheSolversStatus) {

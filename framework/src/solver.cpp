@@ -11,16 +11,18 @@ namespace forcedist {
 
 namespace {
 
-/// The shared certificate search runs where a solver ended without an answer
-/// and without a certificate (a time budget spent included: the search is
-/// bounded) — on Contact Vertices programs, whose admissible wrenches the
+/// The shared certificate search runs where a solver failed to answer and
+/// gave no certificate, and where a solver that is not real-time ran out of
+/// iterations; a real-time solver's max_iterations is its budget (a
+/// controller's time slice) running out, which the search must not extend.
+/// Only on Contact Vertices programs, whose admissible wrenches the
 /// closed-form margin describes exactly (a surface contact's moments come
 /// from its CoP variables, which the margin does not model).
-bool searchesCertificate(const Program& program, const Solution& solution) {
+bool searchesCertificate(const Program& program, const Solver& solver, const Solution& solution) {
   const Status s = solution.status;
-  const bool unanswered = s == Status::numerical_error || s == Status::max_iterations ||
-                          (s == Status::infeasible && !solution.has_certificate);
-  return unanswered && !program.hasContactExtras() && !program.hasWrenchSlack();
+  const bool failed = s == Status::numerical_error || (s == Status::infeasible && !solution.has_certificate);
+  const bool out_of_iterations = s == Status::max_iterations && !solver.capabilities().real_time;
+  return (failed || out_of_iterations) && !program.hasContactExtras() && !program.hasWrenchSlack();
 }
 
 }  // namespace
@@ -55,7 +57,7 @@ Status solveInstance(const Program& program, Solver& solver, Solution& solution)
     solution.status = Status::numerical_error;
     solution.reason = "the solver's answer is not finite";
   }
-  if (searchesCertificate(program, solution)) {
+  if (searchesCertificate(program, solver, solution)) {
     const CertificateSearchResult found = searchCertificate(program);
     if (found.found) {
       solution.status = Status::infeasible;
