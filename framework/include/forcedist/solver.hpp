@@ -74,9 +74,10 @@ constexpr double kLargestWrench = 1e30;
 
 /// The one entry point for an instance: checks the input, times the solver,
 /// searches for a certificate where the solver ended without an answer or
-/// one (searchCertificate: numerical_error, max_iterations, an unproven
-/// infeasible), post-processes the contacts, and words a certified
-/// infeasibility's reason (infeasibilityCause). `solver` must have been set up for `program`
+/// one (searchCertificate: numerical_error, an unproven infeasible, and
+/// max_iterations unless the solver is real_time, whose budget it is),
+/// post-processes the contacts, and words a certified infeasibility's
+/// reason (infeasibilityCause). `solver` must have been set up for `program`
 /// (otherwise: invalid_input, saying so). `solver.setup(program)` must have been called.
 Status solveInstance(const Program& program, Solver& solver, Solution& solution) noexcept;
 
