@@ -161,7 +161,7 @@ struct Limits {
 // What a solver promises follows from its capabilities: a real-time solver
 // certifies its answers tightly; a reference NLP solver, less so and slowly.
 Limits limitsFor(const SolverCapabilities& c) {
-  if (!c.real_time) return {1e-6, 0.0, 0.98, 60};  // measured: 1996 of 2000 optimal, 59 of 60 certified
+  if (!c.real_time) return {1e-6, 0.0, 0.98, 60};  // measured: 1996 of 2000 optimal, 60 of 60 certified
   return {};
 }
 
@@ -201,6 +201,12 @@ Wrench zmpWrench(double fz, const Vector2d& zmp, const Vector2d& shear = Vector2
 
 }  // namespace
 
+/// Margin problems a real-time solver is given (each compared with Ipopt's
+/// answer); fewer under the sanitizers, where Ipopt runs ~15× slower.
+#ifndef FORCEDIST_MARGIN_BATTERY_TRIALS
+#define FORCEDIST_MARGIN_BATTERY_TRIALS 660
+#endif
+
 // Paper §6 stacks: ankle effort + force norm + cop_margin with random rates
 // and weights on random contacts (1–4: Ipopt, the reference, is slow here). Every answer is feasible, the
 // auxiliaries are the minimum vertex / maximum edge forces, KKT holds, and the
@@ -211,7 +217,7 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
   const std::string solver = GetParam();
   const Limits limits = limitsFor(capabilitiesOf(registries, solver));
   allocations = 0;
-  const int trials = capabilitiesOf(registries, solver).real_time ? 660 : 60;
+  const int trials = capabilitiesOf(registries, solver).real_time ? FORCEDIST_MARGIN_BATTERY_TRIALS : 60;
   int optimal = 0, compared = 0, with_margin = 0;
   for (int trial = 0; trial < trials; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
