@@ -26,11 +26,14 @@ CertificateSearchResult searchCertificate(const Program& program, int max_steps)
       const Vector6d y = unscale.cwiseProduct(z);
       const double margin = infeasibilityMargin(program, y, supergradient);
       if (margin > threshold * y.norm()) {
-        result.found = true;
-        result.certificate = y.normalized();
-        result.margin = infeasibilityMargin(program, result.certificate);
-        if (result.margin > threshold) return result;
-        result.found = false;  // (rounding in the normalisation: go on)
+        const Vector6d unit = y.normalized();
+        const double unit_margin = infeasibilityMargin(program, unit);
+        if (unit_margin > threshold) {  // (else rounding in the normalisation: go on)
+          result.found = true;
+          result.certificate = unit;
+          result.margin = unit_margin;
+          return result;
+        }
       }
       // Keep the half where the margin can be larger (or become finite).
       a = -unscale.cwiseProduct(supergradient);
