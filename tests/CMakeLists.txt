@@ -52,9 +52,11 @@ forcedist_test(test_config)
 forcedist_test(test_wrench_series)
 forcedist_test(test_plugin_loader)
 forcedist_test(test_solver_battery)
-# Under the sanitizers the margin battery's 660 Ipopt comparisons outlast ctest's 1500 s: a quarter of them.
+# Under the sanitizers the margin battery's 660 Ipopt comparisons and Ipopt's 60 infeasible
+# problems each outlast ctest's 1500 s: a quarter and a third of them.
 if(FORCEDIST_SANITIZE)
-  target_compile_definitions(test_solver_battery PRIVATE FORCEDIST_MARGIN_BATTERY_TRIALS=165)
+  target_compile_definitions(test_solver_battery PRIVATE FORCEDIST_MARGIN_BATTERY_TRIALS=165
+                                                         FORCEDIST_REFERENCE_INFEASIBLE_PROBLEMS=20)
 endif()
 forcedist_test(test_near_boundary_battery)
 # Under the sanitizers (~10x slower) the battery's default is 10^4 problems.

@@ -145,6 +145,17 @@ solver: {type: )" + solver + "}\n", registries);
 
 class SolverBattery : public ::testing::TestWithParam<std::string> {};
 
+/// Margin problems a real-time solver is given (each compared with Ipopt's
+/// answer), and infeasible problems the reference is given (its
+/// infeasibility path retries): fewer under the sanitizers, where Ipopt runs
+/// 15–25× slower.
+#ifndef FORCEDIST_MARGIN_BATTERY_TRIALS
+#define FORCEDIST_MARGIN_BATTERY_TRIALS 660
+#endif
+#ifndef FORCEDIST_REFERENCE_INFEASIBLE_PROBLEMS
+#define FORCEDIST_REFERENCE_INFEASIBLE_PROBLEMS 60
+#endif
+
 // What each solver is held to: every `optimal` answer within the solver's
 // certify_tolerance (interior_point 1e-7, ipopt 1e-6) on the certificates.hpp measures,
 // and (interior_point) every one within 1e-8, which takes the active-set
@@ -161,7 +172,7 @@ struct Limits {
 // What a solver promises follows from its capabilities: a real-time solver
 // certifies its answers tightly; a reference NLP solver, less so and slowly.
 Limits limitsFor(const SolverCapabilities& c) {
-  if (!c.real_time) return {1e-6, 0.0, 0.98, 60};  // measured: 1996 of 2000 optimal, 60 of 60 certified
+  if (!c.real_time) return {1e-6, 0.0, 0.98, FORCEDIST_REFERENCE_INFEASIBLE_PROBLEMS};  // measured: 1996 of 2000 optimal, 60 of 60 certified
   return {};
 }
 
@@ -200,12 +211,6 @@ Wrench zmpWrench(double fz, const Vector2d& zmp, const Vector2d& shear = Vector2
 }
 
 }  // namespace
-
-/// Margin problems a real-time solver is given (each compared with Ipopt's
-/// answer); fewer under the sanitizers, where Ipopt runs ~15× slower.
-#ifndef FORCEDIST_MARGIN_BATTERY_TRIALS
-#define FORCEDIST_MARGIN_BATTERY_TRIALS 660
-#endif
 
 // Paper §6 stacks: ankle effort + force norm + cop_margin with random rates
 // and weights on random contacts (1–4: Ipopt, the reference, is slow here). Every answer is feasible, the
