@@ -11,7 +11,11 @@ foreach(kind NO_ENTRY WRONG_ABI THROWS DUPLICATE)
   target_link_libraries(forcedist_broken_${name} PRIVATE forcedist_framework)
 endforeach()
 
-# forcedist_test(name [PROPERTIES ...]): the properties go to every test of it.
+# forcedist_test(name [PROPERTIES ...] [LINKS_FASTDDS]): the properties go to
+# every test of it. LINKS_FASTDDS: under AddressSanitizer its processes do not
+# check new/delete sizes, which Debian's libfastrtps 2.9 mismatches on every
+# reader it deletes (StatisticsReaderImpl, inside the library); ASan cannot
+# suppress one library's findings of that kind.
 function(forcedist_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE forcedist_builtins GTest::gtest_main forcedist_warnings)
@@ -22,11 +26,14 @@ function(forcedist_test name)
     FORCEDIST_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:forcedist_shear_penalty>")
   add_dependencies(${name} forcedist forcedist_shear_penalty forcedist_broken_no_entry
                    forcedist_broken_wrong_abi forcedist_broken_throws forcedist_broken_duplicate)
-  cmake_parse_arguments(ARG "" "" "PROPERTIES" ${ARGN})
+  cmake_parse_arguments(ARG "LINKS_FASTDDS" "" "PROPERTIES" ${ARGN})
   set(properties ${ARG_PROPERTIES})
   if(FORCEDIST_SANITIZE)
     list(APPEND properties ENVIRONMENT
       "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/ubsan.supp")
+    if(ARG_LINKS_FASTDDS)
+      list(APPEND properties ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=set:new_delete_type_mismatch=0")
+    endif()
   endif()
   if(properties)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
@@ -70,6 +77,10 @@ forcedist_test(test_active_set_polish)
 target_include_directories(test_block_kkt PRIVATE ${PROJECT_SOURCE_DIR}/plugins/interior_point)
 forcedist_test(test_cop_margin_motion)
 forcedist_test(test_unique_optimum)
+# Under the sanitizers a quarter of the motion against Ipopt on the margins outlasts 1500 s.
+if(FORCEDIST_SANITIZE)
+  target_compile_definitions(test_unique_optimum PRIVATE FORCEDIST_UNIQUE_MARGIN_STRIDE=20)
+endif()
 forcedist_test(test_surface)
 forcedist_test(test_analytic)
 forcedist_test(test_cli)
@@ -81,11 +92,11 @@ add_dependencies(test_robot_stack forcedist_motions)
 forcedist_test(test_simulation)
 forcedist_test(test_robot_realtime)
 add_dependencies(test_robot_realtime forcedist_motions)
-forcedist_test(test_dds)
+forcedist_test(test_dds LINKS_FASTDDS)
 target_link_libraries(test_dds PRIVATE yaml-cpp)  # the broken-request corpus
 add_dependencies(test_dds forcedist_dds_controller)
-forcedist_test(test_dds_realtime)
-forcedist_test(test_dds_throughput PROPERTIES RUN_SERIAL TRUE)
+forcedist_test(test_dds_realtime LINKS_FASTDDS)
+forcedist_test(test_dds_throughput LINKS_FASTDDS PROPERTIES RUN_SERIAL TRUE)
 add_dependencies(test_dds_throughput forcedist_dds_controller)
 add_subdirectory(interop)
 if(TARGET forcedist_cyclone_client)
@@ -136,3 +147,11 @@ set_target_properties(forcedist_dds_roundtrip_bench PROPERTIES RUNTIME_OUTPUT_DI
 add_test(NAME Python.Bindings COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
 set_tests_properties(Python.Bindings PROPERTIES ENVIRONMENT
   "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FORCEDIST_SOURCE_DIR=${PROJECT_SOURCE_DIR};FORCEDIST_CLI=$<TARGET_FILE:forcedist>")
+# Under the sanitizers the interpreter must load their runtimes before the
+# module, and the interpreter's own never-freed objects are not this project's leaks.
+if(FORCEDIST_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE ubsan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set_tests_properties(Python.Bindings PROPERTIES ENVIRONMENT_MODIFICATION
+    "LD_PRELOAD=set:${asan_runtime} ${ubsan_runtime};ASAN_OPTIONS=set:detect_leaks=0")
+endif()

@@ -219,6 +219,13 @@ long peakMemoryKb(const std::string& args) {
   const std::string command = "exec " + std::string(FORCEDIST_CLI) + " " + args + " >/dev/null 2>&1";
   const pid_t pid = fork();
   if (pid == 0) {
+#if defined(__SANITIZE_ADDRESS__)
+    // ASan holds freed blocks in a quarantine (256 MB by default) instead of
+    // reusing them, which is what a longer series would show as growth.
+    const char* options = std::getenv("ASAN_OPTIONS");
+    const std::string asan = (options ? std::string(options) + ":" : std::string()) + "quarantine_size_mb=0";
+    setenv("ASAN_OPTIONS", asan.c_str(), 1);
+#endif
     execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }

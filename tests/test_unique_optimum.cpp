@@ -13,6 +13,11 @@
 
 using namespace forcedist;
 
+// Every how many reaching rows the margin stack is compared with Ipopt (tests/CMakeLists.txt).
+#ifndef FORCEDIST_UNIQUE_MARGIN_STRIDE
+#define FORCEDIST_UNIQUE_MARGIN_STRIDE 4
+#endif
+
 namespace {
 
 /// The CoP of every contact, row after row (contact-major within a row).
@@ -115,8 +120,9 @@ TEST(UniqueOptimum, InteriorPointAndIpoptReturnTheSameCopsOnEveryReachingRow) {
 
 TEST(UniqueOptimum, WithTheCopMarginsTooOnEveryFourthRow) {
   // (Ipopt takes ~40 ms a row on the margins, so the test solves a quarter of
-  // the motion; docs/config.md gives the command for every row.)
-  constexpr int kStride = 4;
+  // the motion, a twentieth under the sanitizers; docs/config.md gives the
+  // command for every row.)
+  constexpr int kStride = FORCEDIST_UNIQUE_MARGIN_STRIDE;
   std::vector<Wrench> rows;
   const std::vector<Wrench> all = reachingWrenches();
   for (size_t k = 0; k < all.size(); k += kStride) rows.push_back(all[k]);
