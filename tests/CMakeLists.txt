@@ -14,8 +14,9 @@ endforeach()
 # forcedist_test(name [PROPERTIES ...] [LINKS_FASTDDS]): the properties go to
 # every test of it. LINKS_FASTDDS: under AddressSanitizer its processes do not
 # check new/delete sizes, which Debian's libfastrtps 2.9 mismatches on every
-# reader it deletes (StatisticsReaderImpl, inside the library); ASan cannot
-# suppress one library's findings of that kind.
+# reader it deletes (StatisticsReaderImpl, inside the library; ASan cannot
+# suppress one library's findings of that kind). (Its security plugins'
+# leaks: framework/cli/sanitizer_defaults.cpp.)
 function(forcedist_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE forcedist_builtins GTest::gtest_main forcedist_warnings)

@@ -18,6 +18,12 @@
 using namespace forcedist;
 
 TEST(DdsThroughput, TenKilohertzForTenSecondsOverSharedMemoryLosesNothing) {
+#if defined(__SANITIZE_ADDRESS__)
+  // A rate test: an instrumented build (~10x slower) cannot keep 10 kHz, and
+  // under it the controller's shutdown deadlocked inside Fast DDS 2.9
+  // (DataWriter deletion waiting in RTPSWriter::release_change).
+  GTEST_SKIP() << "10 kHz throughput is measured in an uninstrumented build";
+#endif
   forcedist::transports::DdsSettings s = test::isolated("throughput");
   s.transport = forcedist::transports::DdsTransport::shared_memory;
   test::Node node(test::sourcePath("examples/stacks/double_support.yaml"), s);

@@ -5,6 +5,9 @@ target_link_libraries(forcedist_builtins PUBLIC forcedist_contacts forcedist_obj
   PRIVATE forcedist_warnings)
 
 add_executable(forcedist main.cpp compare.cpp conformance.cpp cop_plot.cpp export.cpp series_input.cpp simulate.cpp serve.cpp solve_many.cpp)
+if(FORCEDIST_SANITIZE)
+  target_sources(forcedist PRIVATE sanitizer_defaults.cpp)
+endif()
 target_link_libraries(forcedist PRIVATE forcedist_builtins forcedist_testing CLI11::CLI11 forcedist_warnings)
 set_target_properties(forcedist PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin
