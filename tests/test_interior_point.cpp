@@ -272,7 +272,9 @@ TEST(InteriorPoint, BudgetsStopTheSolveWithAStatusAndTheNextSolveRecovers) {
     EXPECT_TRUE(status == Status::max_iterations || status == Status::suboptimal) << toString(status);
     EXPECT_NE(std::string(s.reason), "");
     EXPECT_TRUE(s.x.allFinite());
-    EXPECT_LE(s.iterations, 1);
+    // max_iterations bounds each attempt: from a cold start, the central one
+    // and CVXOPT's after it; time_budget_us the whole solve.
+    EXPECT_LE(s.iterations, 2);
   }
   Stack stack = reachingStack(registries, "solver: {type: interior_point}");
   Solution s = makeSolution(*stack.program);
@@ -314,7 +316,7 @@ TEST(InteriorPoint, ColdRowsAtTheFrictionLimitEndCertifiedOrFeasible) {
       EXPECT_LT(f.head<2>().norm() - force.friction * f.z(), 1e-6) << "row " << k;
     }
   }
-  // Measured: 1903 optimal, 97 suboptimal (docs/formulation.md, "Degenerate
+  // Measured: 1905 optimal, 95 suboptimal (docs/formulation.md, "Degenerate
   // optima"); a cold attempt that breaks down starts again centred.
   EXPECT_GE(statuses[Status::optimal], 1850);
   EXPECT_EQ(statuses[Status::numerical_error], 0);

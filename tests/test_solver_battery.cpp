@@ -194,6 +194,17 @@ Status solveCounted(const Program& program, Solver& solver, Solution& s) {
   return status;
 }
 
+// What the default tolerance (1e-8, the wrench rows held to a tenth of it)
+// promises Solution::wrench_residual: the solver measures the wrench rows
+// relative to the larger of the load and the target's largest entry, moments
+// in N·m per unit of force scale, where wrench_residual reads moments per
+// lever (up to 1 / lever × the solver's figure when the lever is under 1 m).
+double wrenchResidualLimit(const Program& program) {
+  constexpr double kWrenchRows = 1e-9, kRounding = 1.01;
+  const double rows = std::max(program.unitForce(), program.wrenchTarget().cwiseAbs().maxCoeff()) / program.forceScale();
+  return kRounding * kWrenchRows * std::max(1.0, rows) * std::max(1.0, 1.0 / program.lever());
+}
+
 // Every inequality row (normal-force bounds, the terms' rows) holds at x, to 1e-9 of the load.
 void expectInequalitiesHold(const Program& program, const VectorXd& x, double load) {
   for (const LinearRow& row : program.inequalities()) {
@@ -270,7 +281,7 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
     double exact_objective = 0;
     ASSERT_TRUE(p.program->evalObjective(exact, ws, exact_objective, nullptr, nullptr));
     EXPECT_LE(s.objective - exact_objective, 10 * limits.kkt * std::max(1.0, std::abs(s.objective)));
-    EXPECT_LE(s.wrench_residual, 1e-9);
+    EXPECT_LE(s.wrench_residual, wrenchResidualLimit(*p.program));
     expectInequalitiesHold(*p.program, s.x, load);
     if (solver != kReference) {
       // (Ipopt crawls on some of these exponentials: capped, and skipped when uncertified.)
@@ -289,8 +300,10 @@ TEST_P(SolverBattery, RandomMarginProblemsAreOptimalAndAgreeWithIpopt) {
   // cold start again, where three crawled out of iterations, and two cold
   // stalls were not retried from phase 1's forces.)
   EXPECT_GE(optimal, (capabilitiesOf(registries, solver).real_time ? 1.0 : 0.9) * with_margin);
+  // Ipopt certifies enough of them to compare 500 of the default 660 trials
+  // (fewer trials under the sanitizers: the same share).
   if (solver != kReference) {
-    EXPECT_GE(compared, 500);
+    EXPECT_GE(compared, 500 * trials / 660);
   }
   RecordProperty("margin_problems", with_margin);
   RecordProperty("optimal", optimal);
@@ -325,7 +338,7 @@ TEST_P(SolverBattery, RandomFeasibleProblemsAreOptimalAndAgreeWithIpopt) {
     EXPECT_LE(kkt.max(), limits.kkt) << "primal " << kkt.primal << " cone " << kkt.cone << " stationarity "
                                << kkt.stationarity << " dual " << kkt.dual_feasibility << " complementarity "
                                << kkt.complementarity;
-    EXPECT_LE(s.wrench_residual, 1e-9);
+    EXPECT_LE(s.wrench_residual, wrenchResidualLimit(*p.program));
     const double load = std::max(1.0, p.program->wrenchTarget().head<3>().norm());
     for (const ForceBlock& f : p.program->forces()) {
       const Vector3d force = s.x.segment<3>(f.offset);

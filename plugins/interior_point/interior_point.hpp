@@ -61,7 +61,8 @@ enum class Outcome {
 enum class Attempt {
   none,     ///< before the first, and after the last
   warm,     ///< from the previous instance's answer
-  cold,     ///< from CVXOPT's starting point
+  cold,     ///< a quadratic φ's from its central start, others' from CVXOPT's starting point
+  cvxopt,   ///< after a quadratic φ's cold attempt stopped short: from CVXOPT's starting point
   phase1,   ///< the least-violation problem: certifies infeasibility, else gives balanced forces
   restart,  ///< cold again, from phase 1's forces where φ is not quadratic
   centred,  ///< after a cold attempt broke down: cold again, every force pushed inside its cone
@@ -130,8 +131,9 @@ class InteriorPointSolver final : public Solver {
   double coneViolation() const;
 
   // --- newton_system.cpp ---
-  bool computeScalings(bool identity_scaling);
-  bool assembleAndFactor(bool identity_scaling);
+  /// identity_scaling: W = I / √identity_weight (a start's ½ w ||G x − h||² term).
+  bool computeScalings(bool identity_scaling, double identity_weight = 1.0);
+  bool assembleAndFactor(bool identity_scaling, double identity_weight = 1.0);
   void newtonDirection(const Residuals& r, PrimalDual& d);
   void stationarityOf(const Residuals& r, const PrimalDual& d, VectorXd& out);
 
@@ -147,6 +149,8 @@ class InteriorPointSolver final : public Solver {
 
   // --- starting_points.cpp ---
   void coldStart(const Program& program, const VectorXd* forces = nullptr, bool inside_cones = false);
+  bool solveFromOrigin(const Program& program, double weight, bool curvature_only);
+  bool centralStart(const Program& program);
   void warmStart();
   void forcesFromSlacks();
   void pushInsidePyramids(const Program& program);
@@ -233,6 +237,8 @@ class InteriorPointSolver final : public Solver {
   // Infeasibility.
   Vector6d certificate_ = Vector6d::Zero();
   VectorXd phase1_x_;  ///< phase 1's answer (scaled), for the restart after it
+
+  bool central_start_ = false;  ///< this solve's cold attempt started from centralStart
 
   // Active-set polish: the shared one's dense system, sized at setup.
   ActiveSetPolish polish_;

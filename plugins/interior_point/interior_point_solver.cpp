@@ -54,9 +54,12 @@ void InteriorPointSolver::doSolve(const Program& program, Solution& solution) no
 // against a boundary can stall where a cold one does not); phase 1 when the
 // cold attempt looks infeasible, or stalls on a non-quadratic φ (where
 // complementarity can run ahead of the multipliers); and, when phase 1
-// certifies nothing, a restart that may not bail out again. A cold attempt
-// whose Newton system broke down (a degenerate optimum, every force of a
-// contact on its cone) starts once more from forces inside their cones.
+// certifies nothing, a restart that may not bail out again. A quadratic φ's
+// cold attempt starts near the central path (centralStart); when it does not
+// end optimal, infeasible or looking infeasible, CVXOPT's start is tried, and
+// the rules above then apply to that attempt. A cold attempt whose Newton
+// system broke down (a degenerate optimum, every force of a contact on its
+// cone) starts once more from forces inside their cones.
 Attempt InteriorPointSolver::nextAttempt(Attempt finished, Outcome outcome) const {
   switch (finished) {
     case Attempt::none:
@@ -66,6 +69,11 @@ Attempt InteriorPointSolver::nextAttempt(Attempt finished, Outcome outcome) cons
                  ? Attempt::none
                  : Attempt::cold;
     case Attempt::cold:
+      if (central_start_ &&
+          (outcome == Outcome::max_iterations || outcome == Outcome::stalled || outcome == Outcome::numerical_error))
+        return Attempt::cvxopt;
+      [[fallthrough]];
+    case Attempt::cvxopt:
       if (outcome == Outcome::numerical_error) return Attempt::centred;
       return outcome == Outcome::looks_infeasible ||
                      (objective_model_->stallGoesToPhaseOne() && outcome == Outcome::stalled)
@@ -109,6 +117,10 @@ Outcome InteriorPointSolver::runAttempt(Attempt attempt, const Program& program,
       coldStart(program, nullptr, true);
       return iterate(program, iterations, start, rules);
     case Attempt::cold:
+      central_start_ = objective_model_->centralStart() && centralStart(program);
+      if (central_start_) return iterate(program, iterations, start, rules);
+      break;
+    case Attempt::cvxopt:
     case Attempt::none:
       break;
   }
@@ -180,7 +192,7 @@ SolverPlugin interiorPointSolverPlugin() {
       positiveNumber("certify_tolerance", defaults.certify_tolerance,
                      "largest relative KKT residual reported optimal when rounding stops progress earlier"),
       [&] {
-        ParamSpec p = intParam("max_iterations", defaults.max_iterations, "iterations per attempt (warm, then cold)");
+        ParamSpec p = intParam("max_iterations", defaults.max_iterations, "iterations per attempt (warm; cold; cold again from CVXOPT's start when the first cold attempt ends short)");
         p.min = 1;
         return p;
       }(),

@@ -10,13 +10,14 @@ namespace forcedist::plugins::interior_point {
 // The cones' NT scalings (identity at the cold start) and, per row, z/s and
 // the reciprocals that the iteration's two or three directions and step
 // lengths share.
-bool InteriorPointSolver::computeScalings(bool identity_scaling) {
+bool InteriorPointSolver::computeScalings(bool identity_scaling, double identity_weight) {
+  const double root_weight = std::sqrt(identity_weight);
   for (int j = 0; j < num_cones_; ++j) {
     soc::Scaling& sc = scaling_[j];
     if (identity_scaling) {
-      sc.W.setIdentity();
-      sc.W_inv.setIdentity();
-      sc.W_inv2.setIdentity();
+      sc.W = Matrix3d::Identity() / root_weight;
+      sc.W_inv = Matrix3d::Identity() * root_weight;
+      sc.W_inv2 = Matrix3d::Identity() * identity_weight;
       sc.lambda = Vector3d(1, 0, 0);
     } else {
       const auto s = it_.s_cone.segment<3>(3 * j), z = it_.z_cone.segment<3>(3 * j);
@@ -27,7 +28,8 @@ bool InteriorPointSolver::computeScalings(bool identity_scaling) {
     }
   }
   for (int l = 0; l < num_lin_; ++l) {
-    const double s = identity_scaling ? 1.0 : it_.s_lin[l], z = identity_scaling ? 1.0 : it_.z_lin[l];
+    const double s = identity_scaling ? 1.0 / root_weight : it_.s_lin[l],
+                 z = identity_scaling ? root_weight : it_.z_lin[l];
     lambda_lin_[l] = identity_scaling ? 1.0 : std::sqrt(s * z);
     inv_s_lin_[l] = 1.0 / s;
     inv_z_lin_[l] = 1.0 / z;
@@ -37,8 +39,8 @@ bool InteriorPointSolver::computeScalings(bool identity_scaling) {
 }
 
 // K_b assembled and factored, with the smallest regularisation that factors.
-bool InteriorPointSolver::assembleAndFactor(bool identity_scaling) {
-  if (!computeScalings(identity_scaling)) return false;
+bool InteriorPointSolver::assembleAndFactor(bool identity_scaling, double identity_weight) {
+  if (!computeScalings(identity_scaling, identity_weight)) return false;
   const double hessian_scale = model_->hasObjective() ? c_ * F_ * F_ : 0.0;
   for (double reg : tuning::kRegularizations) {
     for (int bi = 0; bi < kkt_.numBlocks(); ++bi) {

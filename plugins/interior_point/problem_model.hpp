@@ -53,6 +53,9 @@ struct ProblemModel {
   // Where an attempt starts (starting_points.cpp).
   /// Start from φ's curvature alone and with the forces inside their cones.
   bool startsInsideCones() const { return stack_objective && !quadratic; }
+  /// A cold start from φ's equality-constrained minimiser put on the central
+  /// path (a constant Hessian: the minimiser is one solve).
+  bool centralStart() const { return stack_objective && quadratic; }
 };
 
 inline constexpr ProblemModel kQuadraticObjective{true, true};

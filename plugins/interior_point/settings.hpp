@@ -69,6 +69,20 @@ constexpr double kArmijo = 0.01;
 constexpr double kStartPush = 1e-2;
 /// The smallest inequality slack of a non-quadratic cold start.
 constexpr double kStartRowSlack = 1e-3;
+/// A quadratic φ's cold start (centralStart): the weight of ½||G x − h||²
+/// beside φ (small: the start is nearly φ's equality-constrained minimiser,
+/// the term only fixes the forces φ leaves free), how far inside its cone
+/// each force is then pushed (this share of the load, split between the
+/// cones), and the central path's μ it starts on: with both, a force pushed
+/// to its boundary starts with a multiplier of about φ's gradient (~1 in
+/// scaled units). Measured on the reaching motion: 1e-3 … 1e-1 for the
+/// weight and push change little; μ = 1e-4 or 1e-2 cost more iterations.
+constexpr double kCentralStartWeight = 1e-2, kCentralStartPush = 1e-2, kCentralStartBarrier = 1e-3;
+/// The central start is not used when its forces must be pushed by more than
+/// this share of the load in all to enter their cones: on the near-boundary
+/// battery such starts (shear at the friction limit) crawl to max_iterations
+/// where CVXOPT's start converges.
+constexpr double kCentralStartLargestPush = 0.2;
 /// CVXOPT's start: s or z already inside when they leave their cones by at most this.
 constexpr double kStartInsideSlack = 1e-8;
 /// A warm start pushes each side of a pair inside by up to warm_margin, less

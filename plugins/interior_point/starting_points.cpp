@@ -1,5 +1,6 @@
-// Where an attempt starts: CVXOPT's cold start (with a non-quadratic φ, forces
-// pushed inside their cones), or the previous instance's answer, pushed inside.
+// Where an attempt starts: a quadratic φ's cold start near the central path,
+// CVXOPT's (with a non-quadratic φ, forces pushed inside their cones), or the
+// previous instance's answer, pushed inside.
 #include <algorithm>
 
 #include "forcedist/friction_model.hpp"
@@ -11,25 +12,28 @@ namespace forcedist::plugins::interior_point {
 // s and z are then shifted into the cones by a common multiple of e. A
 // non-quadratic φ starts from `forces` instead when given (scaled units), and
 // pushes the forces inside their cones, as any φ does with `inside_cones`.
-void InteriorPointSolver::coldStart(const Program& program, const VectorXd* forces, bool inside_cones) {
-  const bool inside = inside_cones || model_->startsInsideCones();
-  it_.x.setZero();
-  it_.y.setZero();
-  it_.s_lin.setZero();
-  it_.z_lin.setZero();
-  it_.s_cone.setZero();
-  it_.z_cone.setZero();
+// The direction from the origin with W = I / √weight, into d_ and it_'s x
+// and y: x minimises φ's model plus ½ weight ||G x − h||² on A x = b (φ's
+// curvature alone with `curvature_only`).
+bool InteriorPointSolver::solveFromOrigin(const Program& program, double weight, bool curvature_only) {
+  it_.setZero();
   evaluate(program, model_->evaluatesHessian());
   computeResiduals();  // r_lin = −h, r_cone = 0, r_y = −b
-  // A non-quadratic φ's gradient at 0 says little about φ near the answer
-  // (cop_margin's is all penalty): start from its curvature alone.
-  if (inside) res_.x.setZero();
+  if (curvature_only) res_.x.setZero();
   res_.c_lin.setZero();
   res_.c_cone.setZero();
-  if (!assembleAndFactor(true)) return;
+  if (!assembleAndFactor(true, weight)) return false;
   newtonDirection(res_, d_);
   it_.x = d_.x;
   it_.y = d_.y;
+  return true;
+}
+
+void InteriorPointSolver::coldStart(const Program& program, const VectorXd* forces, bool inside_cones) {
+  const bool inside = inside_cones || model_->startsInsideCones();
+  // A non-quadratic φ's gradient at 0 says little about φ near the answer
+  // (cop_margin's is all penalty): start from its curvature alone.
+  if (!solveFromOrigin(program, 1.0, inside)) return;
   double ts = 0, tz = 0;
   largestExcursion(d_, ts, tz);
   const double shift_s = ts >= -tuning::kStartInsideSlack ? 1.0 + ts : 0.0;
@@ -64,6 +68,42 @@ void InteriorPointSolver::coldStart(const Program& program, const VectorXd* forc
       it_.s_lin[l] =
           std::max(h_[l] - rowTimes(lin_[l], kkt_.block(lin_[l].block).vars, it_.x), tuning::kStartRowSlack);
   }
+}
+
+// A quadratic φ's cold start near its central path: x minimises φ plus a
+// light ½ w ||G x − h||² on A x = b (nearly φ's own equality-constrained
+// minimiser; the term only fixes what φ leaves free), its forces pushed
+// inside their cones and its rows' slacks made positive; then each pair is
+// put on the central path, s ∘ z = μ e, so that a pair pushed to its
+// boundary starts with a multiplier of the order of φ's gradient and a
+// loaded one with almost none. False when the system does not factor, or
+// when the cones take more than kCentralStartLargestPush of the load to
+// reach (shear at the friction limit: the minimiser is then far from the
+// optimum's active set); the caller then starts as CVXOPT does.
+bool InteriorPointSolver::centralStart(const Program& program) {
+  using namespace tuning;
+  if (!solveFromOrigin(program, kCentralStartWeight, false)) return false;
+  // The load (1 in scaled units) shared by the cones, each pushed by a share of kCentralStartPush.
+  const double push = kCentralStartPush / std::max(1, num_cones_);
+  double pushed = 0;
+  for (int j = 0; j < num_cones_; ++j) {
+    Vector3d s = applyD(it_.x.segment<3>(cones_[j].offset), cones_[j].friction);
+    const double before = s[0];
+    soc::pushInside(s, push);
+    pushed += (s[0] - before) / cones_[j].friction;
+    it_.s_cone.segment<3>(3 * j) = s;
+    // z = μ s⁻¹, the Jordan inverse J s / sᵀJs.
+    const double det = (s[0] - s.tail<2>().norm()) * (s[0] + s.tail<2>().norm());
+    it_.z_cone.segment<3>(3 * j) = (kCentralStartBarrier / det) * Vector3d(s[0], -s[1], -s[2]);
+  }
+  if (pushed > kCentralStartLargestPush) return false;
+  forcesFromSlacks();
+  pushInsidePyramids(program);
+  for (int l = 0; l < num_lin_; ++l) {
+    it_.s_lin[l] = std::max(h_[l] - rowTimes(lin_[l], kkt_.block(lin_[l].block).vars, it_.x), push);
+    it_.z_lin[l] = kCentralStartBarrier / it_.s_lin[l];
+  }
+  return it_.x.allFinite() && it_.y.allFinite() && it_.z_cone.allFinite() && it_.z_lin.allFinite();
 }
 
 // x_j = D⁻¹ s_j: every force strictly inside its cone, so r_cone = 0 and stays

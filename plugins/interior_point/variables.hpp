@@ -26,6 +26,14 @@ struct PrimalDual {
     z_lin = s_lin = VectorXd::Zero(num_lin);
     z_cone = s_cone = VectorXd::Zero(3 * num_cones);
   }
+  void setZero() {
+    x.setZero();
+    y.setZero();
+    z_lin.setZero();
+    s_lin.setZero();
+    z_cone.setZero();
+    s_cone.setZero();
+  }
 };
 
 /// to = from with primal parts (x, s) times `primal` and dual parts (y, z) times `dual`.

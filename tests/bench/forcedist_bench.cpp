@@ -2,8 +2,8 @@
 //
 //   build/bin/forcedist_bench [--ipopt-stride K] [--rows N] [--only TEXT] [--passes P]
 //
-// For each case it runs the series warm started with `interior_point` and
-// then every K-th instance of the same series (default 10) with `ipopt`, in
+// For each case it runs the series cold (every row from scratch) and warm
+// started with `interior_point` and then every K-th instance of the same series (default 10) with `ipopt`, in
 // this process, and prints median / p99 / max µs, iterations, statuses and the
 // ratio of the medians on the instances both solved. With --passes P the
 // interior_point series is solved P times, each pass with a fresh solver (so
@@ -126,35 +126,47 @@ std::vector<Wrench> smoothSeries(const Program& program, int rows) {
   return out;
 }
 
-/// Runs `wrenches` through interior_point (`passes` times, each with a fresh
-/// stack from `make_fast`), then every stride-th of them through ipopt: in
-/// that order, so that Ipopt's memory traffic does not evict
-/// interior_point's working set between its rows (interleaved runs inflate
-/// interior_point's worst rows).
-void runCase(const std::string& name, const std::function<Stack()>& make_fast, Stack& reference,
-             const std::vector<Wrench>& wrenches, int stride, int passes) {
-  Figures ip, fastest, ref, ip_on_ref_rows;
+/// Solves `wrenches` `passes` times, each pass with a fresh stack from `make`
+/// (so the same warm starts): the first pass's figures, each row's fastest
+/// pass, and whether every pass took the same iterations on every row.
+bool solvePasses(const std::function<Stack()>& make, const std::vector<Wrench>& wrenches, int passes,
+                 Figures& first, Figures& fastest, std::string& solver_type) {
   bool same_iterations = true;
-  std::string solver_type;
   for (int pass = 0; pass < passes; ++pass) {
-    Stack fast = make_fast();
-    solver_type = fast.solver_type;
-    Solution s = makeSolution(*fast.program);
+    Stack stack = make();
+    solver_type = stack.solver_type;
+    Solution s = makeSolution(*stack.program);
     WrenchRows rows(wrenches);
-    solveSeries(fast, rows, s, [&](const SeriesRow& row) {
+    solveSeries(stack, rows, s, [&](const SeriesRow& row) {
       const size_t k = row.index - 1;
       if (pass == 0) {
-        ip.us.push_back(s.solve_us);
-        ip.iterations.push_back(s.iterations);
-        ++ip.statuses[toString(row.status)];
-        if (stride > 0 && k % stride == 0) ip_on_ref_rows.us.push_back(s.solve_us);
+        first.us.push_back(s.solve_us);
+        first.iterations.push_back(s.iterations);
+        ++first.statuses[toString(row.status)];
       } else {
         fastest.us[k] = std::min(fastest.us[k], s.solve_us);
-        same_iterations = same_iterations && s.iterations == ip.iterations[k];
+        same_iterations = same_iterations && s.iterations == first.iterations[k];
       }
     });
-    if (pass == 0) fastest = ip;
+    if (pass == 0) fastest = first;
   }
+  return same_iterations;
+}
+
+/// Runs `wrenches` through interior_point cold (every row from scratch:
+/// `make_cold`, the same stack with warm_start: false, when given), then warm
+/// started (`passes` times each, with fresh stacks from `make_cold` and
+/// `make_fast`), then every stride-th of them through ipopt: in that order,
+/// so that Ipopt's memory traffic does not evict interior_point's working
+/// set between its rows (interleaved runs inflate interior_point's worst rows).
+void runCase(const std::string& name, const std::function<Stack()>& make_fast,
+             const std::function<Stack()>& make_cold, Stack& reference, const std::vector<Wrench>& wrenches,
+             int stride, int passes) {
+  Figures ip, fastest, ref, ip_on_ref_rows, cold, cold_fastest;
+  std::string solver_type;
+  if (make_cold) solvePasses(make_cold, wrenches, passes, cold, cold_fastest, solver_type);
+  const bool same_iterations = solvePasses(make_fast, wrenches, passes, ip, fastest, solver_type);
+  for (size_t k = 0; stride > 0 && k < ip.us.size(); k += stride) ip_on_ref_rows.us.push_back(ip.us[k]);
   Solution r = makeSolution(*reference.program);
   for (size_t k = 0; stride > 0 && k < wrenches.size(); k += stride) {
     reference.program->setWrench(wrenches[k]);
@@ -168,6 +180,11 @@ void runCase(const std::string& name, const std::function<Stack()>& make_fast, S
     printRow("", "fastest of " + std::to_string(passes), fastest);
     std::printf("%-26s (each row's fastest pass%s)\n", "",
                 same_iterations ? "; the same iterations in every pass" : "; the iterations DIFFERED between passes");
+  }
+  if (make_cold) {
+    printRow("", "cold start", cold);
+    if (passes > 1) printRow("", "cold, fastest of " + std::to_string(passes), cold_fastest);
+    std::printf("%-26s cold / warm median = %.2fx\n", "", percentile(cold.us, 0.5) / percentile(ip.us, 0.5));
   }
   if (stride > 0) {
     printRow("", reference.solver_type + " (1/" + std::to_string(stride) + ")", ref);
@@ -371,7 +388,8 @@ int main(int argc, char** argv) {
       const std::string path = root + "/examples/stacks/" + stack + ".yaml";
       Stack reference = stackWithSolver(path, "ipopt", b);
       runCase(std::string("reaching/") + stack, [&] { return stackWithSolver(path, "interior_point", a); },
-              reference, reaching, stride, passes);
+              [&] { return stackWithSolver(path, "interior_point, warm_start: false", a); }, reference, reaching,
+              stride, passes);
     }
     for (int n : {2, 4, 8, 16}) {
       if (!wanted("sweep/" + std::to_string(n) + " contacts")) continue;
@@ -379,9 +397,12 @@ int main(int argc, char** argv) {
       cli::registerAllBuiltins(a);
       cli::registerAllBuiltins(b);
       auto make_fast = [&] { return loadStackFromString(sweepStack(n, "interior_point"), "sweep.yaml", root, a); };
+      auto make_cold = [&] {
+        return loadStackFromString(sweepStack(n, "interior_point, warm_start: false"), "sweep.yaml", root, a);
+      };
       Stack reference = loadStackFromString(sweepStack(n, "ipopt"), "sweep.yaml", root, b);
       const std::vector<Wrench> series = smoothSeries(*make_fast().program, rows > 0 ? rows : 2000);
-      runCase("sweep/" + std::to_string(n) + " contacts", make_fast, reference, series, stride, passes);
+      runCase("sweep/" + std::to_string(n) + " contacts", make_fast, make_cold, reference, series, stride, passes);
     }
     if (wanted("reaching/foot_cops")) runFootCops(root, reaching);
     if (wanted("reaching/analytic")) runAnalytic(root, reaching);
