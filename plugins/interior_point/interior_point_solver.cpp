@@ -192,7 +192,9 @@ SolverPlugin interiorPointSolverPlugin() {
       positiveNumber("certify_tolerance", defaults.certify_tolerance,
                      "largest relative KKT residual reported optimal when rounding stops progress earlier"),
       [&] {
-        ParamSpec p = intParam("max_iterations", defaults.max_iterations, "iterations per attempt (warm; cold; cold again from CVXOPT's start when the first cold attempt ends short)");
+        ParamSpec p = intParam("max_iterations", defaults.max_iterations,
+                               "iterations per attempt (warm; cold; cold again from CVXOPT's start when the first "
+                               "cold attempt ends short)");
         p.min = 1;
         return p;
       }(),

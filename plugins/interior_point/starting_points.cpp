@@ -8,10 +8,6 @@
 
 namespace forcedist::plugins::interior_point {
 
-// CVXOPT's start: with W = I, x minimises φ's model plus ½||G x − h||² on A x = b;
-// s and z are then shifted into the cones by a common multiple of e. A
-// non-quadratic φ starts from `forces` instead when given (scaled units), and
-// pushes the forces inside their cones, as any φ does with `inside_cones`.
 // The direction from the origin with W = I / √weight, into d_ and it_'s x
 // and y: x minimises φ's model plus ½ weight ||G x − h||² on A x = b (φ's
 // curvature alone with `curvature_only`).
@@ -29,6 +25,10 @@ bool InteriorPointSolver::solveFromOrigin(const Program& program, double weight,
   return true;
 }
 
+// CVXOPT's start: with W = I, x minimises φ's model plus ½||G x − h||² on A x = b;
+// s and z are then shifted into the cones by a common multiple of e. A
+// non-quadratic φ starts from `forces` instead when given (scaled units), and
+// pushes the forces inside their cones, as any φ does with `inside_cones`.
 void InteriorPointSolver::coldStart(const Program& program, const VectorXd* forces, bool inside_cones) {
   const bool inside = inside_cones || model_->startsInsideCones();
   // A non-quadratic φ's gradient at 0 says little about φ near the answer
