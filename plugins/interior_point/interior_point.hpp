@@ -154,6 +154,7 @@ class InteriorPointSolver final : public Solver {
   void warmStart();
   void forcesFromSlacks();
   void pushInsidePyramids(const Program& program);
+  void rowSlacksAtLeast(double floor);
 
   // --- iteration.cpp ---
   Outcome iterate(const Program& program, int& iterations, Clock::time_point start, AttemptRules rules);

@@ -64,10 +64,14 @@ void InteriorPointSolver::coldStart(const Program& program, const VectorXd* forc
     x_original_ = F_ * it_.x;
     program.startAuxiliaries(x_original_, workspace_);
     it_.x = x_original_ / F_;
-    for (int l = 0; l < num_lin_; ++l)
-      it_.s_lin[l] =
-          std::max(h_[l] - rowTimes(lin_[l], kkt_.block(lin_[l].block).vars, it_.x), tuning::kStartRowSlack);
+    rowSlacksAtLeast(tuning::kStartRowSlack);
   }
+}
+
+// Each inequality row's slack h − G x at the iterate's x, at least `floor`.
+void InteriorPointSolver::rowSlacksAtLeast(double floor) {
+  for (int l = 0; l < num_lin_; ++l)
+    it_.s_lin[l] = std::max(h_[l] - rowTimes(lin_[l], kkt_.block(lin_[l].block).vars, it_.x), floor);
 }
 
 // A quadratic φ's cold start near its central path: x minimises φ plus a
@@ -99,10 +103,8 @@ bool InteriorPointSolver::centralStart(const Program& program) {
   if (pushed > kCentralStartLargestPush) return false;
   forcesFromSlacks();
   pushInsidePyramids(program);
-  for (int l = 0; l < num_lin_; ++l) {
-    it_.s_lin[l] = std::max(h_[l] - rowTimes(lin_[l], kkt_.block(lin_[l].block).vars, it_.x), push);
-    it_.z_lin[l] = kCentralStartBarrier / it_.s_lin[l];
-  }
+  rowSlacksAtLeast(push);
+  for (int l = 0; l < num_lin_; ++l) it_.z_lin[l] = kCentralStartBarrier / it_.s_lin[l];
   return it_.x.allFinite() && it_.y.allFinite() && it_.z_cone.allFinite() && it_.z_lin.allFinite();
 }
 
