@@ -316,8 +316,11 @@ TEST(InteriorPoint, ColdRowsAtTheFrictionLimitEndCertifiedOrFeasible) {
       EXPECT_LT(f.head<2>().norm() - force.friction * f.z(), 1e-6) << "row " << k;
     }
   }
-  // Measured: 1905 optimal, 95 suboptimal (docs/formulation.md, "Degenerate
-  // optima"); a cold attempt that breaks down starts again centred.
+  std::cout << "friction limit, 2000 cold rows:";
+  for (const auto& [status, count] : statuses) std::cout << " " << toString(status) << " " << count;
+  std::cout << "\n";
+  // Measured: see docs/formulation.md, "Degenerate optima"; a cold attempt
+  // that breaks down starts again centred.
   EXPECT_GE(statuses[Status::optimal], 1850);
   EXPECT_EQ(statuses[Status::numerical_error], 0);
 }

@@ -14,13 +14,15 @@
 // 10⁴ in a sanitizer build, FORCEDIST_BATTERY_DEFAULT_PROBLEMS),
 // FORCEDIST_BATTERY_SEED the first seed; a failure names the problem's seed
 // (FORCEDIST_BATTERY_PROBLEMS=1 FORCEDIST_BATTERY_SEED=<it> reruns it), and
-// FORCEDIST_BATTERY_DEBUG=1 prints every feasible problem not solved optimal.
+// FORCEDIST_BATTERY_DEBUG=1 prints every feasible problem not solved optimal
+// and every infeasible one not certified.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <map>
+#include <numeric>
 #include <random>
 #include <sstream>
 
@@ -317,11 +319,13 @@ struct Tally {
   int numerical_error_on_feasible = 0;
   int compared = 0;
   double worst_objective_gap = 0;
+  std::vector<int> optimal_iterations;  ///< of the feasible problems answered optimal
 };
 
 /// Checks one answer; adds what is wrong to `tally`.
 void check(const Case& c, const Solution& s, uint32_t seed, const std::string& solver, Tally& tally) {
   tally.statuses[std::string(c.feasible ? "feasible/" : "infeasible/") + toString(s.status)]++;
+  if (c.feasible && s.status == Status::optimal) tally.optimal_iterations.push_back(s.iterations);
   auto wrong = [&](const std::string& what) {
     std::ostringstream out;
     out << solver << " seed " << seed << " (" << c.construction << ", " << c.program->contacts().size()
@@ -361,7 +365,7 @@ std::map<std::string, Tally> runBattery(uint32_t first_seed, int count, int stri
       Solution s = makeSolution(*c.program);
       solveInstance(*c.program, *solver, s);
       check(c, s, seed, name, tallies[name]);
-      if (debug && s.status != Status::optimal && c.feasible)
+      if (debug && (c.feasible ? s.status != Status::optimal : s.status != Status::infeasible))
         std::cout << name << " seed " << seed << " " << toString(s.status) << " (" << c.construction << ", "
                   << c.program->contacts().size() << " contacts, load " << c.load << " N): " << s.reason
                   << "; iterations " << s.iterations << "\n";
@@ -390,6 +394,16 @@ void report(const std::map<std::string, Tally>& tallies) {
     for (const auto& [status, count] : tally.statuses) summary << status << " " << count << "; ";
     std::cout << name << ": " << summary.str() << tally.compared << " objectives compared, worst gap "
               << tally.worst_objective_gap << "\n";
+    if (!tally.optimal_iterations.empty()) {
+      std::vector<int> its = tally.optimal_iterations;
+      std::sort(its.begin(), its.end());
+      const int median = its[its.size() / 2];
+      const auto beyond = std::count_if(its.begin(), its.end(), [&](int k) { return k > 3 * median; });
+      const double mean = std::accumulate(its.begin(), its.end(), 0.0) / static_cast<double>(its.size());
+      std::cout << name << ": iterations of the feasible problems answered optimal: mean " << mean << ", median " << median << ", p99 "
+                << its[its.size() * 99 / 100] << ", max " << its.back() << "; " << beyond << " of " << its.size()
+                << " beyond 3x the median\n";
+    }
     ::testing::Test::RecordProperty(name + "_statuses", summary.str());
     for (size_t k = 0; k < std::min<size_t>(tally.wrong.size(), 30); ++k) ADD_FAILURE() << tally.wrong[k];
     EXPECT_EQ(tally.wrong.size(), 0u) << name << ": wrong answers";

@@ -65,12 +65,13 @@ enum class Attempt {
   cvxopt,   ///< after a quadratic φ's cold attempt stopped short: from CVXOPT's starting point
   phase1,   ///< the least-violation problem: certifies infeasibility, else gives balanced forces
   restart,  ///< cold again, from phase 1's forces where φ is not quadratic
-  centred,  ///< after a cold attempt broke down: cold again, every force pushed inside its cone
+  centred,  ///< after a cold attempt broke down or ran out of iterations: cold again, every force inside its cone
 };
 
 /// What an attempt may do (iterate).
 struct AttemptRules {
-  int patience = tuning::kPatienceCold;  ///< iterations without a better iterate before it stops
+  int patience = tuning::kPatienceCold;  ///< iterations without progress before it stops
+  double progress = tuning::kProgress;   ///< the merit's fraction that counts as progress
   /// A stall is polished from as far as a breakdown is (kPolishReachAfterFailure);
   /// off for a warm attempt, whose stall the cold attempt takes up (a polished
   /// warm stall would hand its poorly centred iterate to the next warm start).
@@ -129,6 +130,9 @@ class InteriorPointSolver final : public Solver {
   double dualScale() const;
   void largestExcursion(const PrimalDual& p, double& s_out, double& z_out) const;
   double coneViolation() const;
+  /// The largest KKT measure, each relative to its tolerance (the primal one is
+  /// held to kPrimalToleranceFraction of it): what "best iterate" and progress mean.
+  static double merit(const Measures& m);
 
   // --- newton_system.cpp ---
   /// identity_scaling: W = I / √identity_weight (a start's ½ w ||G x − h||² term).
@@ -233,7 +237,11 @@ class InteriorPointSolver final : public Solver {
   // The best iterate of this attempt (by its largest KKT measure).
   double best_merit_ = 0, best_primal_ = 0;
   int best_iteration_ = 0;  ///< the iteration that last made progress
+  double progress_merit_ = 0;  ///< its merit
+  int short_steps_ = 0;        ///< steps shorter than kShortStep in a row
+  bool polished_early_ = false;  ///< this attempt has polished after short steps
   PrimalDual best_;
+  PrimalDual best_before_polish_;  ///< best_ while a polish after short steps tries to certify
 
   // Infeasibility.
   Vector6d certificate_ = Vector6d::Zero();

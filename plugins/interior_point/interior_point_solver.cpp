@@ -59,7 +59,8 @@ void InteriorPointSolver::doSolve(const Program& program, Solution& solution) no
 // end optimal, infeasible or looking infeasible, CVXOPT's start is tried, and
 // the rules above then apply to that attempt. A cold attempt whose Newton
 // system broke down (a degenerate optimum, every force of a contact on its
-// cone) starts once more from forces inside their cones.
+// cone) or that ran out of iterations starts once more from forces inside
+// their cones, and that attempt too may end in phase 1.
 Attempt InteriorPointSolver::nextAttempt(Attempt finished, Outcome outcome) const {
   switch (finished) {
     case Attempt::none:
@@ -74,13 +75,13 @@ Attempt InteriorPointSolver::nextAttempt(Attempt finished, Outcome outcome) cons
         return Attempt::cvxopt;
       [[fallthrough]];
     case Attempt::cvxopt:
-      if (outcome == Outcome::numerical_error) return Attempt::centred;
+      if (outcome == Outcome::numerical_error || outcome == Outcome::max_iterations) return Attempt::centred;
+      [[fallthrough]];
+    case Attempt::centred:
       return outcome == Outcome::looks_infeasible ||
                      (objective_model_->stallGoesToPhaseOne() && outcome == Outcome::stalled)
                  ? Attempt::phase1
                  : Attempt::none;
-    case Attempt::centred:
-      return Attempt::none;
     case Attempt::phase1:
       return outcome == Outcome::infeasible ? Attempt::none : Attempt::restart;
     case Attempt::restart:
@@ -112,6 +113,7 @@ Outcome InteriorPointSolver::runAttempt(Attempt attempt, const Program& program,
       phase1_x_ = it_.x;
       coldStart(program, phase1_x_.allFinite() ? &phase1_x_ : nullptr);
       rules.may_bail = false;
+      rules.progress = 1.0;  // every gain counts (kProgress)
       return iterate(program, iterations, start, rules);
     case Attempt::centred:
       coldStart(program, nullptr, true);
@@ -194,7 +196,7 @@ SolverPlugin interiorPointSolverPlugin() {
       [&] {
         ParamSpec p = intParam("max_iterations", defaults.max_iterations,
                                "iterations per attempt (warm; cold; cold again from CVXOPT's start when the first "
-                               "cold attempt ends short)");
+                               "cold attempt ends short, and from forces inside their cones when that one does)");
         p.min = 1;
         return p;
       }(),

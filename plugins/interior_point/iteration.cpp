@@ -17,6 +17,9 @@ Outcome InteriorPointSolver::iterate(const Program& program, int& iterations, Cl
   b_norm_ = std::max(program.unitForce() / F_, b_.cwiseAbs().maxCoeff());
   best_merit_ = std::numeric_limits<double>::infinity();
   best_iteration_ = 0;
+  progress_merit_ = std::numeric_limits<double>::infinity();
+  short_steps_ = 0;
+  polished_early_ = false;
   bool evaluated = false;  // the step has left the iterate evaluated (line search, quadratic model)
   for (int k = 0;; ++k) {
     if (!evaluated) {
@@ -31,6 +34,7 @@ Outcome InteriorPointSolver::iterate(const Program& program, int& iterations, Cl
     if (!assembleAndFactor(false)) return finishAttempt(program, Outcome::numerical_error, start, rules);
     bool final_step = false;
     const double alpha = chooseStep(measures, k, final_step);
+    short_steps_ = alpha < tuning::kShortStep ? short_steps_ + 1 : 0;
     if (!final_step && !(alpha > 0)) return finishAttempt(program, Outcome::numerical_error, start, rules);
     evaluated = true;
     if (model_->followsQuadraticModel()) {
@@ -53,7 +57,7 @@ Outcome InteriorPointSolver::checkTermination(const Program& program, const Meas
   using namespace tuning;
   const double tol = settings_.tolerance;
   const double primal = measures.primal;
-  const double merit = std::max({primal, measures.dual, measures.gap});
+  const double merit = InteriorPointSolver::merit(measures);
   if ((primal <= kPrimalToleranceFraction * tol && measures.dual <= tol && measures.gap <= tol) ||
       (model_->relaxedOptimality() && primal <= kPrimalToleranceFraction * tol && merit <= kNonQuadraticToleranceFactor * tol)) {
     if (settings_.polish_all) {
@@ -66,11 +70,47 @@ Outcome InteriorPointSolver::checkTermination(const Program& program, const Meas
   if ((model_->searchesCertificate() || primal > tol) && k > 0 &&
       certifiesInfeasibility(program, model_->searchesCertificate()))
     return Outcome::infeasible;
-  const bool certifiable = best_merit_ <= settings_.certify_tolerance && best_primal_ <= kPrimalToleranceFraction * tol;
-  const bool progress = merit < (certifiable ? kCertifiableProgress : 1.0) * best_merit_;
-  if (merit < best_merit_) storeBest(merit, primal);
+  // The best iterate is the one the answer's status would rank highest (a
+  // certifiable one, then one that balances the wrench), then the lowest merit.
+  const auto rank = [&](double m, double p) {
+    const bool feasible = p <= kPrimalToleranceFraction * tol;
+    return feasible && m <= settings_.certify_tolerance ? 2 : feasible ? 1 : 0;
+  };
+  const int best_rank = std::isfinite(best_merit_) ? rank(best_merit_, best_primal_) : -1;
+  const int this_rank = rank(merit, primal);
+  const bool certifiable = best_rank == 2;
+  const bool progress = merit < rules.progress * progress_merit_;
+  if (this_rank > best_rank || (this_rank == best_rank && merit < best_merit_)) storeBest(merit, primal);
   if (progress) {
     best_iteration_ = k;
+    progress_merit_ = merit;
+  } else if (short_steps_ >= kShortSteps && !polished_early_ && best_merit_ <= kPolishReachAfterFailure) {
+    // Steps have run into a boundary: the polish may finish now what the
+    // iterations would crawl to, if ever (kShortStep).
+    // Only a certified polish counts: otherwise the attempt goes on from the
+    // same iterate with the same best (a polished point, on its boundaries,
+    // is no place for the attempt's end to polish from).
+    polished_early_ = true;
+    best_before_polish_ = best_;
+    const double merit_before = best_merit_, primal_before = best_primal_;
+    polishActiveSet(program, start, tol);
+    if (best_merit_ <= settings_.certify_tolerance && best_primal_ <= kPrimalToleranceFraction * tol) {
+      if (!polished_) {  // the best iterate was certifiable already
+        restoreBest();
+        evaluate(program, false);
+        computeResiduals();
+      }
+      return Outcome::optimal;
+    }
+    if (polished_) {  // a better polished point was kept: the iterate it came from goes on
+      it_ = base_;
+      evaluate(program, false);
+      computeResiduals();
+      polished_ = false;
+    }
+    best_ = best_before_polish_;
+    best_merit_ = merit_before;
+    best_primal_ = primal_before;
   } else if (k - best_iteration_ >= (certifiable ? kPatienceCertifiable : rules.patience)) {
     // Rounding has taken over: near the end, the distance of an active
     // cone's slack to the boundary (~μ) is below the digits of its entries.

@@ -93,9 +93,9 @@ bool InteriorPointSolver::keepIfBetter(const Program& program, bool& better) {
   if (!evaluate(program, false)) return false;
   computeResiduals();
   const Measures m = measure();
-  const double merit = std::max({m.primal, m.dual, m.gap, coneViolation()});
-  better = merit < best_merit_ && m.primal <= tuning::kPrimalToleranceFraction * settings_.tolerance;
-  if (better) storeBest(merit, m.primal);
+  const double polished_merit = std::max(merit(m), coneViolation());
+  better = polished_merit < best_merit_ && m.primal <= tuning::kPrimalToleranceFraction * settings_.tolerance;
+  if (better) storeBest(polished_merit, m.primal);
   return true;
 }
 

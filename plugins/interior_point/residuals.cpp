@@ -75,6 +75,10 @@ InteriorPointSolver::Measures InteriorPointSolver::measure() const {
   return m;
 }
 
+double InteriorPointSolver::merit(const Measures& m) {
+  return std::max({m.primal / tuning::kPrimalToleranceFraction, m.dual, m.gap});
+}
+
 // The largest amount by which p's s and z leave their cones (rows: fall below
 // zero), negative when all are inside (−1e300 with no rows and no cones).
 void InteriorPointSolver::largestExcursion(const PrimalDual& p, double& s_out, double& z_out) const {

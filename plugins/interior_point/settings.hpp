@@ -29,12 +29,26 @@ constexpr double kPrimalToleranceFraction = 0.1;
 /// A non-quadratic φ moves its Hessian under every step: the last factor down
 /// to the tolerance costs most of an iteration, and this multiple is enough.
 constexpr double kNonQuadraticToleranceFactor = 5;
-/// Once the best iterate is certifiable, only a gain to this fraction of the
-/// best merit counts as progress (a crawl there ends optimal anyway, later).
-constexpr double kCertifiableProgress = 0.9;
+/// An iteration makes progress when its merit (the largest KKT measure, each
+/// relative to its tolerance) falls below this fraction of the merit at the
+/// last iteration that did. A crawl of tiny gains is no progress: near a
+/// degenerate optimum (a force at its cone's apex with a vanishing
+/// multiplier) an attempt can gain a few per cent an iteration for tens of
+/// iterations, and patience, not the crawl, then decides. The restart after
+/// phase 1 counts every gain (AttemptRules::progress): on an infeasible
+/// wrench its multipliers grow along the certificate while the merit crawls.
+constexpr double kProgress = 0.7;
 /// Iterations without progress before an attempt stops: cold, warm (a warm
 /// start that stops improving is abandoned early for a cold one), certifiable.
 constexpr int kPatienceCold = 20, kPatienceWarm = 8, kPatienceCertifiable = 2;
+/// Steps shorter than kShortStep, kShortSteps in a row, mean the iterate has
+/// run into a boundary it cannot follow (both sides of a pair on their cones'
+/// boundaries, or a force at its apex): an iterate within polish reach
+/// (kPolishReachAfterFailure) is then polished at once, once per attempt,
+/// instead of after the attempt's patience has run out. When the polish
+/// certifies nothing, the attempt goes on from the same iterate.
+constexpr double kShortStep = 0.05;
+constexpr int kShortSteps = 2;
 /// An attempt whose primal residual stays above kBailResidual × tolerance and
 /// shrank by less than kBailShrink over kBailWindow iterations (from iteration
 /// kBailFirst) looks infeasible: phase 1 certifies that in a few iterations.

@@ -166,7 +166,7 @@ void InteriorPointSolver::sizeWorkspace() {
   block_scratch_ = VectorXd::Zero(largest_block);
   block_hessian_scratch_ = VectorXd::Zero(largest_block);
   hessian_times_dx_ = VectorXd::Zero(n_);
-  for (PrimalDual* v : {&it_, &best_, &previous_, &d_, &base_}) v->resize(n_, m_, num_lin_, num_cones_);
+  for (PrimalDual* v : {&it_, &best_, &previous_, &d_, &base_, &best_before_polish_}) v->resize(n_, m_, num_lin_, num_cones_);
   scaling_.resize(num_cones_);
   jnorm2_s_ = VectorXd::Ones(num_cones_);
   jnorm2_z_ = VectorXd::Ones(num_cones_);

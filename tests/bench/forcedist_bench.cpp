@@ -10,7 +10,8 @@
 // the same warm starts and iterations), and a second line gives each row's
 // fastest pass: the solver's own time, without the preemptions of a shared
 // machine, which seldom hit the same row twice. Cases: the reaching
-// motion with the double-support and the hands-and-feet stacks, and a sweep
+// motion with the double-support and the hands-and-feet stacks, the margin
+// stack on 4-, 6- and 8-gon feet, and a sweep
 // of 2, 4, 8 and 16 rectangular contacts on a smooth random wrench series.
 // Then the paper's §3 on the reaching motion: the Foot CoPs stack with `ipopt`
 // on every instance (paper: 73 ms mean, 620 ms worst) against Contact Vertices
@@ -96,6 +97,27 @@ std::string sweepStack(int n, const std::string& solver) {
       << "], rectangle: [0.22, 0.12], friction: 0.7, effort_point: [0, 0, 0.08]}\n";
   }
   y << "objectives: [{type: ankle_effort}, {type: force_norm, weight: 1.0e-4}]\n";
+  y << "solver: {type: " << solver << "}\n";
+  return y.str();
+}
+
+/// double_support_margin.yaml's two feet (ankle effort + cop_margin at
+/// r1 = 30) as 4-, 6- or 8-gons: the 0.22 × 0.12 m rectangle, then with its
+/// front and back edges bulging 1 cm, then its sides 5 mm too. Each polygon
+/// contains the rectangle, so every reaching row stays feasible; what grows
+/// is the vertex count (3 variables and one margin penalty per vertex).
+std::string polygonFeetMarginStack(int vertices, const std::string& solver) {
+  const char* outline = vertices == 4 ? "[[0.14, 0.06], [-0.08, 0.06], [-0.08, -0.06], [0.14, -0.06]]"
+                        : vertices == 6
+                            ? "[[0.14, 0.06], [-0.08, 0.06], [-0.09, 0.0], [-0.08, -0.06], [0.14, -0.06], [0.15, 0.0]]"
+                            : "[[0.14, 0.06], [0.03, 0.065], [-0.08, 0.06], [-0.09, 0.0], [-0.08, -0.06], "
+                              "[0.03, -0.065], [0.14, -0.06], [0.15, 0.0]]";
+  std::ostringstream y;
+  y << "reference_point: [0, 0, 0]\ncontacts:\n";
+  for (const char* side : {"left", "right"})
+    y << "  - {name: " << side << "_foot, type: polygon, position: [0.0, " << (side[0] == 'l' ? 0.1 : -0.1)
+      << ", 0.0], rpy: [0, 0, 0], vertices: " << outline << ", friction: 0.7, effort_point: [0.0, 0.0, 0.08]}\n";
+  y << "objectives: [{type: ankle_effort}, {type: cop_margin, rho0: 5000, rho1: 10, r1: 30}]\n";
   y << "solver: {type: " << solver << "}\n";
   return y.str();
 }
@@ -403,6 +425,21 @@ int main(int argc, char** argv) {
       Stack reference = loadStackFromString(sweepStack(n, "ipopt"), "sweep.yaml", root, b);
       const std::vector<Wrench> series = smoothSeries(*make_fast().program, rows > 0 ? rows : 2000);
       runCase("sweep/" + std::to_string(n) + " contacts", make_fast, make_cold, reference, series, stride, passes);
+    }
+    for (int vertices : {4, 6, 8}) {
+      const std::string name = "margins/" + std::to_string(vertices) + "-gon feet";
+      if (!wanted(name)) continue;
+      Registries a, b;
+      cli::registerAllBuiltins(a);
+      cli::registerAllBuiltins(b);
+      auto make = [&](const std::string& solver) {
+        return [&, solver] {
+          return loadStackFromString(polygonFeetMarginStack(vertices, solver), "margins.yaml", root, a);
+        };
+      };
+      Stack reference = loadStackFromString(polygonFeetMarginStack(vertices, "ipopt"), "margins.yaml", root, b);
+      runCase(name, make("interior_point"), make("interior_point, warm_start: false"), reference, reaching, stride,
+              passes);
     }
     if (wanted("reaching/foot_cops")) runFootCops(root, reaching);
     if (wanted("reaching/analytic")) runAnalytic(root, reaching);
