@@ -72,12 +72,14 @@ double blockSolveError(const std::vector<int>& sizes, int m, std::mt19937& rng, 
 }  // namespace
 
 // Block sizes with fixed-size kernels (3, 12, 14 beside 6 rows) and without
-// (5, 1, 20; or any size beside 8 rows), with and without regularisation.
+// (5, 1, 20, an 8-vertex foot with cop_margin's auxiliaries 26, 100; or any
+// size beside 8 rows), with and without regularisation.
 TEST(BlockKkt, SolvesTheSameSystemAsADenseSolve) {
   std::mt19937 rng(5);
   for (int m : {6, 8}) {
     for (const std::vector<int>& sizes :
-         {std::vector<int>{3, 12, 14, 5}, std::vector<int>{12, 12}, std::vector<int>{1, 20, 3, 3, 14}}) {
+         {std::vector<int>{3, 12, 14, 5}, std::vector<int>{12, 12}, std::vector<int>{1, 20, 3, 3, 14},
+          std::vector<int>{26, 100, 12}}) {
       for (double reg : {0.0, 1e-10, 1e-4}) {
         SCOPED_TRACE("m " + std::to_string(m) + ", reg " + std::to_string(reg));
         EXPECT_LT(blockSolveError(sizes, m, rng, reg, reg, 0.0), 1e-9);
@@ -89,7 +91,7 @@ TEST(BlockKkt, SolvesTheSameSystemAsADenseSolve) {
 
 TEST(BlockKkt, RefusesABlockThatIsNotPositiveDefinite) {
   for (int m : {6, 8}) {
-    for (int size : {3, 12, 5}) {
+    for (int size : {3, 12, 5, 100}) {
       SCOPED_TRACE("m " + std::to_string(m) + ", size " + std::to_string(size));
       BlockKkt kkt;
       std::vector<int> vars(static_cast<size_t>(size));
