@@ -184,7 +184,7 @@ bool ActiveSetPolish::evalObjectiveAt(const VectorXd& x, bool with_hessian) noex
 }
 
 bool ActiveSetPolish::solve(const ActiveSetGuess& guess, const PolishPoint& start, PolishScale scale,
-                            PolishPoint& out) noexcept {
+                            PolishPoint& out, bool fallback) noexcept {
   if (!enabled_) return false;
   scale_ = scale;
   double b_max = program_->wrenchTarget().cwiseAbs().maxCoeff();
@@ -204,7 +204,7 @@ bool ActiveSetPolish::solve(const ActiveSetGuess& guess, const PolishPoint& star
   }
   x_start_ = start.x;
   bool solved = newton(guess, settings_.newton_steps, settings_.chord_refactor, settings_.step_halvings);
-  if (settings_.fallback_above > 0 && (!solved || residual_ > settings_.fallback_above)) {
+  if (fallback && settings_.fallback_above > 0 && (!solved || residual_ > settings_.fallback_above)) {
     startUnknowns(guess, start);
     solved = newton(guess, settings_.fallback_newton_steps, 0.0, settings_.fallback_halvings);
   }

@@ -240,6 +240,7 @@ class InteriorPointSolver final : public Solver {
   double progress_merit_ = 0;  ///< its merit
   int short_steps_ = 0;        ///< steps shorter than kShortStep in a row
   bool polished_early_ = false;  ///< this attempt has polished after short steps
+  bool quick_polish_ = false;    ///< the polish after short steps: without its damped Newton fallback
   PrimalDual best_;
   PrimalDual best_before_polish_;  ///< best_ while a polish after short steps tries to certify
 

@@ -93,7 +93,9 @@ Outcome InteriorPointSolver::checkTermination(const Program& program, const Meas
     polished_early_ = true;
     best_before_polish_ = best_;
     const double merit_before = best_merit_, primal_before = best_primal_;
+    quick_polish_ = true;
     polishActiveSet(program, start, tol);
+    quick_polish_ = false;
     if (best_merit_ <= settings_.certify_tolerance && best_primal_ <= kPrimalToleranceFraction * tol) {
       if (!polished_) {  // the best iterate was certifiable already
         restoreBest();

@@ -61,7 +61,7 @@ bool InteriorPointSolver::polishFrom(const Program& program, Clock::time_point s
   bool kept = false;
   for (int round = 0; round < tuning::kPolishRounds; ++round) {
     if (outOfTime(start)) return kept;  // time_budget_us: the best so far stands
-    if (!polish_.solve(polish_guess_, polish_start_, PolishScale{F_, c_}, polish_result_)) return kept;
+    if (!polish_.solve(polish_guess_, polish_start_, PolishScale{F_, c_}, polish_result_, !quick_polish_)) return kept;
     if (polish_.residual() > tuning::kPolishConverged) {  // (its multipliers say nothing)
       if (!polish_.relaxWorst(polish_guess_)) return kept;
       continue;

@@ -45,8 +45,10 @@ constexpr int kPatienceCold = 20, kPatienceWarm = 8, kPatienceCertifiable = 2;
 /// run into a boundary it cannot follow (both sides of a pair on their cones'
 /// boundaries, or a force at its apex): an iterate within polish reach
 /// (kPolishReachAfterFailure) is then polished at once, once per attempt,
-/// instead of after the attempt's patience has run out. When the polish
-/// certifies nothing, the attempt goes on from the same iterate.
+/// instead of after the attempt's patience has run out, without the polish's
+/// damped-Newton fallback (a quick try: with it, such a polish took 2.4 ms on
+/// a hands-and-feet row). When it certifies nothing, the attempt goes on from
+/// the same iterate.
 constexpr double kShortStep = 0.05;
 constexpr int kShortSteps = 2;
 /// An attempt whose primal residual stays above kBailResidual × tolerance and

@@ -112,7 +112,9 @@ class ActiveSetPolish {
   /// Newton on `guess`'s KKT conditions from `start`; `out` receives the
   /// result (multipliers of constraints the guess leaves free are zero).
   /// False when φ cannot be evaluated or the system cannot be factored.
-  bool solve(const ActiveSetGuess& guess, const PolishPoint& start, PolishScale scale, PolishPoint& out) noexcept;
+  /// `fallback` false: without the damped Newton fallback (a quick try).
+  bool solve(const ActiveSetGuess& guess, const PolishPoint& start, PolishScale scale, PolishPoint& out,
+             bool fallback = true) noexcept;
   /// The last solve's largest KKT residual in the scaled units (load 1, φ
   /// O(1)), stationarity relative to φ's gradient (at least 1).
   double residual() const { return residual_; }
