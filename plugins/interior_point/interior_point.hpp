@@ -169,6 +169,8 @@ class InteriorPointSolver final : public Solver {
   /// or 0 / NaN when none. `final_step`: the affine step alone reaches the tolerance.
   double chooseStep(const Measures& measures, int k, bool& final_step);
   void correctorDirection(double sigma);
+  /// After kShortSteps short steps: true when a quick polish certifies the answer.
+  bool polishAfterShortSteps(const Program& program, Clock::time_point start);
   void centredDirection(double sigma);
   Outcome finishAttempt(const Program& program, Outcome outcome, Clock::time_point start, AttemptRules rules);
   void storeBest(double merit, double primal);

@@ -87,32 +87,8 @@ Outcome InteriorPointSolver::checkTermination(const Program& program, const Meas
   } else if (short_steps_ >= kShortSteps && !polished_early_ && best_merit_ <= kPolishReachAfterFailure) {
     // Steps have run into a boundary: the polish may finish now what the
     // iterations would crawl to, if ever (kShortStep).
-    // Only a certified polish counts: otherwise the attempt goes on from the
-    // same iterate with the same best (a polished point, on its boundaries,
-    // is no place for the attempt's end to polish from).
     polished_early_ = true;
-    best_before_polish_ = best_;
-    const double merit_before = best_merit_, primal_before = best_primal_;
-    quick_polish_ = true;
-    polishActiveSet(program, start, tol);
-    quick_polish_ = false;
-    if (best_merit_ <= settings_.certify_tolerance && best_primal_ <= kPrimalToleranceFraction * tol) {
-      if (!polished_) {  // the best iterate was certifiable already
-        restoreBest();
-        evaluate(program, false);
-        computeResiduals();
-      }
-      return Outcome::optimal;
-    }
-    if (polished_) {  // a better polished point was kept: the iterate it came from goes on
-      it_ = base_;
-      evaluate(program, false);
-      computeResiduals();
-      polished_ = false;
-    }
-    best_ = best_before_polish_;
-    best_merit_ = merit_before;
-    best_primal_ = primal_before;
+    if (polishAfterShortSteps(program, start)) return Outcome::optimal;
   } else if (k - best_iteration_ >= (certifiable ? kPatienceCertifiable : rules.patience)) {
     // Rounding has taken over: near the end, the distance of an active
     // cone's slack to the boundary (~μ) is below the digits of its entries.
@@ -185,6 +161,37 @@ double InteriorPointSolver::chooseStep(const Measures& measures, int k, bool& fi
     for (int backtrack = 0; backtrack < kGapHalvings && complementarityAfter(alpha) > barrier_; ++backtrack)
       alpha *= 0.5;
   return alpha;
+}
+
+// A quick polish of the iterate (without the polish's damped-Newton
+// fallback). Only a certified one counts: otherwise the attempt goes on from
+// the same iterate with the same best (a polished point, on its boundaries,
+// is no place for the attempt's end to polish from).
+bool InteriorPointSolver::polishAfterShortSteps(const Program& program, Clock::time_point start) {
+  const double tol = settings_.tolerance;
+  best_before_polish_ = best_;
+  const double merit_before = best_merit_, primal_before = best_primal_;
+  quick_polish_ = true;
+  polishActiveSet(program, start, tol);
+  quick_polish_ = false;
+  if (best_merit_ <= settings_.certify_tolerance && best_primal_ <= tuning::kPrimalToleranceFraction * tol) {
+    if (!polished_) {  // the best iterate was certifiable already
+      restoreBest();
+      evaluate(program, false);
+      computeResiduals();
+    }
+    return true;
+  }
+  if (polished_) {  // a better polished point was kept: the iterate it came from goes on
+    it_ = base_;
+    evaluate(program, false);
+    computeResiduals();
+    polished_ = false;
+  }
+  best_ = best_before_polish_;
+  best_merit_ = merit_before;
+  best_primal_ = primal_before;
+  return false;
 }
 
 // Corrector: centring σμ and Mehrotra's second-order term (W⁻¹Δs_a) ∘ (W Δz_a),
