@@ -173,6 +173,10 @@ class InteriorPointSolver final : public Solver {
   bool polishAfterShortSteps(const Program& program, Clock::time_point start);
   void centredDirection(double sigma);
   Outcome finishAttempt(const Program& program, Outcome outcome, Clock::time_point start, AttemptRules rules);
+  /// A primal measure within the wrench's tolerance (kPrimalToleranceFraction of `tolerance`).
+  bool balancesWrench(double primal) const;
+  /// The best iterate would be reported optimal: within certify_tolerance, the wrench balanced.
+  bool bestIsCertifiable() const;
   void storeBest(double merit, double primal);
   void restoreBest();
   bool outOfTime(Clock::time_point start) const;

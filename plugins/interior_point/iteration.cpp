@@ -73,8 +73,7 @@ Outcome InteriorPointSolver::checkTermination(const Program& program, const Meas
   // The best iterate is the one the answer's status would rank highest (a
   // certifiable one, then one that balances the wrench), then the lowest merit.
   const auto rank = [&](double m, double p) {
-    const bool feasible = p <= kPrimalToleranceFraction * tol;
-    return feasible && m <= settings_.certify_tolerance ? 2 : feasible ? 1 : 0;
+    return balancesWrench(p) && m <= settings_.certify_tolerance ? 2 : balancesWrench(p) ? 1 : 0;
   };
   const int best_rank = std::isfinite(best_merit_) ? rank(best_merit_, best_primal_) : -1;
   const int this_rank = rank(merit, primal);
@@ -93,8 +92,7 @@ Outcome InteriorPointSolver::checkTermination(const Program& program, const Meas
     // Rounding has taken over: near the end, the distance of an active
     // cone's slack to the boundary (~μ) is below the digits of its entries.
     const Outcome stalled = finishAttempt(program, Outcome::stalled, start, rules);
-    return stalled == Outcome::stalled && best_primal_ > kPrimalToleranceFraction * tol ? Outcome::max_iterations
-                                                                                         : stalled;
+    return stalled == Outcome::stalled && !balancesWrench(best_primal_) ? Outcome::max_iterations : stalled;
   }
   // On an infeasible wrench the primal residual stalls while y grows; phase 1
   // certifies that in a few iterations, where this attempt would run to the end.
@@ -168,13 +166,12 @@ double InteriorPointSolver::chooseStep(const Measures& measures, int k, bool& fi
 // the same iterate with the same best (a polished point, on its boundaries,
 // is no place for the attempt's end to polish from).
 bool InteriorPointSolver::polishAfterShortSteps(const Program& program, Clock::time_point start) {
-  const double tol = settings_.tolerance;
   best_before_polish_ = best_;
   const double merit_before = best_merit_, primal_before = best_primal_;
   quick_polish_ = true;
-  polishActiveSet(program, start, tol);
+  polishActiveSet(program, start, settings_.tolerance);
   quick_polish_ = false;
-  if (best_merit_ <= settings_.certify_tolerance && best_primal_ <= tuning::kPrimalToleranceFraction * tol) {
+  if (bestIsCertifiable()) {
     if (!polished_) {  // the best iterate was certifiable already
       restoreBest();
       evaluate(program, false);
@@ -235,18 +232,24 @@ Outcome InteriorPointSolver::finishAttempt(const Program& program, Outcome outco
   // factor, polishes from further away (the polish solves the wrench rows
   // exactly): its end game was still closing the gap.
   const bool failed = outcome == Outcome::numerical_error || (rules.polish_stalls && outcome == Outcome::stalled);
-  const bool feasible = best_primal_ <= kPrimalToleranceFraction * tol;
   if (best_merit_ > tol && best_merit_ <= (failed ? kPolishReachAfterFailure : settings_.certify_tolerance) &&
-      (failed || feasible))
+      (failed || balancesWrench(best_primal_)))
     polishActiveSet(program, start, tol);
   // (best_primal_ may have changed in the polish.)
-  const bool certified_feasible = best_primal_ <= kPrimalToleranceFraction * tol;
-  if (best_merit_ <= settings_.certify_tolerance && certified_feasible) return Outcome::optimal;
+  if (bestIsCertifiable()) return Outcome::optimal;
   // Out of iterations, or a factorisation broken down, with a feasible best
   // iterate: an answer, just not a certified one.
-  if ((outcome == Outcome::max_iterations || outcome == Outcome::numerical_error) && certified_feasible)
+  if ((outcome == Outcome::max_iterations || outcome == Outcome::numerical_error) && balancesWrench(best_primal_))
     return Outcome::stalled;
   return outcome;
+}
+
+bool InteriorPointSolver::balancesWrench(double primal) const {
+  return primal <= tuning::kPrimalToleranceFraction * settings_.tolerance;
+}
+
+bool InteriorPointSolver::bestIsCertifiable() const {
+  return best_merit_ <= settings_.certify_tolerance && balancesWrench(best_primal_);
 }
 
 void InteriorPointSolver::storeBest(double merit, double primal) {
