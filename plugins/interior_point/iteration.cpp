@@ -77,7 +77,7 @@ Outcome InteriorPointSolver::checkTermination(const Program& program, const Meas
   };
   const int best_rank = std::isfinite(best_merit_) ? rank(best_merit_, best_primal_) : -1;
   const int this_rank = rank(merit, primal);
-  const bool certifiable = best_rank == 2;
+  const bool certifiable = bestIsCertifiable();
   const bool progress = merit < rules.progress * progress_merit_;
   if (this_rank > best_rank || (this_rank == best_rank && merit < best_merit_)) storeBest(merit, primal);
   if (progress) {

@@ -94,7 +94,7 @@ bool InteriorPointSolver::keepIfBetter(const Program& program, bool& better) {
   computeResiduals();
   const Measures m = measure();
   const double polished_merit = std::max(merit(m), coneViolation());
-  better = polished_merit < best_merit_ && m.primal <= tuning::kPrimalToleranceFraction * settings_.tolerance;
+  better = polished_merit < best_merit_ && balancesWrench(m.primal);
   if (better) storeBest(polished_merit, m.primal);
   return true;
 }
