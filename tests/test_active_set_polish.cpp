@@ -224,6 +224,70 @@ TEST(ActiveSetPolish, AGuessThatLeavesTheWrenchNoSolutionIsGivenUp) {
   EXPECT_FALSE(polish.relaxWorst(guess)) << "nothing is guessed any more";
 }
 
+TEST(ActiveSetPolish, DampedStepsThatStallStopEarly) {
+  // The damped-Newton fallback on wrong guesses of the two-foot optimum (one
+  // or two forces guessed otherwise): where its steps each leave more than
+  // stall_ratio of the residual, stall_steps in a row, it stops instead of
+  // spending a factorisation per step on a guess without a KKT point. Most
+  // such guesses have none; a start far from one that creeps and then
+  // converges is rare. The right guess is solved exactly as without the rule.
+  Registries registries = test::builtinRegistries();
+  Solved solved = solveBoth(registries, demandingWrench());
+  const Program& program = *solved.stack.program;
+  PolishPoint start, out, out_without;
+  start.resize(program);
+  out.resize(program);
+  out_without.resize(program);
+  start.from(solved.loose);
+  ActiveSetPolish without, with;
+  PolishSettings settings;
+  settings.surface_multiplier = SurfaceMultiplier::per_force;  // as interior_point solves it
+  settings.fallback_above = 1e-9;
+  settings.stall_steps = 0;
+  without.setup(program, 1000, settings);
+  settings.stall_steps = PolishSettings{}.stall_steps;
+  with.setup(program, 1000, settings);
+  const PolishScale units = with.suggestScale(start.x);
+
+  ASSERT_TRUE(without.solve(solved.guess, start, units, out_without));
+  ASSERT_TRUE(with.solve(solved.guess, start, units, out));
+  EXPECT_LE(with.residual(), 1e-12);
+  EXPECT_EQ(with.factorizations(), without.factorizations());
+  EXPECT_EQ(out.x, out_without.x);
+
+  int guesses = 0, stopped = 0, converged_without = 0, converged_with = 0, lost = 0;
+  long factorizations_without = 0, factorizations_with = 0;
+  const ConeGuess kinds[] = {ConeGuess::free, ConeGuess::unloaded, ConeGuess::on_surface};
+  for (int j = 0; j < program.numForces(); ++j)
+    for (int i = j; i < program.numForces(); ++i)
+      for (ConeGuess a : kinds)
+        for (ConeGuess b : kinds) {
+          ActiveSetGuess guess = solved.guess;
+          guess.force[j] = a;
+          guess.force[i] = b;
+          if (guess.force == solved.guess.force) continue;
+          ++guesses;
+          const bool ok_without = without.solve(guess, start, units, out_without);
+          const bool ok_with = with.solve(guess, start, units, out);
+          ASSERT_EQ(ok_with, ok_without);
+          factorizations_without += without.factorizations();
+          factorizations_with += with.factorizations();
+          EXPECT_LE(with.factorizations(), without.factorizations());
+          const bool c_without = without.residual() <= 1e-9, c_with = with.residual() <= 1e-9;
+          converged_without += c_without;
+          converged_with += c_with;
+          lost += c_without && !c_with;
+          EXPECT_FALSE(c_with && !c_without);  // an early stop never converges where all the steps do not
+          if (with.factorizations() < without.factorizations()) ++stopped;
+          else EXPECT_EQ(out.x, out_without.x);  // the rule did not fire: the same steps
+        }
+  std::printf("%d wrong guesses: %d fallbacks stopped early; factorisations %ld -> %ld; converged %d -> %d\n", guesses,
+              stopped, factorizations_without, factorizations_with, converged_without, converged_with);
+  EXPECT_GT(stopped, guesses / 10);
+  EXPECT_LT(factorizations_with, 0.85 * factorizations_without);
+  EXPECT_LE(lost, std::max(1, converged_without / 20));
+}
+
 TEST(ActiveSetPolish, SolvesAndFlipsAllocateNothingAfterSetup) {
   Registries registries = test::builtinRegistries();
   Solved solved = solveBoth(registries, demandingWrench());

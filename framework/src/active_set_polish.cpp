@@ -191,6 +191,7 @@ bool ActiveSetPolish::solve(const ActiveSetGuess& guess, const PolishPoint& star
   for (const LinearRow& row : program_->equalities()) b_max = std::max(b_max, std::abs(row.rhs));
   b_norm_ = std::max(program_->unitForce(), b_max) / scale_.force;
   unknowns_ = layOut(guess);
+  factorizations_ = 0;
   startUnknowns(guess, start);
   // A quadratic φ: ∇φ(x) = ∇φ(x₀) + H (x − x₀), evaluated once per start
   // (a caller's rounds from one start reuse it).
@@ -221,6 +222,7 @@ bool ActiveSetPolish::newton(const ActiveSetGuess& guess, int steps, double chor
   VectorXd& u = unknowns_vector_;
   double previous = std::numeric_limits<double>::infinity();
   bool factor = true;
+  int stalled = 0;  // damped steps in a row that barely reduced the residual
   for (int newton = 0; newton <= steps; ++newton) {
     if (!quadratic_ && !evalObjective(factor)) return false;
     assemble(guess, factor);
@@ -230,6 +232,10 @@ bool ActiveSetPolish::newton(const ActiveSetGuess& guess, int steps, double chor
                          F.segment(n_, N - n_).cwiseAbs().maxCoeff());
     if (residual <= settings_.converged * std::max(1.0, u.head(N).cwiseAbs().maxCoeff())) break;
     if (newton == steps) break;  // the residual at the last step's result is known now
+    if (!factor && halvings > 0 && settings_.stall_steps > 0) {
+      stalled = residual > settings_.stall_ratio * previous ? stalled + 1 : 0;
+      if (stalled >= settings_.stall_steps) break;
+    }
     if (!factor && residual > chord_refactor * previous) {
       factor = true;  // the same step again, with the Jacobian taken here
       --newton;
@@ -240,6 +246,7 @@ bool ActiveSetPolish::newton(const ActiveSetGuess& guess, int steps, double chor
       MatrixXd& J = jacobian_;
       for (int i = 0; i < n_; ++i) J(i, i) += settings_.regularization;
       for (int i = n_; i < N; ++i) J(i, i) -= settings_.regularization;
+      ++factorizations_;
       if (!detail::luInPlace(J, N, pivots_)) return false;
     }
     F.head(N) *= -1.0;

@@ -96,6 +96,13 @@ struct PolishSettings {
   /// or a surface that curves sharply, defeats the cheaper steps. 0: no fallback.
   double fallback_above = 0;
   int fallback_newton_steps = 30, fallback_halvings = 20;
+  /// Damped steps stop after stall_steps in a row each leave more than
+  /// stall_ratio of the residual: a guess whose system is singular or has no
+  /// solution creeps at a fixed fraction of a step (1/8 … 1/4096) or
+  /// converges linearly, and the remaining steps would each cost a
+  /// factorisation for nothing (0: never stop early).
+  int stall_steps = 3;
+  double stall_ratio = 0.99;
 };
 
 class ActiveSetPolish {
@@ -118,6 +125,8 @@ class ActiveSetPolish {
   /// The last solve's largest KKT residual in the scaled units (load 1, φ
   /// O(1)), stationarity relative to φ's gradient (at least 1).
   double residual() const { return residual_; }
+  /// The Jacobians the last solve factored (its cost: one dense LU each).
+  int factorizations() const { return factorizations_; }
   /// Flips every guess the last solve's result contradicts; false when none.
   /// A free force leaving its cone goes to its surface, the second time (or
   /// when it left below the apex) unloaded; a surface force with π < 0
@@ -156,6 +165,7 @@ class ActiveSetPolish {
   bool enabled_ = false, quadratic_ = true;
   int n_ = 0, m_ = 0, max_unknowns_ = 0, unknowns_ = 0;
   PolishScale scale_;
+  int factorizations_ = 0;
   double b_norm_ = 1, residual_ = 0, gradient_scale_ = 1;  ///< gradient_scale_: max |∇φ̃| at the last assembly
   Program::Workspace workspace_;
   VectorXd gradient_, gradient_start_, x_start_, x_original_;  ///< original units
