@@ -184,7 +184,7 @@ bool ActiveSetPolish::evalObjectiveAt(const VectorXd& x, bool with_hessian) noex
 }
 
 bool ActiveSetPolish::solve(const ActiveSetGuess& guess, const PolishPoint& start, PolishScale scale,
-                            PolishPoint& out, bool fallback) noexcept {
+                            PolishPoint& out, bool fallback, int max_factorizations) noexcept {
   if (!enabled_) return false;
   scale_ = scale;
   double b_max = program_->wrenchTarget().cwiseAbs().maxCoeff();
@@ -192,6 +192,7 @@ bool ActiveSetPolish::solve(const ActiveSetGuess& guess, const PolishPoint& star
   b_norm_ = std::max(program_->unitForce(), b_max) / scale_.force;
   unknowns_ = layOut(guess);
   factorizations_ = 0;
+  max_factorizations_ = max_factorizations;
   startUnknowns(guess, start);
   // A quadratic φ: ∇φ(x) = ∇φ(x₀) + H (x − x₀), evaluated once per start
   // (a caller's rounds from one start reuse it).
@@ -205,7 +206,8 @@ bool ActiveSetPolish::solve(const ActiveSetGuess& guess, const PolishPoint& star
   }
   x_start_ = start.x;
   bool solved = newton(guess, settings_.newton_steps, settings_.chord_refactor, settings_.step_halvings);
-  if (fallback && settings_.fallback_above > 0 && (!solved || residual_ > settings_.fallback_above)) {
+  if (fallback && settings_.fallback_above > 0 && (!solved || residual_ > settings_.fallback_above) &&
+      factorizations_ < max_factorizations_) {
     startUnknowns(guess, start);
     solved = newton(guess, settings_.fallback_newton_steps, 0.0, settings_.fallback_halvings);
   }
@@ -242,6 +244,7 @@ bool ActiveSetPolish::newton(const ActiveSetGuess& guess, int steps, double chor
       continue;
     }
     previous = residual;
+    if (factor && factorizations_ >= max_factorizations_) break;  // the caller's budget is spent
     if (factor) {
       MatrixXd& J = jacobian_;
       for (int i = 0; i < n_; ++i) J(i, i) += settings_.regularization;

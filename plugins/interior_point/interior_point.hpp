@@ -187,7 +187,7 @@ class InteriorPointSolver final : public Solver {
   // --- polish.cpp ---
   bool polishActiveSet(const Program& program, Clock::time_point start, double goal);
   bool classifyForPolish(double dual_scale, double flat);
-  bool polishFrom(const Program& program, Clock::time_point start);
+  bool polishFrom(const Program& program, Clock::time_point start, double goal);
   bool polishPrimal(const Program& program, double active);
   bool keepIfBetter(const Program& program, bool& better);
   void polishStart();
@@ -247,6 +247,7 @@ class InteriorPointSolver final : public Solver {
   int short_steps_ = 0;        ///< steps shorter than kShortStep in a row
   bool polished_early_ = false;  ///< this attempt has polished after short steps
   bool quick_polish_ = false;    ///< the polish after short steps: without its damped Newton fallback
+  int polish_budget_ = 0;        ///< factorisations the current polishActiveSet may still spend
   PrimalDual best_;
   PrimalDual best_before_polish_;  ///< best_ while a polish after short steps tries to certify
 

@@ -26,19 +26,24 @@ namespace forcedist::plugins::interior_point {
 // Returns whether a polished answer was kept (it is then best_ and it_).
 // A second set of guesses is tried where the first leave the best merit
 // above `goal` and the iterate left a force's side undecided, or always
-// under polish_all (whose goal is the optimum to rounding).
+// under polish_all (whose goal is the optimum to rounding). A best that is
+// certifiable already is only refined (the answer is optimal either way, and
+// a kept point is certifiable too): one set of guesses, and rounds only while
+// they have spent fewer than kRefiningFactorizations.
 bool InteriorPointSolver::polishActiveSet(const Program& program, Clock::time_point start, double goal) {
   if (!polish_.enabled() || !model_->stack_objective || !(model_->polishes() || settings_.polish_all)) return false;
   base_ = it_;  // the best iterate
+  const bool refining = bestIsCertifiable() && !settings_.polish_all;
+  polish_budget_ = refining ? tuning::kRefiningFactorizations : std::numeric_limits<int>::max();
   polishStart();
   const double dual_scale = dualScale();
   const bool ambiguous = classifyForPolish(dual_scale, tuning::kBoundaryMargin);
-  bool kept = polishFrom(program, start);
-  if ((ambiguous || settings_.polish_all) && best_merit_ > goal) {
+  bool kept = polishFrom(program, start, goal);
+  if (((ambiguous && !refining) || settings_.polish_all) && best_merit_ > goal) {
     it_ = base_;
     evaluate(program, false);  // gradient_ at base_ again
     classifyForPolish(dual_scale, tuning::kBoundaryMarginWide);
-    kept = polishFrom(program, start) || kept;
+    kept = polishFrom(program, start, goal) || kept;
   }
   if (settings_.polish_all)
     for (double active : tuning::kPrimalPolishActive) {
@@ -56,12 +61,17 @@ bool InteriorPointSolver::polishActiveSet(const Program& program, Clock::time_po
 // round's point that beats the best so far (by its KKT measures, cone
 // violations counted) becomes best_, contradicted or not: near a degenerate
 // optimum the flips can cycle between guesses whose points all satisfy the
-// KKT conditions to rounding. base_ keeps the interior point.
-bool InteriorPointSolver::polishFrom(const Program& program, Clock::time_point start) {
+// KKT conditions to rounding. The rounds end once the best meets `goal`
+// (what a further guess could add is below the caller's tolerance). base_
+// keeps the interior point.
+bool InteriorPointSolver::polishFrom(const Program& program, Clock::time_point start, double goal) {
   bool kept = false;
   for (int round = 0; round < tuning::kPolishRounds; ++round) {
-    if (outOfTime(start)) return kept;  // time_budget_us: the best so far stands
-    if (!polish_.solve(polish_guess_, polish_start_, PolishScale{F_, c_}, polish_result_, !quick_polish_)) return kept;
+    if (outOfTime(start) || polish_budget_ <= 0) return kept;  // time_budget_us: the best so far stands
+    const bool solved =
+        polish_.solve(polish_guess_, polish_start_, PolishScale{F_, c_}, polish_result_, !quick_polish_, polish_budget_);
+    polish_budget_ -= polish_.factorizations();
+    if (!solved) return kept;
     if (polish_.residual() > tuning::kPolishConverged) {  // (its multipliers say nothing)
       if (!polish_.relaxWorst(polish_guess_)) return kept;
       continue;
@@ -70,6 +80,7 @@ bool InteriorPointSolver::polishFrom(const Program& program, Clock::time_point s
     bool better = false;
     if (!keepIfBetter(program, better)) return kept;
     kept = kept || better;
+    if (best_merit_ <= goal) return kept;
     if (!polish_.flipContradicted(polish_guess_, polish_result_)) return kept;
   }
   return kept;

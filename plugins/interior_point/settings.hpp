@@ -136,6 +136,11 @@ constexpr double kBoundaryMargin = 1e-6, kBoundaryMarginWide = 1e-4;
 constexpr double kVanishing = 1e-6;
 /// Rounds of guesses (the polish's own constants: PolishSettings).
 constexpr int kPolishRounds = 4;
+/// Factorisations a polish may spend on a best iterate that is certifiable
+/// already (a refinement: the answer is optimal either way). Refinements
+/// that succeed need 1–16 (hands and feet, reaching motion); the rounds of
+/// one whose guesses are all contradicted cost 40–70 more, for nothing.
+constexpr int kRefiningFactorizations = 16;
 /// polish_all's last resort guesses a force active within these of its apex
 /// or surface, relative to the load, in turn: an iterate stopped at a looser
 /// tolerance (a non-quadratic φ's) sits further from its active set.

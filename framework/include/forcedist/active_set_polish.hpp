@@ -25,6 +25,7 @@
 // constant); any other smooth φ at every step. Sized by setup(); solve()
 // allocates nothing and throws nothing.
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "forcedist/program.hpp"
@@ -120,8 +121,10 @@ class ActiveSetPolish {
   /// result (multipliers of constraints the guess leaves free are zero).
   /// False when φ cannot be evaluated or the system cannot be factored.
   /// `fallback` false: without the damped Newton fallback (a quick try).
+  /// `max_factorizations`: the steps end where they would factor the
+  /// Jacobian once more (a caller's budget; the result is as far as they got).
   bool solve(const ActiveSetGuess& guess, const PolishPoint& start, PolishScale scale, PolishPoint& out,
-             bool fallback = true) noexcept;
+             bool fallback = true, int max_factorizations = std::numeric_limits<int>::max()) noexcept;
   /// The last solve's largest KKT residual in the scaled units (load 1, φ
   /// O(1)), stationarity relative to φ's gradient (at least 1).
   double residual() const { return residual_; }
@@ -165,7 +168,7 @@ class ActiveSetPolish {
   bool enabled_ = false, quadratic_ = true;
   int n_ = 0, m_ = 0, max_unknowns_ = 0, unknowns_ = 0;
   PolishScale scale_;
-  int factorizations_ = 0;
+  int factorizations_ = 0, max_factorizations_ = 0;
   double b_norm_ = 1, residual_ = 0, gradient_scale_ = 1;  ///< gradient_scale_: max |∇φ̃| at the last assembly
   Program::Workspace workspace_;
   VectorXd gradient_, gradient_start_, x_start_, x_original_;  ///< original units
