@@ -67,9 +67,10 @@ bool InteriorPointSolver::polishActiveSet(const Program& program, Clock::time_po
 bool InteriorPointSolver::polishFrom(const Program& program, Clock::time_point start, double goal) {
   bool kept = false;
   for (int round = 0; round < tuning::kPolishRounds; ++round) {
-    if (outOfTime(start) || polish_budget_ <= 0) return kept;  // time_budget_us: the best so far stands
-    const bool solved =
-        polish_.solve(polish_guess_, polish_start_, PolishScale{F_, c_}, polish_result_, !quick_polish_, polish_budget_);
+    // time_budget_us or a refinement's budget spent: the best so far stands
+    if (outOfTime(start) || polish_budget_ <= 0) return kept;
+    const bool solved = polish_.solve(polish_guess_, polish_start_, PolishScale{F_, c_}, polish_result_,
+                                      !quick_polish_, polish_budget_);
     polish_budget_ -= polish_.factorizations();
     if (!solved) return kept;
     if (polish_.residual() > tuning::kPolishConverged) {  // (its multipliers say nothing)
