@@ -256,7 +256,7 @@ TEST(ActiveSetPolish, DampedStepsThatStallStopEarly) {
   EXPECT_EQ(out.x, out_without.x);
 
   int guesses = 0, stopped = 0, converged_without = 0, converged_with = 0, lost = 0;
-  long factorizations_without = 0, factorizations_with = 0;
+  int factorizations_without = 0, factorizations_with = 0;
   const ConeGuess kinds[] = {ConeGuess::free, ConeGuess::unloaded, ConeGuess::on_surface};
   for (int j = 0; j < program.numForces(); ++j)
     for (int i = j; i < program.numForces(); ++i)
@@ -281,7 +281,7 @@ TEST(ActiveSetPolish, DampedStepsThatStallStopEarly) {
           if (with.factorizations() < without.factorizations()) ++stopped;
           else EXPECT_EQ(out.x, out_without.x);  // the rule did not fire: the same steps
         }
-  std::printf("%d wrong guesses: %d fallbacks stopped early; factorisations %ld -> %ld; converged %d -> %d\n", guesses,
+  std::printf("%d wrong guesses: %d fallbacks stopped early; factorisations %d -> %d; converged %d -> %d\n", guesses,
               stopped, factorizations_without, factorizations_with, converged_without, converged_with);
   EXPECT_GT(stopped, guesses / 10);
   // A caller's budget ends the steps where they would factor once more.
