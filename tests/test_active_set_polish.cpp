@@ -284,6 +284,9 @@ TEST(ActiveSetPolish, DampedStepsThatStallStopEarly) {
   std::printf("%d wrong guesses: %d fallbacks stopped early; factorisations %d -> %d; converged %d -> %d\n", guesses,
               stopped, factorizations_without, factorizations_with, converged_without, converged_with);
   EXPECT_GT(stopped, guesses / 10);
+  EXPECT_LT(factorizations_with, 0.85 * factorizations_without);
+  EXPECT_LE(lost, std::max(1, converged_without / 20));
+
   // A caller's budget ends the steps where they would factor once more.
   ActiveSetGuess guess = solved.guess;
   guess.force[0] = guess.force[1] = ConeGuess::unloaded;
@@ -291,8 +294,6 @@ TEST(ActiveSetPolish, DampedStepsThatStallStopEarly) {
     ASSERT_TRUE(without.solve(guess, start, units, out, true, budget));
     EXPECT_EQ(without.factorizations(), budget);
   }
-  EXPECT_LT(factorizations_with, 0.85 * factorizations_without);
-  EXPECT_LE(lost, std::max(1, converged_without / 20));
 }
 
 TEST(ActiveSetPolish, SolvesAndFlipsAllocateNothingAfterSetup) {
