@@ -95,6 +95,7 @@ forcedist_test(test_robot_realtime)
 add_dependencies(test_robot_realtime forcedist_motions)
 forcedist_test(test_dds LINKS_FASTDDS)
 target_link_libraries(test_dds PRIVATE yaml-cpp)  # the broken-request corpus
+target_include_directories(test_dds PRIVATE ${PROJECT_SOURCE_DIR}/transports/fastdds)  # a controller's endpoints made one by one
 add_dependencies(test_dds forcedist_dds_controller)
 forcedist_test(test_dds_realtime LINKS_FASTDDS)
 forcedist_test(test_dds_throughput LINKS_FASTDDS PROPERTIES RUN_SERIAL TRUE)

@@ -22,6 +22,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "dds_endpoints.hpp"
 #include "dds_test_support.hpp"
 #include "forcedist/transports/dds_client.hpp"
 #include "test_support.hpp"
@@ -449,6 +453,38 @@ TEST(Dds, Ros2NamingAndSharedMemoryStillMeet) {
     ASSERT_TRUE(client.send(standing(1)));
     ASSERT_TRUE(client.receive(solution, 5s));
     EXPECT_EQ(solution.status(), "optimal");
+  }
+}
+
+// Discovery matches a controller's request writer and solution reader with the
+// node separately, and the solution topic is volatile. The node holds a new
+// controller's first answer until its writer knows that controller's reader:
+// here the reader only comes 200 ms after the first request was sent.
+TEST(Dds, ANewControllersFirstAnswerWaitsForItsReader) {
+  for (const bool shm : {false, true}) {
+    transports::DdsSettings s = isolated(shm ? "first_shm" : "first_udp");
+    if (shm) s.transport = transports::DdsTransport::shared_memory;
+    SCOPED_TRACE(s.partition);
+    Node node(kDoubleSupport, s);
+    transports::DdsEndpoints controller(s);
+    eprosima::fastdds::dds::DataWriter* writer = controller.requestWriter();
+    eprosima::fastdds::dds::PublicationMatchedStatus matched;
+    for (auto end = std::chrono::steady_clock::now() + 20s; matched.current_count == 0;) {
+      ASSERT_LT(std::chrono::steady_clock::now(), end) << "the node's request reader never matched";
+      std::this_thread::sleep_for(10ms);
+      writer->get_publication_matched_status(matched);
+    }
+    forcedist::msg::Request request = standing(1);
+    ASSERT_TRUE(writer->write(&request));
+    std::this_thread::sleep_for(200ms);  // well after the node has solved it, well within its wait
+    eprosima::fastdds::dds::DataReader* reader = controller.solutionReader();
+    ASSERT_TRUE(reader->wait_for_unread_message(eprosima::fastrtps::Duration_t(5.0)));
+    forcedist::msg::Solution solution;
+    eprosima::fastdds::dds::SampleInfo info;
+    ASSERT_EQ(reader->take_next_sample(&solution, &info), ReturnCode_t::RETCODE_OK);
+    EXPECT_EQ(solution.sequence_number(), 1u);
+    EXPECT_EQ(solution.status(), "optimal");
+    EXPECT_EQ(node.stop(), 0);
   }
 }
 

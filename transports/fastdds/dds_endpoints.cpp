@@ -163,8 +163,10 @@ dds::DataReader* DdsEndpoints::requestReader() {
   if (!request_reader_) throw std::runtime_error("DDS: cannot create the request reader");
   return request_reader_;
 }
-dds::DataWriter* DdsEndpoints::solutionWriter() {
-  if (!solution_writer_) solution_writer_ = publisher_->create_datawriter(solutions_, writerQos(publisher_, settings_, true));
+dds::DataWriter* DdsEndpoints::solutionWriter(dds::DataWriterListener* matched) {
+  if (!solution_writer_)
+    solution_writer_ = publisher_->create_datawriter(solutions_, writerQos(publisher_, settings_, true), matched,
+                                                     matched ? dds::StatusMask::publication_matched() : dds::StatusMask::none());
   if (!solution_writer_) throw std::runtime_error("DDS: cannot create the solution writer");
   return solution_writer_;
 }

@@ -3,6 +3,7 @@
 // them, set up from DdsSettings (internal to the transport).
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
@@ -22,7 +23,8 @@ class DdsEndpoints {
 
   eprosima::fastdds::dds::DataWriter* requestWriter();
   eprosima::fastdds::dds::DataReader* requestReader();
-  eprosima::fastdds::dds::DataWriter* solutionWriter();
+  /// `matched`, when given, hears of the readers this writer matches from its creation on.
+  eprosima::fastdds::dds::DataWriter* solutionWriter(eprosima::fastdds::dds::DataWriterListener* matched = nullptr);
   eprosima::fastdds::dds::DataReader* solutionReader();
 
  private:

@@ -1,21 +1,63 @@
 #include "forcedist/transports/distribution_node.hpp"
 
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include <chrono>
+#include <condition_variable>
 #include <map>
 #include <mutex>
+#include <set>
 
 #include "dds_endpoints.hpp"
 #include "message_conversion.hpp"
 
 namespace forcedist::transports {
 namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::rtps::GuidPrefix_t;
+
+namespace {
+
+/// How long the node holds a new controller's first answer until its solution
+/// writer has matched that controller's reader. Discovery matches the two
+/// directions separately, and the topics are volatile: an answer written before
+/// the match would never reach the controller. A participant that reads no
+/// solutions costs this wait once.
+constexpr std::chrono::milliseconds kReaderMatchWait(1000);
+
+/// The participants (GUID prefixes) whose solution readers the node's writer
+/// has matched, kept by Fast DDS's discovery thread.
+class MatchedReaders : public dds::DataWriterListener {
+ public:
+  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& status) override {
+    const GuidPrefix_t participant = eprosima::fastrtps::rtps::iHandle2GUID(status.last_subscription_handle).guidPrefix;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      int& readers = readers_[participant];
+      readers += status.current_count_change;
+      if (readers <= 0) readers_.erase(participant);
+    }
+    matched_.notify_all();
+  }
+  /// True once a reader of `participant` is matched, false after `timeout`.
+  bool waitFor(const GuidPrefix_t& participant, std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return matched_.wait_for(lock, timeout, [&] { return readers_.count(participant) > 0; });
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable matched_;
+  std::map<GuidPrefix_t, int> readers_;
+};
+
+}  // namespace
 
 struct DistributionNode::Impl {
   Impl(Stack& s, const DdsSettings& settings)
       : stack(s), endpoints(settings), applier(s), solution(makeSolution(*s.program)) {
     reader = endpoints.requestReader();
-    writer = endpoints.solutionWriter();
+    writer = endpoints.solutionWriter(&matched_readers);
     prepareSolutionMessage(*stack.program, message);
     reason.reserve(256);
   }
@@ -48,6 +90,10 @@ struct DistributionNode::Impl {
       message.has_certificate(false);
       message.fallback_policy().clear();
     }
+    // A controller's first request may arrive before the node's writer knows
+    // its reader: hold that answer (once per participant) until it does.
+    const GuidPrefix_t& participant = writer_guid.guidPrefix;
+    if (greeted.insert(participant).second) matched_readers.waitFor(participant, kReaderMatchWait);
     // A write fails when the keep-all history stayed full for max_blocking_time
     // (the consumer is behind): try again rather than lose the answer.
     while (!writer->write(&message)) {
@@ -60,6 +106,7 @@ struct DistributionNode::Impl {
     ++counters.answered;
   }
 
+  MatchedReaders matched_readers;  // before the endpoints: it outlives the writer it listens to
   Stack& stack;
   DdsEndpoints endpoints;
   RequestApplier applier;
@@ -71,6 +118,7 @@ struct DistributionNode::Impl {
   dds::SampleInfo info;
   std::string reason;
   std::map<eprosima::fastrtps::rtps::GUID_t, std::uint64_t> last_sequence;
+  std::set<GuidPrefix_t> greeted;  ///< participants whose readers the node has waited for
   mutable std::mutex counters_mutex;
   NodeCounters counters;
 };
