@@ -29,22 +29,32 @@ namespace forcedist::plugins::interior_point {
 // under polish_all (whose goal is the optimum to rounding). A best that is
 // certifiable already is only refined (the answer is optimal either way, and
 // a kept point is certifiable too): one set of guesses, and rounds only while
-// they have spent fewer than kRefiningFactorizations.
+// they have spent fewer than kRefiningFactorizations. Where both sets may
+// run, the first hands over to the second after kFirstGuessesFactorizations
+// and resumes, from its start, only if the second ends short as well.
 bool InteriorPointSolver::polishActiveSet(const Program& program, Clock::time_point start, double goal) {
   if (!polish_.enabled() || !model_->stack_objective || !(model_->polishes() || settings_.polish_all)) return false;
   base_ = it_;  // the best iterate
   const bool refining = bestIsCertifiable() && !settings_.polish_all;
-  polish_budget_ = refining ? tuning::kRefiningFactorizations : std::numeric_limits<int>::max();
   polishStart();
   const double dual_scale = dualScale();
   const bool ambiguous = classifyForPolish(dual_scale, tuning::kBoundaryMargin);
+  const bool second_set = (ambiguous && !refining) || settings_.polish_all;
+  const bool handing_over = second_set && !settings_.polish_all;
+  constexpr int kUnlimited = std::numeric_limits<int>::max();
+  polish_budget_ = refining ? tuning::kRefiningFactorizations
+                            : (handing_over ? tuning::kFirstGuessesFactorizations : kUnlimited);
   bool kept = polishFrom(program, start, goal);
-  if (((ambiguous && !refining) || settings_.polish_all) && best_merit_ > goal) {
+  const bool first_cut_short = handing_over && polish_budget_ <= 0;
+  auto again = [&](double flat) {  // from base_ with guesses at `flat`, without a budget
     it_ = base_;
     evaluate(program, false);  // gradient_ at base_ again
-    classifyForPolish(dual_scale, tuning::kBoundaryMarginWide);
+    classifyForPolish(dual_scale, flat);
+    polish_budget_ = kUnlimited;
     kept = polishFrom(program, start, goal) || kept;
-  }
+  };
+  if (second_set && best_merit_ > goal) again(tuning::kBoundaryMarginWide);
+  if (first_cut_short && best_merit_ > goal) again(tuning::kBoundaryMargin);
   if (settings_.polish_all)
     for (double active : tuning::kPrimalPolishActive) {
       if (best_merit_ <= goal || outOfTime(start)) break;

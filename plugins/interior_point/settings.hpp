@@ -137,10 +137,19 @@ constexpr double kVanishing = 1e-6;
 /// Rounds of guesses (the polish's own constants: PolishSettings).
 constexpr int kPolishRounds = 4;
 /// Factorisations a polish may spend on a best iterate that is certifiable
-/// already (a refinement: the answer is optimal either way). Refinements
-/// that succeed need 1–16 (hands and feet, reaching motion); the rounds of
-/// one whose guesses are all contradicted cost 40–70 more, for nothing.
-constexpr int kRefiningFactorizations = 16;
+/// already (a refinement: the answer is optimal either way; one cut short
+/// keeps the certified iterate). On the reaching motion 253 of the 259
+/// refinements that succeed (hands and feet) need at most 8, and one whose
+/// guesses are all contradicted spends whatever it is allowed. Fewer cost
+/// answers within 1e-8: 4567 of 4580 rows with 16, 4562 with 8, 4558 with 4.
+constexpr int kRefiningFactorizations = 8;
+/// Factorisations the first guesses get, where the iterate left a force's
+/// side undecided, before the second guesses (kBoundaryMarginWide) have
+/// their turn; the first get the rest of their rounds only when the second
+/// end short of the goal too. Where the first guesses meet the goal they
+/// do so within 1–6 factorisations (hands and feet), and where they do not,
+/// the second succeed within 1–4 after the first had spent 7–15.
+constexpr int kFirstGuessesFactorizations = 4;
 /// polish_all's last resort guesses a force active within these of its apex
 /// or surface, relative to the load, in turn: an iterate stopped at a looser
 /// tolerance (a non-quadratic φ's) sits further from its active set.
