@@ -238,7 +238,7 @@ TEST(InteriorPoint, WarmStartTakesFewerIterationsOnTheReachingMotion) {
 // Hands and feet ends ~5 % of its rows in the endgame stall (an unloaded
 // hand's cone at its apex), certified at 1e-8 … 1e-7; the active-set polish
 // takes nearly all of them to rounding. Measured: 4320 of 4580 within 1e-8
-// without it, 4562 with it (4521 with one set of guesses and the chord alone).
+// without it, 4563 with it (4521 with one set of guesses and the chord alone).
 TEST(InteriorPoint, ActiveSetPolishTakesStalledAnswersToTheTolerance) {
   Registries registries = test::builtinRegistries();
   Stack stack = reachingStack(registries, "solver: {type: interior_point}", "hands_and_feet");

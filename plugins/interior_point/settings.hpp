@@ -138,11 +138,13 @@ constexpr double kVanishing = 1e-6;
 constexpr int kPolishRounds = 4;
 /// Factorisations a polish may spend on a best iterate that is certifiable
 /// already (a refinement: the answer is optimal either way; one cut short
-/// keeps the certified iterate). On the reaching motion 253 of the 259
-/// refinements that succeed (hands and feet) need at most 8, and one whose
-/// guesses are all contradicted spends whatever it is allowed. Fewer cost
-/// answers within 1e-8: 4567 of 4580 rows with 16, 4562 with 8, 4558 with 4.
-constexpr int kRefiningFactorizations = 8;
+/// keeps the certified iterate). On the reaching motion 254 of the 259
+/// refinements that succeed (hands and feet) need at most 10, and one whose
+/// guesses are all contradicted spends whatever it is allowed. 10 is the
+/// fewest that keeps every problem of the random solver battery within 1e-8
+/// (8 leaves one out); hands and feet: 4563 of 4580 rows within 1e-8
+/// (4567 with 16).
+constexpr int kRefiningFactorizations = 10;
 /// Factorisations the first guesses get, where the iterate left a force's
 /// side undecided, before the second guesses (kBoundaryMarginWide) have
 /// their turn; the first get the rest of their rounds only when the second
