@@ -17,6 +17,8 @@ class DistributionClient {
   ~DistributionClient();
 
   /// Waits until a node's reader and writer have matched ours (false on timeout).
+  /// The node's writer may learn of this client's reader a little later; a
+  /// node holds its first answer to a new client until it has (docs/dds.md).
   bool waitForNode(std::chrono::milliseconds timeout);
   bool send(const forcedist::msg::Request& request);
   /// The next solution, waiting up to `timeout` (false when none came).
