@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -28,6 +29,7 @@
 #include "dds_endpoints.hpp"
 #include "dds_test_support.hpp"
 #include "forcedist/transports/dds_client.hpp"
+#include "forcedist/transports/distribution_node.hpp"
 #include "test_support.hpp"
 
 using namespace forcedist;
@@ -38,6 +40,17 @@ using test::Node;
 namespace {
 
 const std::string kDoubleSupport = test::sourcePath("examples/stacks/double_support.yaml");
+
+/// Whether `writer` matched a reader within `timeout`.
+bool matchedWithin(eprosima::fastdds::dds::DataWriter& writer, std::chrono::milliseconds timeout) {
+  eprosima::fastdds::dds::PublicationMatchedStatus matched;
+  for (const auto end = std::chrono::steady_clock::now() + timeout; matched.current_count == 0;) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(10ms);
+    writer.get_publication_matched_status(matched);
+  }
+  return true;
+}
 
 forcedist::msg::Request standing(std::uint64_t sequence) {
   forcedist::msg::Request r;
@@ -468,12 +481,7 @@ TEST(Dds, ANewControllersFirstAnswerWaitsForItsReader) {
     Node node(kDoubleSupport, s);
     transports::DdsEndpoints controller(s);
     eprosima::fastdds::dds::DataWriter* writer = controller.requestWriter();
-    eprosima::fastdds::dds::PublicationMatchedStatus matched;
-    for (auto end = std::chrono::steady_clock::now() + 20s; matched.current_count == 0;) {
-      ASSERT_LT(std::chrono::steady_clock::now(), end) << "the node's request reader never matched";
-      std::this_thread::sleep_for(10ms);
-      writer->get_publication_matched_status(matched);
-    }
+    ASSERT_TRUE(matchedWithin(*writer, 20s)) << "the node's request reader never matched";
     forcedist::msg::Request request = standing(1);
     ASSERT_TRUE(writer->write(&request));
     std::this_thread::sleep_for(200ms);  // well after the node has solved it, well within its wait
@@ -486,6 +494,36 @@ TEST(Dds, ANewControllersFirstAnswerWaitsForItsReader) {
     EXPECT_EQ(solution.status(), "optimal");
     EXPECT_EQ(node.stop(), 0);
   }
+}
+
+// A participant that writes requests and reads no solutions: its first answer
+// is held for the whole wait, once, then written; the rest are not held.
+TEST(Dds, AParticipantWithoutAReaderIsHeldOnceThenServed) {
+  const transports::DdsSettings s = isolated("no_reader");
+  Registries registries = test::builtinRegistries();
+  Stack stack = loadStack(kDoubleSupport, registries);
+  test::DdsTeardown teardown;  // destroys the DDS entities after the assertions below
+  auto node = std::make_shared<transports::DistributionNode>(stack, s);
+  auto writer_only = std::make_shared<transports::DdsEndpoints>(s);
+  teardown.keep.insert(teardown.keep.end(), {node, writer_only});
+  std::atomic<bool> stop{false};
+  std::thread serving([&] { node->run(stop, 10); });
+  eprosima::fastdds::dds::DataWriter* writer = writer_only->requestWriter();
+  ASSERT_TRUE(matchedWithin(*writer, 20s));
+  constexpr std::uint64_t kRequests = 3;
+  for (std::uint64_t seq = 1; seq <= kRequests; ++seq) {
+    forcedist::msg::Request request = standing(seq);
+    ASSERT_TRUE(writer->write(&request));
+  }
+  const auto end = std::chrono::steady_clock::now() + 20s;
+  while (node->counters().answered < kRequests && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(10ms);
+  stop = true;
+  serving.join();
+  const transports::NodeCounters c = node->counters();
+  EXPECT_EQ(c.answered, kRequests);
+  EXPECT_EQ(c.held_for_reader, 1u);
+  EXPECT_EQ(c.reader_timeouts, 1u);
 }
 
 #ifdef FORCEDIST_CYCLONE_CLIENT

@@ -71,6 +71,9 @@ int runServe(const std::string& config, const DdsOptions& options) {
             << " invalid_input";
   if (c.write_retries > 0) std::cerr << ", " << c.write_retries << " writes retried (a consumer fell behind)";
   if (c.unsent > 0) std::cerr << ", " << c.unsent << " unsent at the stop";
+  if (c.held_for_reader > 0)
+    std::cerr << ", " << c.held_for_reader << " first answers held for a new controller's reader ("
+              << c.reader_timeouts << " past the " << transports::kReaderMatchWait.count() << " ms wait)";
   std::cerr << std::endl;
   return 0;
 }

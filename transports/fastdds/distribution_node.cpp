@@ -18,13 +18,6 @@ using eprosima::fastrtps::rtps::GuidPrefix_t;
 
 namespace {
 
-/// How long the node holds a new controller's first answer until its solution
-/// writer has matched that controller's reader. Discovery matches the two
-/// directions separately, and the topics are volatile: an answer written before
-/// the match would never reach the controller. A participant that reads no
-/// solutions costs this wait once.
-constexpr std::chrono::milliseconds kReaderMatchWait(1000);
-
 /// The participants (GUID prefixes) whose solution readers the node's writer
 /// has matched, kept by Fast DDS's discovery thread.
 class MatchedReaders : public dds::DataWriterListener {
@@ -38,6 +31,10 @@ class MatchedReaders : public dds::DataWriterListener {
       if (readers <= 0) readers_.erase(participant);
     }
     matched_.notify_all();
+  }
+  bool matched(const GuidPrefix_t& participant) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return readers_.count(participant) > 0;
   }
   /// True once a reader of `participant` is matched, false after `timeout`.
   bool waitFor(const GuidPrefix_t& participant, std::chrono::milliseconds timeout) {
@@ -93,7 +90,10 @@ struct DistributionNode::Impl {
     // A controller's first request may arrive before the node's writer knows
     // its reader: hold that answer (once per participant) until it does.
     const GuidPrefix_t& participant = writer_guid.guidPrefix;
-    if (greeted.insert(participant).second) matched_readers.waitFor(participant, kReaderMatchWait);
+    if (greeted.insert(participant).second && !matched_readers.matched(participant)) {
+      ++counters.held_for_reader;
+      if (!matched_readers.waitFor(participant, kReaderMatchWait)) ++counters.reader_timeouts;
+    }
     // A write fails when the keep-all history stayed full for max_blocking_time
     // (the consumer is behind): try again rather than lose the answer.
     while (!writer->write(&message)) {
