@@ -88,9 +88,10 @@ struct DistributionNode::Impl {
       message.fallback_policy().clear();
     }
     // A controller's first request may arrive before the node's writer knows
-    // its reader: hold that answer (once per participant) until it does.
+    // its reader: hold that answer (once per participant) until it does. A new
+    // participant's writer is new too, so known writers skip the lookup.
     const GuidPrefix_t& participant = writer_guid.guidPrefix;
-    if (greeted.insert(participant).second && !matched_readers.matched(participant)) {
+    if (last == last_sequence.end() && greeted.insert(participant).second && !matched_readers.matched(participant)) {
       ++counters.held_for_reader;
       if (!matched_readers.waitFor(participant, kReaderMatchWait)) ++counters.reader_timeouts;
     }
